@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(lam VERSION 0.1.0 DESCRIPTION "A framework for robot manipulation actions" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+option(LAM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(LAM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
+include(LamCompilerSettings)
+
+# Boost 1.81 (Spirit X3, Boost.DLL) lives beside 1.74 on Debian 12; take 1.81 explicitly.
+find_package(Boost 1.81.0 EXACT REQUIRED CONFIG)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Where the .act library lives: the source tree while developing, the share folder once installed.
+set(LAM_SHARE_DIR ${CMAKE_INSTALL_FULL_DATADIR}/lam)
+
+add_subdirectory(core)
+add_subdirectory(dsl)
+add_subdirectory(tools)
+
+install(DIRECTORY actions robots DESTINATION ${CMAKE_INSTALL_DATADIR}/lam FILES_MATCHING PATTERN "*.act")
+
+if(LAM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(LAM_FUZZ)
+  add_subdirectory(fuzz)
+endif()

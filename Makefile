@@ -1,0 +1,38 @@
+# The two commands of the README's quick start:
+#   make run    set up, build, and run the main job
+#   make test   set up, build, and run every test
+# Both install missing Debian packages first (scripts/debian-packages.txt).
+
+BUILD_DIR ?= build
+BUILD_TYPE ?= RelWithDebInfo
+JOBS ?= 2
+LAMRUN := $(BUILD_DIR)/tools/lamrun/lamrun
+
+.PHONY: all deps configure build run test fuzz clean
+
+all: build
+
+deps:
+	@scripts/install-deps.sh
+
+configure: deps
+	@cmake -S . -B $(BUILD_DIR) -G Ninja -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) > /dev/null
+
+build: configure
+	@cmake --build $(BUILD_DIR) -j $(JOBS)
+
+run: build
+	$(LAMRUN) list
+	$(LAMRUN) show put_on_top
+
+test: build
+	ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)
+
+# libFuzzer target for the .act parser (clang); see docs/dsl.md.
+fuzz: deps
+	@cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DLAM_FUZZ=ON > /dev/null
+	@cmake --build build-fuzz -j $(JOBS) --target act_fuzzer
+
+clean:
+	rm -rf $(BUILD_DIR) build-fuzz

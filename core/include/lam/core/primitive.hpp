@@ -1,0 +1,89 @@
+#pragma once
+// Primitive signatures (thesis 2.1.1.4, 2.1.2.3) and calls of primitives inside an action.
+//
+// A signature declares each parameter with its kind, dimension and default, so a call in an
+// `.act` file can be checked before anything runs. The standard seven come with lam; plugins
+// add their own signatures to a catalog.
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lam/core/value.hpp"
+
+namespace lam {
+
+enum class ParamKind {
+  quantity,  ///< a number with the parameter's dimension
+  vector,    ///< a tuple of `size` numbers with the parameter's dimension
+  symbol,    ///< a name; `choices` lists the accepted ones (empty: any name)
+  role,      ///< a role of the action, or one of `choices` (e.g. free, goal)
+  text,
+  call,      ///< a call such as `sphere(radius = 4 cm)`; `choices` lists the accepted names
+};
+
+struct ParamSpec {
+  std::string name;
+  ParamKind kind = ParamKind::quantity;
+  Dimension dimension = Dimension::none;
+  std::size_t size = 3;              ///< for vectors
+  std::vector<std::string> choices;  ///< for symbols and roles
+  std::optional<Value> default_value;
+  bool required = false;
+  std::string doc;
+};
+
+/// A parameter with the given name, kind and dimension; the rest as the defaults above.
+ParamSpec make_param(std::string name, ParamKind kind, Dimension dimension = Dimension::none,
+                     std::string doc = {});
+
+struct PrimitiveSignature {
+  std::string name;
+  std::string doc;
+  std::vector<ParamSpec> params;  ///< positional arguments bind in this order
+
+  const ParamSpec* param(std::string_view param_name) const;
+};
+
+/// The signatures known to a run: the standard seven and whatever plugins declare.
+class PrimitiveCatalog {
+ public:
+  /// The seven primitives of thesis 2.1.2.3 with lam's parameters.
+  static PrimitiveCatalog standard();
+
+  void add(PrimitiveSignature signature);
+  const PrimitiveSignature* find(std::string_view name) const;
+  std::vector<std::string> names() const;
+
+ private:
+  std::map<std::string, PrimitiveSignature, std::less<>> signatures_;
+};
+
+/// A primitive call with its arguments bound to parameter names; defaults are not filled in.
+struct PrimitiveCall {
+  std::string name;
+  std::vector<Argument> args;  ///< each named
+
+  const Value* arg(std::string_view arg_name) const;
+};
+
+/// Why `value` does not fit `spec` (a sentence), or "" when it does. `roles` are the names a
+/// role parameter accepts besides its own choices.
+std::string check_value(const ParamSpec& spec, const Value& value,
+                        const std::vector<std::string>& roles = {});
+
+/// A problem binding a call to its signature; `arg` is the index of the offending argument in
+/// the call as written, or -1 for the call as a whole.
+struct BindIssue {
+  int arg = -1;
+  std::string message;
+};
+
+/// Binds the arguments of `call` to `signature`: positional ones in order, named ones by name.
+/// Checks names, kinds, dimensions, vector sizes, symbol choices and required parameters.
+/// `roles` are the names a role parameter accepts besides its own choices.
+std::vector<BindIssue> bind_call(const Call& call, const PrimitiveSignature& signature,
+                                 const std::vector<std::string>& roles, PrimitiveCall& out);
+
+}  // namespace lam

@@ -1,0 +1,27 @@
+#pragma once
+// A robot declaration (`robot lwr_sdh { … }`): which arm and hand plugins, where the base is,
+// the preshapes, the detection thresholds D_ij of thesis Table 2.3 and the controller gains.
+
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "lam/core/primitive.hpp"
+#include "lam/core/value.hpp"
+
+namespace lam {
+
+/// The properties a robot declaration may set (`preshape` may be given more than once).
+std::span<const ParamSpec> robot_property_specs();
+
+struct RobotDecl {
+  std::string name;
+  std::vector<std::pair<std::string, Value>> properties;  ///< in the order written
+
+  const Value* property(std::string_view name) const;
+  /// The names of the declared preshapes (`preshape = power(…)`).
+  std::vector<std::string> preshapes() const;
+};
+
+}  // namespace lam

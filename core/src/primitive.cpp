@@ -1,0 +1,261 @@
+#include "lam/core/primitive.hpp"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "lam/core/did_you_mean.hpp"
+
+namespace lam {
+
+namespace {
+
+Value vec(double x, double y, double z, Dimension d) {
+  return Value{Vector{{{x, d}, {y, d}, {z, d}}}};
+}
+Value qty(double v, Dimension d) { return Value{Quantity{v, d}}; }
+Value sym(std::string name) { return Value{Symbol{std::move(name)}}; }
+
+ParamSpec required(std::string name, ParamKind kind, Dimension d, std::string doc) {
+  ParamSpec p = make_param(std::move(name), kind, d, std::move(doc));
+  p.required = true;
+  return p;
+}
+ParamSpec optional(std::string name, ParamKind kind, Dimension d, std::optional<Value> def,
+                   std::string doc) {
+  ParamSpec p = make_param(std::move(name), kind, d, std::move(doc));
+  p.default_value = std::move(def);
+  return p;
+}
+ParamSpec choice(std::string name, std::vector<std::string> choices, std::string def,
+                 std::string doc) {
+  ParamSpec p = make_param(std::move(name), ParamKind::symbol, Dimension::none, std::move(doc));
+  p.choices = std::move(choices);
+  p.default_value = sym(std::move(def));
+  return p;
+}
+ParamSpec role(std::string name, std::vector<std::string> extra, bool is_required,
+               std::string doc) {
+  ParamSpec p = make_param(std::move(name), ParamKind::role, Dimension::none, std::move(doc));
+  p.choices = std::move(extra);
+  p.required = is_required;
+  return p;
+}
+
+}  // namespace
+
+std::string check_value(const ParamSpec& spec, const Value& v,
+                          const std::vector<std::string>& roles) {
+  auto dimension_problem = [&](Dimension given) -> std::string {
+    if (dimension_fits(spec.dimension, given)) return {};
+    return fmt::format("'{}' must be {}, not {}", spec.name, dimension_name(spec.dimension),
+                       dimension_name(given));
+  };
+  switch (spec.kind) {
+    case ParamKind::quantity:
+      if (!v.quantity()) return fmt::format("'{}' must be a number, not {}", spec.name, kind_name(v));
+      return dimension_problem(v.quantity()->dimension);
+    case ParamKind::vector: {
+      if (!v.vector()) return fmt::format("'{}' must be a vector, not {}", spec.name, kind_name(v));
+      if (v.vector()->elements.size() != spec.size)
+        return fmt::format("'{}' must have {} elements, not {}", spec.name, spec.size,
+                           v.vector()->elements.size());
+      for (const Quantity& q : v.vector()->elements) {
+        if (auto p = dimension_problem(q.dimension); !p.empty()) return p;
+      }
+      return {};
+    }
+    case ParamKind::symbol:
+      if (!v.symbol()) return fmt::format("'{}' must be a name, not {}", spec.name, kind_name(v));
+      if (!spec.choices.empty() &&
+          std::find(spec.choices.begin(), spec.choices.end(), v.symbol()->name) == spec.choices.end())
+        return fmt::format("'{}' must be one of {}, not '{}'{}", spec.name,
+                           fmt::join(spec.choices, ", "), v.symbol()->name,
+                           did_you_mean(v.symbol()->name, spec.choices));
+      return {};
+    case ParamKind::role: {
+      if (!v.symbol()) return fmt::format("'{}' must be a role, not {}", spec.name, kind_name(v));
+      std::vector<std::string> accepted = roles;
+      accepted.insert(accepted.end(), spec.choices.begin(), spec.choices.end());
+      if (std::find(accepted.begin(), accepted.end(), v.symbol()->name) == accepted.end())
+        return fmt::format("'{}' is not a role of this action nor one of {}{}", v.symbol()->name,
+                           fmt::join(spec.choices, ", "), did_you_mean(v.symbol()->name, accepted));
+      return {};
+    }
+    case ParamKind::text:
+      if (!v.text()) return fmt::format("'{}' must be a string, not {}", spec.name, kind_name(v));
+      return {};
+    case ParamKind::call:
+      if (!v.call()) return fmt::format("'{}' must be a call such as name(…), not {}", spec.name, kind_name(v));
+      if (!spec.choices.empty() &&
+          std::find(spec.choices.begin(), spec.choices.end(), v.call()->name) == spec.choices.end())
+        return fmt::format("'{}' must be one of {}, not '{}'{}", spec.name,
+                           fmt::join(spec.choices, ", "), v.call()->name,
+                           did_you_mean(v.call()->name, spec.choices));
+      return {};
+  }
+  return {};
+}
+
+ParamSpec make_param(std::string name, ParamKind kind, Dimension dimension, std::string doc) {
+  ParamSpec p;
+  p.name = std::move(name);
+  p.kind = kind;
+  p.dimension = dimension;
+  p.doc = std::move(doc);
+  return p;
+}
+
+const ParamSpec* PrimitiveSignature::param(std::string_view param_name) const {
+  for (const ParamSpec& p : params) {
+    if (p.name == param_name) return &p;
+  }
+  return nullptr;
+}
+
+PrimitiveCatalog PrimitiveCatalog::standard() {
+  using D = Dimension;
+  using K = ParamKind;
+  PrimitiveCatalog c;
+  c.add({"arm_move",
+         "Move the end effector to a pose relative to an object: P_goal = T_off * P_obj "
+         "(eq. 2.1), along a DMP with joining (eqs. 2.2-2.8).",
+         {
+             role("target", {"free", "goal"}, true,
+                  "a role, 'free' (a safe pose above the scene) or 'goal' (the invocation's goal "
+                  "place)"),
+             optional("offset", K::vector, D::length, vec(0, 0, 0, D::length),
+                      "T_off's translation from the target point, world axes"),
+             choice("from", {"center", "top"}, "center",
+                    "the target point: the object's centre of mass or the middle of its top face"),
+             choice("pose", {"current", "initial"}, "current",
+                    "use the target's pose as perceived now or at the action's start"),
+             role("away_from", {}, false,
+                  "turn the offset's x axis to point from this object towards the target"),
+             role("toward", {}, false, "turn the offset's x axis to point from the target towards this object"),
+             role("over", {}, false,
+                  "take x and y from this object and z from the top of the target"),
+             optional("yaw", K::quantity, D::angle, qty(0, D::angle),
+                      "end-effector yaw relative to the target's major axis"),
+             choice("dmp", {"straight", "half_sine"}, "straight",
+                    "the DMP's weights: zero (a straight line) or a half-sine bulge (Figure 2.6)"),
+             optional("duration", K::quantity, D::time, qty(0, D::time),
+                      "0: chosen from the distance and the robot's speed limits"),
+         }});
+  c.add({"arm_move_periodic",
+         "Periodic motion around the current position (eqs. 2.10-2.12): "
+         "x(t) = x(0) + a sin(wt) + b cos(wt) - b.",
+         {
+             optional("a", K::vector, D::length, vec(0, 0, 0, D::length), "sine amplitudes"),
+             optional("b", K::vector, D::length, vec(0, 0, 0, D::length), "cosine amplitudes"),
+             required("omega", K::quantity, D::angular_velocity, "angular frequency"),
+             required("duration", K::quantity, D::time, "how long to move"),
+         }});
+  {
+    ParamSpec axis = required("axis", K::vector, D::none, "rotation axis, world frame");
+    c.add({"arm_rotate",
+           "Rotate the end effector about an axis through it (axis/angle), a special case of "
+           "arm_move.",
+           {axis, required("angle", K::quantity, D::angle, "rotation angle"),
+            optional("duration", K::quantity, D::time, qty(0, D::time),
+                     "0: chosen from the angle and the speed limits")}});
+  }
+  c.add({"arm_exert",
+         "Exert a force with parallel position/force control (eqs. 2.13-2.14); the force stays "
+         "in effect alongside the following primitives of the same transition.",
+         {required("force", K::vector, D::force, "F_des, world frame"),
+          optional("duration", K::quantity, D::time, qty(0, D::time),
+                   "0: until the transition ends")}});
+  {
+    ParamSpec shape = make_param("shape", ParamKind::symbol, Dimension::none,
+                                 "a preshape of the robot (power, precision, …); default: the "
+                                 "grasp of the handled object's class");
+    c.add({"hand_preshape", "Move the hand to a preshape (thesis Figure 2.9).", {shape}});
+  }
+  c.add({"hand_grasp",
+         "Close the fingers by velocity control until the tactile pads report contact.",
+         {optional("speed", K::quantity, D::angular_velocity, qty(0.5, D::angular_velocity),
+                   "finger joint speed")}});
+  c.add({"hand_release", "Open the hand until the tactile pads report release.",
+         {optional("speed", K::quantity, D::angular_velocity, qty(0.5, D::angular_velocity),
+                   "finger joint speed")}});
+  return c;
+}
+
+void PrimitiveCatalog::add(PrimitiveSignature signature) {
+  std::string name = signature.name;
+  signatures_.insert_or_assign(std::move(name), std::move(signature));
+}
+
+const PrimitiveSignature* PrimitiveCatalog::find(std::string_view name) const {
+  auto it = signatures_.find(name);
+  return it == signatures_.end() ? nullptr : &it->second;
+}
+
+std::vector<std::string> PrimitiveCatalog::names() const {
+  std::vector<std::string> out;
+  for (const auto& [name, sig] : signatures_) out.push_back(name);
+  return out;
+}
+
+const Value* PrimitiveCall::arg(std::string_view arg_name) const {
+  for (const Argument& a : args) {
+    if (a.name == arg_name) return &a.value;
+  }
+  return nullptr;
+}
+
+std::vector<BindIssue> bind_call(const Call& call, const PrimitiveSignature& signature,
+                                 const std::vector<std::string>& roles, PrimitiveCall& out) {
+  std::vector<BindIssue> issues;
+  out.name = call.name;
+  out.args.clear();
+  std::vector<std::string> names;
+  for (const ParamSpec& p : signature.params) names.push_back(p.name);
+
+  bool seen_named = false;
+  std::size_t positional = 0;
+  for (std::size_t i = 0; i < call.args.size(); ++i) {
+    const Argument& a = call.args[i];
+    const int index = static_cast<int>(i);
+    const ParamSpec* spec = nullptr;
+    if (a.name.empty()) {
+      if (seen_named) {
+        issues.push_back({index, "a positional argument cannot follow a named one"});
+        continue;
+      }
+      if (positional >= signature.params.size()) {
+        issues.push_back({index, fmt::format("{} takes at most {} argument{}", signature.name,
+                                             signature.params.size(),
+                                             signature.params.size() == 1 ? "" : "s")});
+        continue;
+      }
+      spec = &signature.params[positional++];
+    } else {
+      seen_named = true;
+      spec = signature.param(a.name);
+      if (!spec) {
+        issues.push_back({index, fmt::format("{} has no parameter '{}'{}", signature.name, a.name,
+                                             did_you_mean(a.name, names))});
+        continue;
+      }
+    }
+    if (out.arg(spec->name)) {
+      issues.push_back({index, fmt::format("'{}' is given twice", spec->name)});
+      continue;
+    }
+    if (auto problem = check_value(*spec, a.value, roles); !problem.empty()) {
+      issues.push_back({index, problem});
+      continue;
+    }
+    out.args.push_back({spec->name, a.value});
+  }
+  for (const ParamSpec& p : signature.params) {
+    if (p.required && !out.arg(p.name) &&
+        std::none_of(issues.begin(), issues.end(), [](const BindIssue& b) { return b.arg >= 0; }))
+      issues.push_back({-1, fmt::format("{} needs '{}'", signature.name, p.name)});
+  }
+  return issues;
+}
+
+}  // namespace lam

@@ -1,0 +1,54 @@
+#include "lam/core/robot.hpp"
+
+namespace lam {
+
+namespace {
+ParamSpec spec(std::string name, ParamKind kind, Dimension d, std::string doc, std::size_t size = 3) {
+  ParamSpec p = make_param(std::move(name), kind, d, std::move(doc));
+  p.size = size;
+  return p;
+}
+}  // namespace
+
+std::span<const ParamSpec> robot_property_specs() {
+  using K = ParamKind;
+  using D = Dimension;
+  static const std::vector<ParamSpec> kProps = [] {
+    std::vector<ParamSpec> p{
+        spec("arm", K::call, D::none, "the arm driver plugin and its settings: kuka_lwr4(…)"),
+        spec("hand", K::call, D::none, "the hand driver plugin and its settings: schunk_sdh2(…)"),
+        spec("base", K::vector, D::length, "the arm base in the world frame"),
+        spec("preshape", K::call, D::none, "a named hand configuration: power(q = (…) deg); repeatable"),
+        spec("grasp_threshold", K::quantity, D::force, "mean tactile force of all fingers for 'grasped'"),
+        spec("contact_threshold", K::quantity, D::force, "external force along z for 'contact_z'"),
+        spec("stiffness", K::vector, D::stiffness, "Cartesian translational stiffness k_c (eq. 2.9)"),
+        spec("rotational_stiffness", K::vector, D::rotational_stiffness, "Cartesian rotational stiffness"),
+        spec("damping_ratio", K::quantity, D::none, "Cartesian damping ratio"),
+        spec("force_kp", K::quantity, D::none, "K_p of the force controller (eq. 2.14)"),
+        spec("force_ki", K::quantity, D::none, "K_I of the force controller (eq. 2.14), 1/s"),
+        spec("retries", K::quantity, D::none, "recoveries before an action fails"),
+    };
+    // The distance thresholds D_ij of thesis Table 2.3.
+    for (const char* d : {"d11", "d21", "d41", "d51", "d52", "d61", "d62", "d71", "d72", "d81", "d91"})
+      p.push_back(spec(d, K::quantity, D::length, "distance threshold of Table 2.3"));
+    return p;
+  }();
+  return kProps;
+}
+
+const Value* RobotDecl::property(std::string_view name) const {
+  for (const auto& [n, v] : properties) {
+    if (n == name) return &v;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> RobotDecl::preshapes() const {
+  std::vector<std::string> out;
+  for (const auto& [n, v] : properties) {
+    if (n == "preshape" && v.call()) out.push_back(v.call()->name);
+  }
+  return out;
+}
+
+}  // namespace lam

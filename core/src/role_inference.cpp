@@ -1,0 +1,119 @@
+#include "lam/core/role_inference.hpp"
+
+#include <algorithm>
+#include <set>
+
+namespace lam {
+
+namespace {
+
+bool n_t_n(const std::vector<Rel>& v) {
+  return v.size() >= 3 && v.front() == Rel::N && v.back() == Rel::N &&
+         std::find(v.begin(), v.end(), Rel::T) != v.end();
+}
+bool changes(const std::vector<Rel>& v, Rel from, Rel to) {
+  for (std::size_t i = 1; i < v.size(); ++i) {
+    if (v[i - 1] == from && v[i] == to) return true;
+  }
+  return false;
+}
+bool constant_t(const std::vector<Rel>& v) {
+  return !v.empty() && std::all_of(v.begin(), v.end(), [](Rel r) { return r == Rel::T; });
+}
+bool involves(const ObjectPairRelations& r, const std::string& o) { return r.a == o || r.b == o; }
+const std::string& other(const ObjectPairRelations& r, const std::string& o) {
+  return r.a == o ? r.b : r.a;
+}
+
+}  // namespace
+
+InferredRoles infer_roles(const std::vector<ObjectPairRelations>& relations,
+                          const std::map<std::string, double>& heights) {
+  InferredRoles out;
+  // Candidates for (manipulator, main): relations that go N…T…N.
+  std::vector<const ObjectPairRelations*> ntn;
+  for (const auto& r : relations) {
+    if (n_t_n(r.values)) ntn.push_back(&r);
+  }
+  // The main object makes both a T→N and an N→T change with objects other than its NTN partners.
+  auto main_like = [&](const std::string& o) {
+    bool t_to_n = false, n_to_t = false;
+    for (const auto& r : relations) {
+      if (!involves(r, o) || n_t_n(r.values)) continue;
+      t_to_n = t_to_n || changes(r.values, Rel::T, Rel::N);
+      n_to_t = n_to_t || changes(r.values, Rel::N, Rel::T);
+    }
+    return t_to_n && n_to_t;
+  };
+  // The manipulator touches nothing at the start and at the end.
+  auto free_at_ends = [&](const std::string& o) {
+    return std::all_of(relations.begin(), relations.end(), [&](const ObjectPairRelations& r) {
+      return !involves(r, o) || r.values.empty() ||
+             (r.values.front() != Rel::T && r.values.back() != Rel::T);
+    });
+  };
+  std::string manipulator, main;
+  for (const auto* r : ntn) {
+    for (const auto& [m, x] : {std::pair{r->a, r->b}, std::pair{r->b, r->a}}) {
+      if (main.empty() && main_like(x) && !main_like(m) && free_at_ends(m)) {
+        manipulator = m;
+        main = x;
+      }
+    }
+  }
+  if (main.empty()) {
+    out.notes.push_back("no relation goes N…T…N between a free object and one that changes its "
+                        "contacts: no manipulator and main object found");
+    return out;
+  }
+  out.objects[Role::manipulator] = manipulator;
+  out.objects[Role::main] = main;
+  out.notes.push_back(manipulator + " is the manipulator: its relation with " + main +
+                      " goes N…T…N and it touches nothing at the start and the end");
+  out.notes.push_back(main + " is the main object: it both leaves and joins other objects");
+
+  for (const auto& r : relations) {
+    if (!involves(r, main)) continue;
+    const std::string& o = other(r, main);
+    if (o == manipulator) continue;
+    if (!out.objects.count(Role::primary) && r.values.front() == Rel::T && changes(r.values, Rel::T, Rel::N)) {
+      out.objects[Role::primary] = o;
+      out.notes.push_back(o + " is the primary object: main goes from T to N with it");
+    } else if (!out.objects.count(Role::secondary) && r.values.back() == Rel::T &&
+               changes(r.values, Rel::N, Rel::T)) {
+      out.objects[Role::secondary] = o;
+      out.notes.push_back(o + " is the secondary object: main goes from N to T with it");
+    } else if (!out.objects.count(Role::main_support) && constant_t(r.values)) {
+      out.objects[Role::main_support] = o;
+      out.notes.push_back(o + " is the main support: it touches main throughout");
+    }
+  }
+  // A support constantly touches its object and lies below it.
+  auto support_of = [&](Role object, Role support) {
+    auto it = out.objects.find(object);
+    if (it == out.objects.end()) return;
+    const std::string& o = it->second;
+    for (const auto& r : relations) {
+      if (!involves(r, o) || !constant_t(r.values)) continue;
+      const std::string& s = other(r, o);
+      if (s == main || s == manipulator) continue;
+      auto hs = heights.find(s), ho = heights.find(o);
+      if (hs == heights.end() || ho == heights.end()) {
+        out.notes.push_back(s + " constantly touches " + o + ", but without heights it is unknown "
+                            "which one supports the other");
+        continue;
+      }
+      if (hs->second < ho->second) {
+        out.objects[support] = s;
+        out.notes.push_back(s + " is the " + std::string(role_name(support)) + ": it constantly "
+                            "touches " + o + " from below");
+        return;
+      }
+    }
+  };
+  support_of(Role::primary, Role::primary_support);
+  support_of(Role::secondary, Role::secondary_support);
+  return out;
+}
+
+}  // namespace lam

@@ -1,0 +1,36 @@
+#include "lam/core/scene.hpp"
+
+#include "lam/core/primitive.hpp"
+
+namespace lam {
+
+const SceneObject* Scene::find(std::string_view object) const {
+  for (const SceneObject& o : objects) {
+    if (o.name == object) return &o;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> Scene::object_names() const {
+  std::vector<std::string> out;
+  for (const SceneObject& o : objects) out.push_back(o.name);
+  return out;
+}
+
+std::span<const ParamSpec> scene_property_specs() {
+  static const std::vector<ParamSpec> kProps = [] {
+    auto spec = [](std::string name, ParamKind kind, Dimension d, std::string doc) {
+      return make_param(std::move(name), kind, d, std::move(doc));
+    };
+    return std::vector<ParamSpec>{
+        spec("gravity", ParamKind::vector, Dimension::none, "gravity in m/s², world frame"),
+        spec("noise", ParamKind::quantity, Dimension::length, "std. deviation of perceived positions"),
+        spec("yaw_noise", ParamKind::quantity, Dimension::angle, "std. deviation of perceived yaw"),
+        spec("seed", ParamKind::quantity, Dimension::none, "random seed of the run"),
+        spec("time_limit", ParamKind::quantity, Dimension::time, "simulated time after which a task stops"),
+    };
+  }();
+  return kProps;
+}
+
+}  // namespace lam
