@@ -1,5 +1,7 @@
 #include "lam/core/value.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 namespace lam {
@@ -22,15 +24,49 @@ const Value* Call::arg(std::string_view arg_name) const {
 namespace {
 std::string number(double v) { return fmt::format("{:g}", v); }
 
+/// The unit a dimension is shown in (SI, but degrees for angles) and the factor from SI.
+std::pair<std::string_view, double> display_unit(Dimension d) {
+  switch (d) {
+    case Dimension::none: return {"", 1.0};
+    case Dimension::length: return {"m", 1.0};
+    case Dimension::angle: return {"deg", 180.0 / 3.14159265358979323846};
+    case Dimension::mass: return {"kg", 1.0};
+    case Dimension::time: return {"s", 1.0};
+    case Dimension::force: return {"N", 1.0};
+    case Dimension::torque: return {"Nm", 1.0};
+    case Dimension::frequency: return {"Hz", 1.0};
+    case Dimension::velocity: return {"m/s", 1.0};
+    case Dimension::angular_velocity: return {"rad/s", 1.0};
+    case Dimension::stiffness: return {"N/m", 1.0};
+    case Dimension::damping: return {"Ns/m", 1.0};
+    case Dimension::rotational_stiffness: return {"Nm/rad", 1.0};
+  }
+  return {"", 1.0};
+}
+
+std::string quantity(const Quantity& q) {
+  const auto [unit, factor] = display_unit(q.dimension);
+  return unit.empty() ? number(q.value) : number(q.value * factor) + " " + std::string(unit);
+}
+
 struct Printer {
-  std::string operator()(const Quantity& q) const { return number(q.value); }
+  std::string operator()(const Quantity& q) const { return quantity(q); }
   std::string operator()(const Vector& v) const {
+    // One unit after the parenthesis when all elements share it, as `(0, 0, 0.08) m`.
+    const bool shared = !v.elements.empty() &&
+                        std::all_of(v.elements.begin(), v.elements.end(), [&](const Quantity& q) {
+                          return q.dimension == v.elements.front().dimension;
+                        });
     std::string out = "(";
     for (std::size_t i = 0; i < v.elements.size(); ++i) {
       if (i) out += ", ";
-      out += number(v.elements[i].value);
+      const Quantity& q = v.elements[i];
+      out += shared ? number(q.value * display_unit(q.dimension).second) : quantity(q);
     }
-    return out + ")";
+    out += ")";
+    if (shared && !display_unit(v.elements.front().dimension).first.empty())
+      out += " " + std::string(display_unit(v.elements.front().dimension).first);
+    return out;
   }
   std::string operator()(const Symbol& s) const { return s.name; }
   std::string operator()(const Text& t) const { return "\"" + t.text + "\""; }

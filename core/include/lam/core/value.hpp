@@ -75,7 +75,8 @@ struct Call {
   const Value* arg(std::string_view arg_name) const;
 };
 
-/// The value as it would be written in `.act` (SI units): `0.08`, `(0, 0, 0.08)`, `power(…)`.
+/// The value as it could be written in `.act`, in SI units (angles in degrees):
+/// `0.5 rad/s`, `(0, 0, 0.08) m`, `sphere(radius = 0.04 m)`.
 std::string to_string(const Value& value);
 std::string to_string(const Call& call);
 

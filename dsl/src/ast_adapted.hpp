@@ -1,0 +1,40 @@
+#pragma once
+// Fusion adaptation of the AST, so X3 can fill the structs.
+
+#include <boost/fusion/include/adapt_struct.hpp>
+
+#include "ast.hpp"
+
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Ident, name)
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Str, text)
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Unit, symbol)
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Number, value, unit)
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Vector, elements, unit)
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Arg, name, value)
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Call, name, args)
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Property, name, value)
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Category, path)
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::RoleDecl, role, same_as)
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Roles, decls)
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::RelCell, letter)
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::SecRow, a, b, cells)
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Sec, rows)
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Step, index, calls)
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Primitives, steps)
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::RuleRow, a, b, rules)
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Rules, rows)
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Literal, negated, a, b)
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Pre, literals)
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Effect, literals)
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Param, name, value)
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Action, name, title, aliases, items)
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Class, name, parent, properties)
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Robot, name, properties)
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::SceneRobot, name, at)
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::SceneObject, name, cls, at, yaw, properties)
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Scene, name, items)
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Invocation, action, bindings)
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Fault, kind, first, column, operation)
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Task, name, scene, items)
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Goal, name, scene, literals)
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Import, path)

@@ -1,0 +1,830 @@
+#include "lower.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "ast_adapted.hpp"
+#include "lam/core/did_you_mean.hpp"
+#include "lam/core/validation.hpp"
+
+namespace lam::dsl {
+
+namespace {
+
+std::vector<std::string> all_role_names() {
+  std::vector<std::string> out;
+  for (Role r : kAllRoles) out.emplace_back(role_name(r));
+  return out;
+}
+
+std::vector<std::string> spec_names(std::span<const ParamSpec> specs) {
+  std::vector<std::string> out;
+  for (const ParamSpec& s : specs) out.push_back(s.name);
+  return out;
+}
+
+const ParamSpec* find_spec(std::span<const ParamSpec> specs, std::string_view name) {
+  for (const ParamSpec& s : specs) {
+    if (s.name == name) return &s;
+  }
+  return nullptr;
+}
+
+/// Where something was first defined, for "already defined" notes.
+struct Definition {
+  ErrorHandler* handler = nullptr;
+  Iterator where = nullptr;
+};
+
+// ---- values
+
+struct ValueLowering {
+  using result_type = Value;
+  ErrorHandler& h;
+  bool& ok;
+
+  Quantity number(const ast::Number& n, const ast::Unit* outer) const {
+    double v = n.value;
+    Dimension d = Dimension::none;
+    const ast::Unit* u = n.unit ? &*n.unit : outer;
+    if (u) {
+      const auto unit = find_unit(u->symbol);
+      v *= unit->to_si;
+      d = unit->dimension;
+    }
+    if (!std::isfinite(v)) {
+      h.error(h.where(n), "this number is too large");
+      ok = false;
+      v = 0;
+    }
+    return {v, d};
+  }
+  Value operator()(const ast::Number& n) const { return Value{number(n, nullptr)}; }
+  Value operator()(const ast::Vector& v) const {
+    Vector out;
+    for (const ast::Number& e : v.elements) out.elements.push_back(number(e, v.unit ? &*v.unit : nullptr));
+    return Value{std::move(out)};
+  }
+  Value operator()(const x3::forward_ast<ast::Call>& c) const { return Value{CallBox(call(c.get()))}; }
+  Value operator()(const ast::Ident& i) const { return Value{Symbol{i.name}}; }
+  Value operator()(const ast::Str& s) const { return Value{Text{s.text}}; }
+
+  Call call(const ast::Call& c) const {
+    Call out{c.name.name, {}};
+    for (const ast::Arg& a : c.args)
+      out.args.push_back({a.name ? a.name->name : std::string(), (*this)(a.value)});
+    return out;
+  }
+  Value operator()(const ast::Value& v) const { return boost::apply_visitor(*this, v.get()); }
+};
+
+/// Checks a property against its spec; a call-valued property is also bound to its signature.
+bool check_property(ErrorHandler& h, const ast::Property& p, const ParamSpec& spec, const Value& v,
+                    std::span<const PrimitiveSignature> call_signatures = {}) {
+  if (auto problem = check_value(spec, v); !problem.empty()) {
+    h.error(h.where(p.value), problem);
+    return false;
+  }
+  if (const Call* c = v.call(); c && !call_signatures.empty()) {
+    for (const PrimitiveSignature& sig : call_signatures) {
+      if (sig.name != c->name) continue;
+      PrimitiveCall bound;
+      const auto issues = bind_call(*c, sig, {}, bound);
+      const auto& ast_call = boost::get<x3::forward_ast<ast::Call>>(p.value.get()).get();
+      for (const BindIssue& issue : issues) {
+        h.error(issue.arg >= 0 ? h.where(ast_call.args[issue.arg]) : h.where(ast_call.name), issue.message);
+      }
+      return issues.empty();
+    }
+  }
+  return true;
+}
+
+// ---- the pass
+
+class Lowerer {
+ public:
+  Lowerer(const PrimitiveCatalog& primitives, Program& program) : primitives_(primitives), p_(program) {}
+
+  void run(const std::vector<ParsedFile*>& files) {
+    // Names of items that failed to parse: references to them are not reported again.
+    for (ParsedFile* f : files) {
+      for (const ParsedItem& item : f->items) {
+        if (item.broken) note_broken(item.node);
+      }
+    }
+    for_each<ast::Class>(files, [&](ErrorHandler& h, const ast::Class& c) { add_class(h, c); });
+    for_each<ast::Class>(files, [&](ErrorHandler& h, const ast::Class& c) { check_class(h, c); });
+    for_each<ast::Robot>(files, [&](ErrorHandler& h, const ast::Robot& r) { add_robot(h, r); });
+    for_each<ast::Action>(files, [&](ErrorHandler& h, const ast::Action& a) { add_action(h, a); });
+    for_each<ast::Scene>(files, [&](ErrorHandler& h, const ast::Scene& s) { add_scene(h, s); });
+    for_each<ast::Task>(files, [&](ErrorHandler& h, const ast::Task& t) { add_task(h, t); });
+    for_each<ast::Goal>(files, [&](ErrorHandler& h, const ast::Goal& g) { add_goal(h, g); });
+  }
+
+ private:
+  template <typename Node, typename F>
+  void for_each(const std::vector<ParsedFile*>& files, F&& f) {
+    for (ParsedFile* file : files) {
+      for (const ParsedItem& item : file->items) {
+        if (item.broken) continue;
+        if (const Node* n = boost::get<Node>(&item.node.get())) f(*file->handler, *n);
+      }
+    }
+  }
+
+  void note_broken(const ast::Item& item) {
+    struct Names {
+      Lowerer& l;
+      void operator()(const ast::Import&) const {}
+      void operator()(const ast::Action& a) const {
+        l.broken_actions_.insert(a.name.name);
+        if (a.aliases)
+          for (const ast::Ident& alias : *a.aliases) l.broken_actions_.insert(alias.name);
+      }
+      void operator()(const ast::Class& c) const { l.broken_classes_.insert(c.name.name); }
+      void operator()(const ast::Robot& r) const { l.broken_robots_.insert(r.name.name); }
+      void operator()(const ast::Scene& s) const { l.broken_scenes_.insert(s.name.name); }
+      void operator()(const ast::Task&) const {}
+      void operator()(const ast::Goal&) const {}
+    };
+    boost::apply_visitor(Names{*this}, item.get());
+  }
+
+  bool defined_twice(std::map<std::string, Definition>& seen, ErrorHandler& h, const ast::Ident& name,
+                     std::string_view kind) {
+    auto [it, fresh] = seen.try_emplace(name.name, Definition{&h, h.where(name)});
+    if (fresh) return false;
+    h.error(h.where(name), fmt::format("{} '{}' is already defined", kind, name.name));
+    it->second.handler->note(it->second.where, fmt::format("'{}' is first defined here", name.name));
+    return true;
+  }
+
+  std::optional<Role> role(ErrorHandler& h, const ast::Ident& id) {
+    if (auto r = role_from_name(id.name)) return r;
+    if (id.name == "free")
+      h.error(h.where(id), "'free' is not a role: it is a target of arm_move");
+    else
+      h.error(h.where(id), fmt::format("unknown role '{}'{}", id.name, did_you_mean(id.name, all_role_names())));
+    return std::nullopt;
+  }
+
+  // ---- classes
+
+  void add_class(ErrorHandler& h, const ast::Class& c) {
+    if (defined_twice(classes_seen_, h, c.name, "class")) return;
+    ObjectClass cls{c.name.name, c.parent ? c.parent->name : std::string(), {}};
+    properties(h, c.properties, object_property_specs(), shape_signatures(), "an object", cls.properties);
+    p_.classes.add(std::move(cls));
+  }
+
+  void check_class(ErrorHandler& h, const ast::Class& c) {
+    if (!c.parent || classes_seen_[c.name.name].where != h.where(c.name)) return;
+    const std::string& parent = c.parent->name;
+    if (!p_.classes.find(parent)) {
+      if (!broken_classes_.count(parent))
+        h.error(h.where(*c.parent),
+                fmt::format("unknown class '{}'{}", parent, did_you_mean(parent, p_.classes.names())));
+      return;
+    }
+    std::set<std::string> chain{c.name.name};
+    for (const ObjectClass* k = p_.classes.find(parent); k; k = k->parent.empty() ? nullptr : p_.classes.find(k->parent)) {
+      if (!chain.insert(k->name).second) {
+        h.error(h.where(*c.parent), fmt::format("class '{}' extends itself through '{}'", c.name.name, parent));
+        return;
+      }
+    }
+  }
+
+  template <typename Map>
+  void properties(ErrorHandler& h, const std::vector<ast::Property>& props, std::span<const ParamSpec> specs,
+                  std::span<const PrimitiveSignature> call_signatures, std::string_view owner, Map& out) {
+    for (const ast::Property& prop : props) {
+      const ParamSpec* spec = find_spec(specs, prop.name.name);
+      if (!spec) {
+        h.error(h.where(prop.name), fmt::format("unknown property '{}' of {}{}", prop.name.name, owner,
+                                                did_you_mean(prop.name.name, spec_names(specs))));
+        continue;
+      }
+      bool ok = true;
+      Value v = ValueLowering{h, ok}(prop.value);
+      if (!ok || !check_property(h, prop, *spec, v, call_signatures)) continue;
+      if (out.count(prop.name.name)) {
+        h.error(h.where(prop.name), fmt::format("property '{}' is set twice", prop.name.name));
+        continue;
+      }
+      out.emplace(prop.name.name, std::move(v));
+    }
+  }
+
+  // ---- robots
+
+  void add_robot(ErrorHandler& h, const ast::Robot& r) {
+    if (defined_twice(robots_seen_, h, r.name, "robot")) return;
+    RobotDecl robot{r.name.name, {}};
+    for (const ast::Property& prop : r.properties) {
+      const ParamSpec* spec = find_spec(robot_property_specs(), prop.name.name);
+      if (!spec) {
+        h.error(h.where(prop.name), fmt::format("unknown property '{}' of a robot{}", prop.name.name,
+                                                did_you_mean(prop.name.name, spec_names(robot_property_specs()))));
+        continue;
+      }
+      bool ok = true;
+      Value v = ValueLowering{h, ok}(prop.value);
+      if (!ok || !check_property(h, prop, *spec, v)) continue;
+      if (prop.name.name == "preshape") {
+        if (!preshape_ok(h, prop, *v.call())) continue;
+        const std::vector<std::string> known = robot.preshapes();
+        if (std::find(known.begin(), known.end(), v.call()->name) != known.end()) {
+          h.error(h.where(prop.value), fmt::format("preshape '{}' is declared twice", v.call()->name));
+          continue;
+        }
+      } else if (robot.property(prop.name.name)) {
+        h.error(h.where(prop.name), fmt::format("property '{}' is set twice", prop.name.name));
+        continue;
+      }
+      robot.properties.emplace_back(prop.name.name, std::move(v));
+    }
+    p_.robots.emplace(robot.name, std::move(robot));
+  }
+
+  bool preshape_ok(ErrorHandler& h, const ast::Property& prop, const Call& c) {
+    const Value* q = c.arg("q");
+    const bool ok = c.args.size() == 1 && q && q->vector() &&
+                    std::all_of(q->vector()->elements.begin(), q->vector()->elements.end(),
+                                [](const Quantity& x) { return dimension_fits(Dimension::angle, x.dimension); });
+    if (!ok) h.error(h.where(prop.value), fmt::format("preshape '{}' needs exactly q = (joint angles)", c.name));
+    return ok;
+  }
+
+  // ---- actions
+
+  struct ActionPositions {
+    Iterator name = nullptr;
+    Iterator primitives = nullptr;
+    std::vector<Iterator> category, roles, rows, rules;
+    std::vector<std::vector<Iterator>> cells;
+    std::vector<Iterator> steps;
+
+    Iterator of(const Violation& v) const {
+      auto at = [&](const std::vector<Iterator>& list, int i) {
+        return i >= 0 && static_cast<std::size_t>(i) < list.size() && list[i] ? list[i] : name;
+      };
+      switch (v.where) {
+        case Violation::Where::action: return v.column >= 0 && primitives ? primitives : name;
+        case Violation::Where::category: return at(category, std::max(v.index, 0));
+        case Violation::Where::role: return at(roles, v.index);
+        case Violation::Where::row: return at(rows, v.index);
+        case Violation::Where::cell:
+          return v.index >= 0 && static_cast<std::size_t>(v.index) < cells.size() ? at(cells[v.index], v.column)
+                                                                                   : name;
+        case Violation::Where::column: return cells.empty() ? name : at(cells.front(), v.column);
+        case Violation::Where::step: return at(steps, v.index);
+        case Violation::Where::rule: return at(rules, v.index);
+      }
+      return name;
+    }
+  };
+
+  void add_action(ErrorHandler& h, const ast::Action& a) {
+    ActionDef def;
+    ActionPositions pos;
+    pos.name = h.where(a.name);
+    def.id = a.name.name;
+    if (a.title) def.title = a.title->text;
+    if (a.aliases)
+      for (const ast::Ident& alias : *a.aliases) def.aliases.push_back(alias.name);
+    bool structure_ok = true;  // false: names were wrong, so the ontology checks would only echo them
+    std::map<std::string, int> seen_items;
+    auto once = [&](const x3::position_tagged& node, const char* what) {
+      if (seen_items[what]++ == 0) return true;
+      h.error(h.where(node), fmt::format("action {} has a second '{}'", def.id, what));
+      structure_ok = false;
+      return false;
+    };
+    const ast::Primitives* primitives = nullptr;
+    std::vector<const ast::Literal*> pre, effect;
+
+    for (const ast::ActionItem& item : a.items) {
+      if (const auto* c = boost::get<ast::Category>(&item.get())) {
+        if (!once(*c, "category")) continue;
+        for (const ast::Ident& part : c->path) {
+          def.category.push_back(part.name);
+          pos.category.push_back(h.where(part));
+        }
+      } else if (const auto* r = boost::get<ast::Roles>(&item.get())) {
+        if (!once(*r, "roles")) continue;
+        for (const ast::RoleDecl& d : r->decls) {
+          auto role_value = role(h, d.role);
+          std::optional<Role> same;
+          if (d.same_as) same = role(h, *d.same_as);
+          if (!role_value || (d.same_as && !same)) {
+            structure_ok = false;
+            continue;
+          }
+          def.roles.push_back({*role_value, same});
+          pos.roles.push_back(h.where(d));
+        }
+      } else if (const auto* s = boost::get<ast::Sec>(&item.get())) {
+        if (!once(*s, "sec")) continue;
+        std::vector<SecRow> rows;
+        for (const ast::SecRow& row : s->rows) {
+          auto ra = role(h, row.a), rb = role(h, row.b);
+          if (!ra || !rb) {
+            structure_ok = false;
+            continue;
+          }
+          SecRow out{{*ra, *rb}, {}};
+          std::vector<Iterator> cells;
+          for (const ast::RelCell& cell : row.cells) {
+            out.values.push_back(*rel_from_char(cell.letter.front()));
+            cells.push_back(h.where(cell));
+          }
+          rows.push_back(std::move(out));
+          pos.rows.push_back(h.where(row));
+          pos.cells.push_back(std::move(cells));
+        }
+        def.sec = SecMatrix(std::move(rows));
+      } else if (const auto* p = boost::get<ast::Primitives>(&item.get())) {
+        if (once(*p, "primitives")) primitives = p;
+        pos.primitives = h.where(*p);
+      } else if (const auto* r = boost::get<ast::Rules>(&item.get())) {
+        if (!once(*r, "rules")) continue;
+        for (const ast::RuleRow& row : r->rows) {
+          auto ra = role(h, row.a), rb = role(h, row.b);
+          if (!ra || !rb) {
+            structure_ok = false;
+            continue;
+          }
+          RowRules out{{*ra, *rb}, {}};
+          for (const ast::Number& n : row.rules) {
+            if (n.unit || n.value != std::floor(n.value)) {
+              h.error(h.where(n), "a rule is a whole number (thesis Table 2.3 numbers them 1 to 9)");
+              structure_ok = false;
+              continue;
+            }
+            out.rules.push_back(static_cast<int>(std::clamp(n.value, -1e6, 1e6)));
+          }
+          def.rules.push_back(std::move(out));
+          pos.rules.push_back(h.where(row));
+        }
+      } else if (const auto* pr = boost::get<ast::Pre>(&item.get())) {
+        for (const ast::Literal& l : pr->literals) pre.push_back(&l);
+      } else if (const auto* ef = boost::get<ast::Effect>(&item.get())) {
+        for (const ast::Literal& l : ef->literals) effect.push_back(&l);
+      } else if (const auto* pa = boost::get<ast::Param>(&item.get())) {
+        bool ok = true;
+        Value v = ValueLowering{h, ok}(pa->value);
+        if (!ok) continue;
+        if (!def.params.emplace(pa->name.name, std::move(v)).second)
+          h.error(h.where(pa->name), fmt::format("parameter '{}' is set twice", pa->name.name));
+      }
+    }
+
+    // Names a role parameter or literal may use: the declared roles.
+    std::vector<std::string> roles;
+    for (const RoleDecl& d : def.roles) roles.emplace_back(role_name(d.role));
+    auto literal = [&](const ast::Literal* l, std::vector<Literal>& out) {
+      bool ok = true;
+      for (const ast::Ident* id : {&l->a, &l->b}) {
+        if (std::find(roles.begin(), roles.end(), id->name) == roles.end()) {
+          h.error(h.where(*id), fmt::format("'{}' is not a role of action {}{}", id->name, def.id,
+                                            did_you_mean(id->name, roles)));
+          ok = false;
+        }
+      }
+      if (ok) out.push_back({!l->negated, l->a.name, l->b.name});
+    };
+    for (const ast::Literal* l : pre) literal(l, def.pre);
+    for (const ast::Literal* l : effect) literal(l, def.effect);
+
+    if (primitives) {
+      std::vector<std::string> targets;
+      for (const std::string& r : roles) {
+        if (r != "manipulator") targets.push_back(r);
+      }
+      for (const ast::Step& step : primitives->steps) {
+        const double i = step.index.value;
+        if (step.index.unit || i != std::floor(i) || i < 1 || i > 1000) {
+          h.error(h.where(step.index), "a step number is a whole number from 1: step i is the transition "
+                                       "from column i to column i+1");
+          structure_ok = false;
+          continue;
+        }
+        const auto index = static_cast<std::size_t>(i) - 1;
+        if (index < def.steps.size() && !def.steps[index].empty()) {
+          h.error(h.where(step.index), fmt::format("step {} is given twice", index + 1));
+          structure_ok = false;
+          continue;
+        }
+        if (def.steps.size() <= index) {
+          def.steps.resize(index + 1);
+          pos.steps.resize(index + 1);
+        }
+        pos.steps[index] = h.where(step);
+        for (const ast::Call& c : step.calls) {
+          const PrimitiveSignature* sig = primitives_.find(c.name.name);
+          if (!sig) {
+            h.error(h.where(c.name), fmt::format("no plugin provides the primitive '{}'{}", c.name.name,
+                                                 did_you_mean(c.name.name, primitives_.names())));
+            structure_ok = false;
+            continue;
+          }
+          bool ok = true;
+          const Call call = ValueLowering{h, ok}.call(c);
+          PrimitiveCall bound;
+          for (const BindIssue& issue : bind_call(call, *sig, targets, bound)) {
+            h.error(issue.arg >= 0 ? h.where(c.args[issue.arg]) : h.where(c.name), issue.message);
+            ok = false;
+          }
+          if (ok) def.steps[index].push_back(std::move(bound));
+          else structure_ok = false;
+        }
+      }
+    }
+
+    if (structure_ok) {
+      for (const Violation& v : validate_action(def)) {
+        if (v.warning) h.warning(pos.of(v), v.message);
+        else h.error(pos.of(v), v.message);
+      }
+    }
+    for (const std::string& key : [&] {
+           std::vector<std::string> keys{def.id};
+           keys.insert(keys.end(), def.aliases.begin(), def.aliases.end());
+           return keys;
+         }()) {
+      auto [it, fresh] = actions_seen_.try_emplace(key, Definition{&h, pos.name});
+      if (!fresh) {
+        h.error(pos.name, fmt::format("'{}' already names an action", key));
+        it->second.handler->note(it->second.where, fmt::format("'{}' is first defined here", key));
+        return;
+      }
+    }
+    p_.ontology.add(std::move(def));
+  }
+
+  // ---- scenes
+
+  std::optional<std::vector<double>> position(ErrorHandler& h, const ast::Vector& v, bool allow_xy) {
+    bool ok = true;
+    Value value = ValueLowering{h, ok}(v);
+    if (!ok) return std::nullopt;
+    const auto& e = value.vector()->elements;
+    if (e.size() != 3 && !(allow_xy && e.size() == 2)) {
+      h.error(h.where(v), allow_xy ? "a position is (x, y) or (x, y, z)" : "a position is (x, y, z)");
+      return std::nullopt;
+    }
+    std::vector<double> out;
+    for (const Quantity& q : e) {
+      if (!dimension_fits(Dimension::length, q.dimension)) {
+        h.error(h.where(v), fmt::format("a position is made of lengths, not {}", dimension_name(q.dimension)));
+        return std::nullopt;
+      }
+      out.push_back(q.value);
+    }
+    return out;
+  }
+
+  void add_scene(ErrorHandler& h, const ast::Scene& s) {
+    if (defined_twice(scenes_seen_, h, s.name, "scene")) return;
+    Scene scene;
+    scene.name = s.name.name;
+    std::vector<ast::Property> settings;
+    std::vector<std::string> robot_names;
+    for (const auto& [name, r] : p_.robots) robot_names.push_back(name);
+    for (const ast::SceneItem& item : s.items) {
+      if (const auto* r = boost::get<ast::SceneRobot>(&item.get())) {
+        if (scene.robot) {
+          h.error(h.where(r->name), "a scene has one robot");
+          continue;
+        }
+        if (!p_.robots.count(r->name.name)) {
+          if (!broken_robots_.count(r->name.name))
+            h.error(h.where(r->name), fmt::format("unknown robot '{}'{}", r->name.name,
+                                                  did_you_mean(r->name.name, robot_names)));
+          continue;
+        }
+        scene.robot = r->name.name;
+        if (r->at) {
+          if (auto at = position(h, *r->at, false)) scene.robot_at = *at;
+        }
+      } else if (const auto* o = boost::get<ast::SceneObject>(&item.get())) {
+        scene_object(h, *o, scene);
+      } else {
+        settings.push_back(boost::get<ast::Property>(item.get()));
+      }
+    }
+    properties(h, settings, scene_property_specs(), {}, "a scene", scene.properties);
+    if (!scene.find("table") && p_.classes.find("kitchen_table")) {
+      // The implicit table: its top face at z = 0 under the robot's workspace.
+      double thickness = 0.04;
+      if (const Value* shape = p_.classes.property("kitchen_table", "shape"); shape && shape->call()) {
+        if (const Value* size = shape->call()->arg("size"); size && size->vector() && size->vector()->elements.size() == 3)
+          thickness = size->vector()->elements[2].value;
+      }
+      scene.objects.push_back({"table", "kitchen_table", {0.5, 0.0, -thickness / 2}, std::nullopt, {}});
+    }
+    p_.scenes.emplace(scene.name, std::move(scene));
+  }
+
+  void scene_object(ErrorHandler& h, const ast::SceneObject& o, Scene& scene) {
+    if (scene.find(o.name.name)) {
+      h.error(h.where(o.name), fmt::format("object '{}' is already in scene {}", o.name.name, scene.name));
+      return;
+    }
+    if (o.name.name == "hand") {
+      h.error(h.where(o.name), "'hand' is the robot's hand in traces and reports; name the object otherwise");
+      return;
+    }
+    SceneObject obj{o.name.name, o.cls.name, {}, std::nullopt, {}};
+    if (!p_.classes.find(o.cls.name)) {
+      if (!broken_classes_.count(o.cls.name))
+        h.error(h.where(o.cls), fmt::format("unknown class '{}'{}", o.cls.name,
+                                            did_you_mean(o.cls.name, p_.classes.names())));
+      return;
+    }
+    auto at = position(h, o.at, true);
+    if (!at) return;
+    obj.at = *at;
+    if (o.yaw) {
+      bool ok = true;
+      const Quantity yaw = ValueLowering{h, ok}.number(*o.yaw, nullptr);
+      if (!dimension_fits(Dimension::angle, yaw.dimension)) {
+        h.error(h.where(*o.yaw), fmt::format("yaw must be an angle, not {}", dimension_name(yaw.dimension)));
+        return;
+      }
+      obj.yaw = yaw.value;
+    }
+    if (o.properties)
+      properties(h, *o.properties, object_property_specs(), shape_signatures(), "an object", obj.overrides);
+    scene.objects.push_back(std::move(obj));
+  }
+
+  // ---- tasks
+
+  const ActionDef* action_named(ErrorHandler& h, const ast::Ident& name) {
+    if (const ActionDef* a = p_.ontology.find(name.name)) return a;
+    if (!broken_actions_.count(name.name))
+      h.error(h.where(name), fmt::format("unknown action '{}'{}", name.name,
+                                         did_you_mean(name.name, p_.ontology.names())));
+    return nullptr;
+  }
+
+  const Scene* scene_named(ErrorHandler& h, const ast::Ident& name) {
+    auto it = p_.scenes.find(name.name);
+    if (it != p_.scenes.end()) return &it->second;
+    if (!broken_scenes_.count(name.name)) {
+      std::vector<std::string> names;
+      for (const auto& [n, s] : p_.scenes) names.push_back(n);
+      h.error(h.where(name), fmt::format("unknown scene '{}'{}", name.name, did_you_mean(name.name, names)));
+    }
+    return nullptr;
+  }
+
+  bool object_in(ErrorHandler& h, const Scene& scene, const ast::Ident& id, const std::string& name) {
+    if (scene.find(name)) return true;
+    h.error(h.where(id), fmt::format("scene {} has no object '{}'{}", scene.name, name,
+                                     did_you_mean(name, scene.object_names())));
+    return false;
+  }
+
+  void add_task(ErrorHandler& h, const ast::Task& t) {
+    if (defined_twice(tasks_seen_, h, t.name, "task")) return;
+    Task task{t.name.name, t.scene.name, {}, {}};
+    const Scene* scene = scene_named(h, t.scene);
+    std::vector<const ActionDef*> actions;
+    std::vector<const ast::Fault*> faults;
+    for (const ast::TaskItem& item : t.items) {
+      if (const auto* f = boost::get<ast::Fault>(&item.get())) {
+        faults.push_back(f);
+        continue;
+      }
+      const auto& inv = boost::get<ast::Invocation>(item.get());
+      const ActionDef* action = action_named(h, inv.action);
+      actions.push_back(action);
+      if (!action || !scene) {
+        task.invocations.push_back({});
+        continue;
+      }
+      task.invocations.push_back(invocation(h, inv, *action, *scene));
+    }
+    for (const ast::Fault* f : faults) {
+      if (auto fault = fault_of(h, *f, actions, scene)) task.faults.push_back(std::move(*fault));
+    }
+    p_.tasks.push_back(std::move(task));
+  }
+
+  Invocation invocation(ErrorHandler& h, const ast::Invocation& inv, const ActionDef& action, const Scene& scene) {
+    Invocation out;
+    out.action = action.id;
+    std::vector<std::string> names;
+    for (const RoleDecl& d : action.roles) {
+      if (d.role != Role::manipulator) names.emplace_back(role_name(d.role));
+    }
+    for (const auto& [param, v] : action.params) names.push_back(param);
+    std::map<Role, Iterator> bound_at;
+    for (const ast::Property& b : inv.bindings) {
+      const std::string& name = b.name.name;
+      if (name == "manipulator") {
+        h.error(h.where(b.name), "the manipulator is the robot's hand and is never bound");
+        continue;
+      }
+      bool ok = true;
+      Value v = ValueLowering{h, ok}(b.value);
+      if (!ok) continue;
+      if (auto r = role_from_name(name); r && action.has_role(*r)) {
+        const Symbol* object = v.symbol();
+        if (!object) {
+          h.error(h.where(b.value), fmt::format("role '{}' is bound to an object by name, not to {}", name, kind_name(v)));
+          continue;
+        }
+        const auto& ident = boost::get<ast::Ident>(b.value.get());
+        if (!object_in(h, scene, ident, object->name)) continue;
+        if (!out.roles.emplace(*r, object->name).second) {
+          h.error(h.where(b.name), fmt::format("role '{}' is bound twice", name));
+          continue;
+        }
+        bound_at[*r] = h.where(b.name);
+        continue;
+      }
+      auto param = action.params.find(name);
+      if (param == action.params.end()) {
+        h.error(h.where(b.name), fmt::format("action {} has no role or parameter '{}'{}", action.id, name,
+                                             did_you_mean(name, names)));
+        continue;
+      }
+      if (v.data.index() != param->second.data.index()) {
+        h.error(h.where(b.value), fmt::format("parameter '{}' of {} is {}, not {}", name, action.id,
+                                              kind_name(param->second), kind_name(v)));
+        continue;
+      }
+      out.params.insert_or_assign(name, std::move(v));
+    }
+    // Every role but the supports (inferred from the scene) and the same-object ones must be bound.
+    std::vector<std::string> missing;
+    for (const RoleDecl& d : action.roles) {
+      if (d.role == Role::manipulator || is_support(d.role) || d.same_as || out.roles.count(d.role)) continue;
+      missing.emplace_back(role_name(d.role));
+    }
+    if (!missing.empty())
+      h.error(h.where(inv.action), fmt::format("{} needs {} bound: {}", action.id,
+                                               missing.size() == 1 ? "the role" : "the roles",
+                                               fmt::join(missing, ", ")));
+    // Roles that are one object: declared the same, or bound to the same object.
+    for (const auto& [r1, o1] : out.roles) {
+      for (const auto& [r2, o2] : out.roles) {
+        if (r1 >= r2) continue;
+        const bool declared_same = action.canonical(r1) == action.canonical(r2);
+        if (declared_same && o1 != o2) {
+          h.error(bound_at[r2], fmt::format("{} declares {} and {} the same object, but they are bound to {} and {}",
+                                            action.id, role_name(r1), role_name(r2), o1, o2));
+        } else if (!declared_same && o1 == o2) {
+          check_same_object(h, bound_at[r2], action, r1, r2, o1);
+        }
+      }
+    }
+    return out;
+  }
+
+  /// Two roles bound to one object: their rows then describe the same object pairs and must agree.
+  void check_same_object(ErrorHandler& h, Iterator at, const ActionDef& action, Role r1, Role r2,
+                         const std::string& object) {
+    for (const SecRow& row : action.sec.rows()) {
+      if (row.pair.same_as({r1, r2}) && row.type() != RowType::dont_care && row.type() != RowType::absent) {
+        h.error(at, fmt::format("{} and {} are both bound to {}, but row '{}' relates them", role_name(r1),
+                                role_name(r2), object, to_string(row.pair)));
+        return;
+      }
+    }
+    for (const SecRow& a : action.sec.rows()) {
+      if (!a.pair.involves(r1)) continue;
+      const Role other = a.pair.other(r1);
+      const int j = action.sec.find({r2, other});
+      if (j < 0) continue;
+      const SecRow& b = action.sec.rows()[j];
+      for (std::size_t c = 0; c < a.values.size() && c < b.values.size(); ++c) {
+        if (!agrees(a.values[c], b.values[c])) {
+          h.error(at, fmt::format("{} and {} are both bound to {}, but rows '{}' and '{}' differ in column {}",
+                                  role_name(r1), role_name(r2), object, to_string(a.pair), to_string(b.pair), c + 1));
+          return;
+        }
+      }
+    }
+  }
+
+  std::optional<Fault> fault_of(ErrorHandler& h, const ast::Fault& f, const std::vector<const ActionDef*>& actions,
+                                const Scene* scene) {
+    bool ok = true;
+    Fault out;
+    const Quantity first = ValueLowering{h, ok}.number(f.first, nullptr);
+    auto whole = [&](const ast::Number& n, double v) {
+      if (n.unit || v != std::floor(v) || v < 1) {
+        h.error(h.where(n), "expected a whole number from 1");
+        return false;
+      }
+      return true;
+    };
+    if (f.kind.name == "time") {
+      if (!dimension_fits(Dimension::time, first.dimension) || first.value < 0) {
+        h.error(h.where(f.first), "'fault when time' takes a time from 0, e.g. 5 s");
+        return std::nullopt;
+      }
+      if (f.column) {
+        h.error(h.where(*f.column), "'column' only follows 'action I'");
+        return std::nullopt;
+      }
+      out.when.time = first.value;
+    } else {
+      if (!whole(f.first, first.value)) return std::nullopt;
+      if (first.value > static_cast<double>(actions.size())) {
+        h.error(h.where(f.first), fmt::format("the task has {} action{}", actions.size(), actions.size() == 1 ? "" : "s"));
+        return std::nullopt;
+      }
+      out.when.action = static_cast<int>(first.value);
+      if (f.column) {
+        const double c = f.column->value;
+        if (!whole(*f.column, c)) return std::nullopt;
+        const ActionDef* a = actions[out.when.action - 1];
+        if (a && c > static_cast<double>(a->sec.columns())) {
+          h.error(h.where(*f.column), fmt::format("{} has {} columns", a->id, a->sec.columns()));
+          return std::nullopt;
+        }
+        out.when.column = static_cast<int>(c);
+      }
+    }
+    out.operation = ValueLowering{h, ok}.call(f.operation);
+    if (!ok || !check_fault_operation(h, f.operation, out.operation, scene)) return std::nullopt;
+    return out;
+  }
+
+  bool check_fault_operation(ErrorHandler& h, const ast::Call& ast_call, const Call& c, const Scene* scene) {
+    static const std::vector<std::string> kOps{"move", "remove", "snatch"};
+    const std::string& op = c.name;
+    if (std::find(kOps.begin(), kOps.end(), op) == kOps.end()) {
+      h.error(h.where(ast_call.name), fmt::format("unknown fault operation '{}' (move, remove or snatch){}", op,
+                                                  did_you_mean(op, kOps)));
+      return false;
+    }
+    const std::size_t objects = op == "snatch" ? 0 : 1;
+    const std::size_t expected_args = op == "move" ? 2 : objects;
+    if (c.args.size() != expected_args) {
+      const char* usage = op == "move" ? "move(OBJECT, by = (x, y, z)) or move(OBJECT, to = (x, y, z))"
+                          : op == "remove" ? "remove(OBJECT)" : "snatch()";
+      h.error(h.where(ast_call.name), fmt::format("usage: {}", usage));
+      return false;
+    }
+    if (objects) {
+      const Symbol* object = c.args[0].name.empty() ? c.args[0].value.symbol() : nullptr;
+      if (!object) {
+        h.error(h.where(ast_call.args[0]), fmt::format("{} takes the object's name first", op));
+        return false;
+      }
+      if (scene && !object_in(h, *scene, boost::get<ast::Ident>(ast_call.args[0].value.get()), object->name))
+        return false;
+    }
+    if (op == "move") {
+      const Argument& a = c.args[1];
+      const Vector* v = a.value.vector();
+      const bool lengths = v && (v->elements.size() == 2 || v->elements.size() == 3) &&
+                           std::all_of(v->elements.begin(), v->elements.end(), [](const Quantity& q) {
+                             return dimension_fits(Dimension::length, q.dimension);
+                           });
+      if ((a.name != "by" && a.name != "to") || !lengths) {
+        h.error(h.where(ast_call.args[1]), "move takes by = (x, y[, z]) or to = (x, y[, z]), in lengths");
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // ---- goals
+
+  void add_goal(ErrorHandler& h, const ast::Goal& g) {
+    if (defined_twice(goals_seen_, h, g.name, "goal")) return;
+    Goal goal{g.name.name, g.scene.name, {}};
+    const Scene* scene = scene_named(h, g.scene);
+    for (const ast::Literal& l : g.literals) {
+      if (scene && (!object_in(h, *scene, l.a, l.a.name) || !object_in(h, *scene, l.b, l.b.name))) continue;
+      goal.literals.push_back({!l.negated, l.a.name, l.b.name});
+    }
+    p_.goals.push_back(std::move(goal));
+  }
+
+  const PrimitiveCatalog& primitives_;
+  Program& p_;
+  std::map<std::string, Definition> classes_seen_, robots_seen_, actions_seen_, scenes_seen_, tasks_seen_, goals_seen_;
+  std::set<std::string> broken_actions_, broken_classes_, broken_robots_, broken_scenes_;
+};
+
+}  // namespace
+
+void lower(const std::vector<ParsedFile*>& files, const PrimitiveCatalog& primitives, Program& program) {
+  Lowerer(primitives, program).run(files);
+}
+
+}  // namespace lam::dsl

@@ -1,0 +1,194 @@
+#include "commands.hpp"
+
+#include <algorithm>
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "lam/core/category.hpp"
+#include "lam/core/did_you_mean.hpp"
+#include "lam/core/fsm.hpp"
+#include "lam/core/planning.hpp"
+#include "lam/dsl/load.hpp"
+
+namespace lam::tools {
+
+namespace {
+
+dsl::LoadOptions load_options(const CommonOptions& options, bool with_std) {
+  dsl::LoadOptions out;
+  out.act_path.insert(out.act_path.begin(), options.act_path.begin(), options.act_path.end());
+  out.with_std = with_std;
+  return out;
+}
+
+void print_diagnostics(const std::vector<dsl::Diagnostic>& diagnostics) {
+  for (const dsl::Diagnostic& d : diagnostics) std::cerr << dsl::format(d);
+}
+
+/// The library (std.act) plus the given files; nullopt (after reporting) when it has errors.
+std::optional<dsl::LoadResult> load_library(const std::vector<std::filesystem::path>& files,
+                                            const CommonOptions& options) {
+  dsl::LoadResult result = dsl::load_files(files, load_options(options, true));
+  print_diagnostics(result.diagnostics);
+  if (!result.ok()) {
+    std::cerr << "lamrun: the action library has errors\n";
+    return std::nullopt;
+  }
+  return result;
+}
+
+const ActionDef* find_action(const Ontology& ontology, const std::string& name) {
+  if (const ActionDef* a = ontology.find(name)) return a;
+  std::cerr << fmt::format("lamrun: unknown action '{}'{}; 'lamrun list' shows them all\n", name,
+                           did_you_mean(name, ontology.names()));
+  return nullptr;
+}
+
+std::string calls(const std::vector<PrimitiveCall>& list) {
+  std::string out;
+  for (std::size_t i = 0; i < list.size(); ++i) out += (i ? ", " : "") + to_string(list[i]);
+  return out;
+}
+
+std::string role_list(const ActionDef& a) {
+  std::string out;
+  for (std::size_t i = 0; i < a.roles.size(); ++i) {
+    out += (i ? ", " : "") + std::string(role_name(a.roles[i].role));
+    if (a.roles[i].same_as) out += " = " + std::string(role_name(*a.roles[i].same_as));
+  }
+  return out;
+}
+
+void print_category(const Ontology& ontology, const CategoryNode& node, std::vector<std::string>& path,
+                    int depth) {
+  path.emplace_back(node.name);
+  std::cout << fmt::format("{:{}}{} — {}\n", "", depth * 2, node.name, node.title);
+  for (const ActionDef* a : ontology.in_category(path)) {
+    std::string aka = a->aliases.empty() ? "" : fmt::format(" (aka {})", fmt::join(a->aliases, ", "));
+    std::cout << fmt::format("{:{}}{:<32} {}\n", "", depth * 2 + 4, a->id + aka, a->title);
+  }
+  if (!node.children.empty() || depth > 0) {
+    if (node.children.empty() && ontology.in_category(path).empty())
+      std::cout << fmt::format("{:{}}(none)\n", "", depth * 2 + 4);
+  }
+  for (const CategoryNode& child : node.children) print_category(ontology, child, path, depth + 1);
+  path.pop_back();
+}
+
+}  // namespace
+
+int check(const std::vector<std::filesystem::path>& files, const CommonOptions& options) {
+  const dsl::LoadResult result = dsl::load_files(files, load_options(options, false));
+  print_diagnostics(result.diagnostics);
+  const std::size_t errors = dsl::error_count(result.diagnostics);
+  if (errors) {
+    std::cerr << fmt::format("lamrun check: {} error{}\n", errors, errors == 1 ? "" : "s");
+    return 1;
+  }
+  if (!options.quiet) {
+    const dsl::Program& p = result.program;
+    std::cout << fmt::format("ok: {} file{}, {} actions, {} classes, {} robots, {} scenes, {} tasks, {} goals\n",
+                             p.files.size(), p.files.size() == 1 ? "" : "s", p.ontology.actions().size(),
+                             p.classes.names().size(), p.robots.size(), p.scenes.size(), p.tasks.size(),
+                             p.goals.size());
+  }
+  return 0;
+}
+
+int list(const std::vector<std::filesystem::path>& files, const CommonOptions& options) {
+  auto lib = load_library(files, options);
+  if (!lib) return 2;
+  const Ontology& ontology = lib->program.ontology;
+  std::cout << fmt::format("Ontology of actions (thesis Table 2.5), {} actions\n\n", ontology.actions().size());
+  std::vector<std::string> path;
+  for (const CategoryNode& top : category_tree()) print_category(ontology, top, path, 0);
+  // Actions in categories the thesis's tree does not have.
+  std::vector<const ActionDef*> other;
+  for (const ActionDef& a : ontology.actions()) {
+    if (!find_category(a.category)) other.push_back(&a);
+  }
+  if (!other.empty()) {
+    std::cout << "other categories\n";
+    for (const ActionDef* a : other)
+      std::cout << fmt::format("    {:<32} {} [{}]\n", a->id, a->title, category_to_string(a->category));
+  }
+  return 0;
+}
+
+int show(const std::string& name, const std::vector<std::filesystem::path>& files, const CommonOptions& options) {
+  auto lib = load_library(files, options);
+  if (!lib) return 2;
+  const ActionDef* a = find_action(lib->program.ontology, name);
+  if (!a) return 2;
+  std::cout << fmt::format("{} — {}\n", a->id, a->title);
+  if (!a->aliases.empty()) std::cout << fmt::format("aliases:  {}\n", fmt::join(a->aliases, ", "));
+  std::cout << fmt::format("category: {}\n", category_to_string(a->category));
+  std::cout << fmt::format("roles:    {}\n\n", role_list(*a));
+
+  const std::size_t n = a->sec.columns();
+  std::size_t width = 16;
+  for (const SecRow& r : a->sec.rows()) width = std::max(width, to_string(r.pair).size() + 2);
+  std::string header = fmt::format("{:<{}}", "Relation / State", width);
+  for (std::size_t c = 1; c <= n; ++c) header += fmt::format("{:>3}", c);
+  std::cout << header << "   type        rules\n";
+  for (const SecRow& r : a->sec.rows()) {
+    std::string line = fmt::format("{:<{}}", to_string(r.pair), width);
+    for (Rel v : r.values) line += fmt::format("{:>3}", to_char(v));
+    const RowRules* rules = a->rules_for(r.pair);
+    line += fmt::format("   {:<11} {}", row_type_name(r.type()),
+                        rules ? fmt::format("{}", fmt::join(rules->rules, ", ")) : "vision");
+    std::cout << line << "\n";
+  }
+  std::cout << "\nPrimitives (transition: calls in order)\n";
+  for (std::size_t i = 0; i < a->steps.size(); ++i)
+    std::cout << fmt::format("  {} -> {}  {}\n", i + 1, i + 2, calls(a->steps[i]));
+  if (!a->params.empty()) {
+    std::cout << "\nParameters\n";
+    for (const auto& [key, value] : a->params) std::cout << fmt::format("  {} = {}\n", key, to_string(value));
+  }
+  std::cout << "\nPlanning operator (thesis 4.2)\n" << to_string(make_operator(*a));
+  return 0;
+}
+
+int fsm(const std::string& name, bool dot, const std::vector<std::filesystem::path>& files,
+        const CommonOptions& options) {
+  auto lib = load_library(files, options);
+  if (!lib) return 2;
+  const ActionDef* a = find_action(lib->program.ontology, name);
+  if (!a) return 2;
+  const MooreMachine m = make_fsm(*a);
+  std::cout << (dot ? to_dot(m) : to_text(m));
+  return 0;
+}
+
+int run(const std::filesystem::path& file, const std::string& task_name, const CommonOptions& options) {
+  const dsl::LoadResult result = dsl::load_files({file}, load_options(options, false));
+  print_diagnostics(result.diagnostics);
+  if (!result.ok()) return 2;
+  const auto& tasks = result.program.tasks;
+  const Task* task = nullptr;
+  if (!task_name.empty()) {
+    task = result.program.find_task(task_name);
+    if (!task) {
+      std::vector<std::string> names;
+      for (const Task& t : tasks) names.push_back(t.name);
+      std::cerr << fmt::format("lamrun: {} has no task '{}'{}\n", file.string(), task_name,
+                               did_you_mean(task_name, names));
+      return 2;
+    }
+  } else if (tasks.size() == 1) {
+    task = &tasks.front();
+  } else {
+    std::cerr << fmt::format("lamrun: {} has {} tasks; name the one to run: lamrun {} TASK\n", file.string(),
+                             tasks.size(), file.string());
+    return 2;
+  }
+  std::cerr << fmt::format(
+      "lamrun: task '{}' is valid, but this build cannot run it: the execution engine and the "
+      "simulation backend are not part of lam {} yet (see README, 'What works today')\n",
+      task->name, LAM_VERSION);
+  return 2;
+}
+
+}  // namespace lam::tools

@@ -1,0 +1,23 @@
+#pragma once
+// The lamrun commands (DESIGN §8). Each returns the process exit code:
+// 0 success, 1 an action failed or a checked file has errors, 2 the input or the set-up is wrong.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace lam::tools {
+
+struct CommonOptions {
+  std::vector<std::filesystem::path> act_path;  ///< --act-path, searched before LAM_ACT_PATH
+  bool quiet = false;
+};
+
+int check(const std::vector<std::filesystem::path>& files, const CommonOptions& options);
+int list(const std::vector<std::filesystem::path>& files, const CommonOptions& options);
+int show(const std::string& action, const std::vector<std::filesystem::path>& files, const CommonOptions& options);
+int fsm(const std::string& action, bool dot, const std::vector<std::filesystem::path>& files,
+        const CommonOptions& options);
+int run(const std::filesystem::path& file, const std::string& task, const CommonOptions& options);
+
+}  // namespace lam::tools

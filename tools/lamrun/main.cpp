@@ -1,0 +1,89 @@
+// lamrun: define, check and run robot manipulation actions (DESIGN §8).
+
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  using namespace lam::tools;
+  CLI::App app{"lamrun — define, check and run robot manipulation actions written in .act files.\n\n"
+               "  lamrun FILE.act [TASK]   run a task (the only one in the file, or the one named)\n"
+               "  lamrun check FILE...     parse and validate; errors as PATH:LINE:COL: error: ...\n"
+               "  lamrun list              the ontology: category tree, actions and aliases\n"
+               "  lamrun show ACTION       an action's SEC, roles, primitives and planning operator\n"
+               "  lamrun fsm ACTION        the action's Moore machine (--dot for Graphviz)\n\n"
+               "Exit codes: 0 success, 1 an action failed or a checked file has errors,\n"
+               "2 the input or the set-up is wrong.",
+               "lamrun"};
+  app.set_version_flag("--version", std::string("lamrun ") + LAM_VERSION);
+  app.require_subcommand(0, 1);
+
+  CommonOptions common;
+  std::string out_dir, backend = "ode", plugin_path;
+  unsigned seed = 1;
+  bool json = false;
+  app.add_option("--act-path", common.act_path, "a folder searched for imports and std.act (repeatable)")
+      ->type_name("DIR");
+  app.add_flag("-q,--quiet", common.quiet, "print nothing but errors");
+  app.add_option("--out", out_dir, "where a run writes trace.csv, report.json and plots")->type_name("DIR");
+  app.add_option("--seed", seed, "random seed of a run")->capture_default_str();
+  app.add_option("--backend", backend, "the world a run acts in")->capture_default_str();
+  app.add_option("--plugin-path", plugin_path, "a folder searched for plugins")->type_name("DIR");
+  app.add_flag("--json", json, "progress of a run as JSON lines");
+
+  std::filesystem::path run_file;
+  std::string run_task;
+  app.add_option("file", run_file, "the .act file whose task to run")->type_name("FILE.act");
+  app.add_option("task", run_task, "the task to run, when the file has several")->type_name("TASK");
+
+  std::vector<std::filesystem::path> check_files;
+  auto* check_cmd = app.add_subcommand("check", "parse and validate .act files; exit 1 on any error");
+  check_cmd->add_option("files", check_files, "the files to check")->required()->type_name("FILE");
+
+  std::vector<std::filesystem::path> extra;
+  auto* list_cmd = app.add_subcommand("list", "the ontology: category tree, actions and aliases");
+  list_cmd->add_option("files", extra, "more .act files whose actions to include")->type_name("FILE");
+
+  std::string action;
+  auto* show_cmd = app.add_subcommand("show", "an action's SEC table, roles, primitives and operator");
+  show_cmd->add_option("action", action, "an action id or alias")->required()->type_name("ACTION");
+  show_cmd->add_option("files", extra, "more .act files whose actions to include")->type_name("FILE");
+
+  bool dot = false;
+  auto* fsm_cmd = app.add_subcommand("fsm", "an action's Moore machine (thesis 2.3.1)");
+  fsm_cmd->add_option("action", action, "an action id or alias")->required()->type_name("ACTION");
+  fsm_cmd->add_flag("--dot", dot, "print Graphviz dot instead of text");
+  fsm_cmd->add_option("files", extra, "more .act files whose actions to include")->type_name("FILE");
+
+  for (CLI::App* sub : {check_cmd, list_cmd, show_cmd, fsm_cmd}) sub->fallthrough();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  }
+
+  try {
+    if (*check_cmd) return check(check_files, common);
+    if (*list_cmd) return list(extra, common);
+    if (*show_cmd) return show(action, extra, common);
+    if (*fsm_cmd) return fsm(action, dot, extra, common);
+    if (run_file.empty()) {
+      std::cerr << app.help();
+      return 2;
+    }
+    return run(run_file, run_task, common);
+  } catch (const std::exception& e) {
+    std::cerr << "lamrun: internal error: " << e.what() << "\n";
+    return 2;
+  }
+}
