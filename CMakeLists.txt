@@ -21,6 +21,12 @@ find_package(Boost 1.81.0 EXACT REQUIRED CONFIG)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 
+if(LAM_FUZZ)
+  # Instrument everything the fuzzers reach; the fuzzer targets add the libFuzzer driver.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Where the .act library lives: the source tree while developing, the share folder once installed.
 set(LAM_SHARE_DIR ${CMAKE_INSTALL_FULL_DATADIR}/lam)
 

@@ -1,1 +1,37 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# One test program per part of the tree; each file holds the tests of one unit.
+function(lam_test_program name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE lam::dsl lam::core GTest::gtest_main GTest::gmock fmt::fmt lam_warnings)
+  target_compile_definitions(${name} PRIVATE LAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+lam_test_program(core_tests
+  core/category_test.cpp
+  core/did_you_mean_test.cpp
+  core/fsm_test.cpp
+  core/planning_test.cpp
+  core/primitive_test.cpp
+  core/role_inference_test.cpp
+  core/sec_extraction_test.cpp
+  core/sec_test.cpp
+  core/validation_test.cpp
+)
+
+lam_test_program(dsl_tests
+  dsl/golden_test.cpp
+  dsl/grammar_test.cpp
+  dsl/import_test.cpp
+  dsl/robustness_test.cpp
+)
+
+lam_test_program(library_tests
+  actions/library_test.cpp
+  actions/objects_test.cpp
+)
+
+add_test(NAME lamrun_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/lamrun_test.sh $<TARGET_FILE:lamrun>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

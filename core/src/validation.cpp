@@ -245,25 +245,29 @@ class Checker {
             "not at its start or end (Table 2.1)",
             to_string(r->pair), rname(acting));
     }
+    // Primary and secondary are where the moved object comes from and goes to: main, or the
+    // load in an action with a load (the hand moves main, main moves the load).
+    const Role moved = a_.has_role(Role::load) ? Role::load : Role::main;
+    const std::string moved_name = rname(moved);
     if (a_.has_role(Role::primary)) {
-      const SecRow* r = row(Role::main, Role::primary);
+      const SecRow* r = row(moved, Role::primary);
       if (!r)
-        add(Where::action, -1, -1, "the primary object needs the row 'main, primary' (Table 2.1)");
+        add(Where::action, -1, -1, "the primary object needs the row '{}, primary' (Table 2.1)", moved_name);
       else if (r->values.front() != Rel::T || !has_change(r->values, Rel::T, Rel::N))
         add(Where::row, row_index(r), -1,
-            "row '{}' must start with T and change from T to N: main separates from the primary "
+            "row '{}' must start with T and change from T to N: {} separates from the primary "
             "object (Table 2.1)",
-            to_string(r->pair));
+            to_string(r->pair), moved_name);
     }
     if (a_.has_role(Role::secondary)) {
-      const SecRow* r = row(Role::main, Role::secondary);
+      const SecRow* r = row(moved, Role::secondary);
       if (!r)
-        add(Where::action, -1, -1, "the secondary object needs the row 'main, secondary' (Table 2.1)");
+        add(Where::action, -1, -1, "the secondary object needs the row '{}, secondary' (Table 2.1)", moved_name);
       else if (r->values.back() != Rel::T || !has_change(r->values, Rel::N, Rel::T))
         add(Where::row, row_index(r), -1,
-            "row '{}' must change from N to T and end with T: main joins the secondary object "
+            "row '{}' must change from N to T and end with T: {} joins the secondary object "
             "(Table 2.1)",
-            to_string(r->pair));
+            to_string(r->pair), moved_name);
     }
     for (Role support : {Role::main_support, Role::primary_support, Role::secondary_support}) {
       if (!a_.has_role(support)) continue;

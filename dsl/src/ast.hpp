@@ -26,7 +26,7 @@ struct Unit : x3::position_tagged {
 };
 
 struct Number : x3::position_tagged {
-  double value = 0.0;
+  std::string text;  ///< as written; converted when lowering, so overflow is reported there
   boost::optional<Unit> unit;
 };
 

@@ -8,7 +8,7 @@
 BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Ident, name)
 BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Str, text)
 BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Unit, symbol)
-BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Number, value, unit)
+BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Number, text, unit)
 BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Vector, elements, unit)
 BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Arg, name, value)
 BOOST_FUSION_ADAPT_STRUCT(lam::dsl::ast::Call, name, args)

@@ -1,6 +1,11 @@
 #include "error_handler.hpp"
 
+#include <cctype>
+
 #include <fmt/format.h>
+
+#include "lam/core/did_you_mean.hpp"
+#include "lam/core/units.hpp"
 
 namespace lam::dsl {
 
@@ -60,8 +65,23 @@ std::string describe_token(Iterator it, Iterator end) {
 }  // namespace
 
 void ErrorHandler::expected(Iterator where, std::string_view what) {
-  where = skip_blank(where);
-  error(where, fmt::format("expected {}, found {}", what, describe_token(where, file_.end())));
+  // Blanks are skipped, line ends are not: "found the end of the line" is where the problem is.
+  while (where != file_.end() && (*where == ' ' || *where == '\t')) ++where;
+  std::string message = fmt::format("expected {}, found {}", what, describe_token(where, file_.end()));
+  // A word right after a number is most likely a misspelt unit.
+  Iterator before = where;
+  while (before != file_.begin() && (before[-1] == ' ' || before[-1] == '\t')) --before;
+  const bool after_number = before != file_.begin() && ((before[-1] >= '0' && before[-1] <= '9') || before[-1] == ')');
+  if (after_number && where != file_.end() && std::isalpha(static_cast<unsigned char>(*where))) {
+    std::string word;
+    for (Iterator p = where; p != file_.end() && (std::isalnum(static_cast<unsigned char>(*p)) || *p == '/') && word.size() < 16; ++p)
+      word += *p;
+    std::vector<std::string> units;
+    for (const Unit& u : all_units()) units.emplace_back(u.symbol);
+    if (auto match = closest_match(word, units))
+      message += fmt::format("; '{}' is not a unit (did you mean '{}'?)", word, *match);
+  }
+  error(where, std::move(message));
 }
 
 Iterator ErrorHandler::resync(Iterator item_start, Iterator where, bool top_level) const {

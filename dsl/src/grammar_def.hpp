@@ -112,14 +112,11 @@ constexpr item_gen item_mark{};
 
 // ---- lexical
 
-/// Decimal numbers only: "nan" and "inf" are not numbers in `.act`.
-struct decimal_policies : x3::real_policies<double> {
-  template <typename It, typename Attribute>
-  static bool parse_nan(It&, It const&, Attribute&) { return false; }
-  template <typename It, typename Attribute>
-  static bool parse_inf(It&, It const&, Attribute&) { return false; }
-};
-const x3::real_parser<double, decimal_policies> decimal{};
+/// Decimal numbers as written: an optional sign, digits with an optional fraction, an optional
+/// exponent. No "nan" or "inf"; the value is converted (and overflow reported) when lowering.
+const auto digits = +char_("0-9");
+const auto decimal = x3::raw[-char_("+-") >> ((digits >> -('.' >> *char_("0-9"))) | ('.' >> digits)) >>
+                             -(char_("eE") >> -char_("+-") >> digits)];
 
 const auto ident_start = char_("a-zA-Z_");
 const auto ident_char = char_("a-zA-Z0-9_");
@@ -143,6 +140,7 @@ x3::rule<class role_name_class, ast::Ident> const role_name = "a role";
 x3::rule<class str_class, ast::Str> const str = "a string";
 x3::rule<class raw_str_class, std::string> const raw_str = "a string";
 x3::rule<class unit_class, ast::Unit> const unit = "a unit";
+x3::rule<class decimal_text_class, std::string> const decimal_text = "a number";
 x3::rule<class number_class, ast::Number> const number = "a number";
 x3::rule<class number_list_class, std::vector<ast::Number>> const number_list = "a number";
 x3::rule<class vector_class, ast::Vector> const vector = "a vector";
@@ -209,7 +207,8 @@ const auto raw_str_def = lexeme['"' > *(('\\' > char_("\\\"")) | (char_ - char_(
 const auto str_def = raw_str;
 const auto unit_def = lexeme[unit_symbols >> !(ident_char | '/')];
 // A unit follows its number directly or after blanks on the same line: "8cm", "8 cm".
-const auto number_def = lexeme[decimal >> -(x3::omit[*char_(" \t")] >> unit)];
+const auto decimal_text_def = decimal;
+const auto number_def = lexeme[decimal_text >> -(x3::omit[*char_(" \t")] >> unit)];
 const auto number_list_def = number >> *(',' > number);
 const auto vector_def = ('(' >> number_list > ')') >> -lexeme[x3::omit[*char_(" \t")] >> unit];
 const auto call_def = depth_guard[ident >> '(' > -arg_list > ')'];
@@ -271,7 +270,7 @@ const auto import_def = item_mark[kw("import") > raw_str];
 
 const auto item_def = import | action | class_ | robot | scene | task | goal;
 
-BOOST_SPIRIT_DEFINE(skipper_rule, name, ident, number_list, rel_letter, call_list, arg_list, ident_list,
+BOOST_SPIRIT_DEFINE(skipper_rule, name, decimal_text, ident, number_list, rel_letter, call_list, arg_list, ident_list,
                     category_path, role_decl_list, rels, rule_numbers, binding_list, kw_at, kw_in, kw_when, role_name, str, raw_str, unit, number, vector, value,
                     call, arg, property, category, role_decl, roles, rel, row_end, rules_end, sec_row,
                     sec, step, primitives, rule_row, rules, literal, pre, effect, param, action_item,

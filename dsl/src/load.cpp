@@ -126,6 +126,10 @@ class Loader {
       h.error(h.where(imp), "import of an empty path");
       return;
     }
+    if (!options_.follow_imports) {
+      h.error(h.where(imp), "imports are turned off here");
+      return;
+    }
     if (fs::is_regular_file(beside, ec)) found = beside;
     else if (name.is_relative()) found = find_in_library(name);
     if (found.empty()) {

@@ -1,6 +1,7 @@
 #include "lower.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <map>
 #include <set>
@@ -42,13 +43,30 @@ struct Definition {
 
 // ---- values
 
+/// The value of a number as written; ±infinity when it is out of range.
+double to_double(const std::string& text) {
+  const char* first = text.data();
+  const char* last = first + text.size();
+  if (first != last && *first == '+') ++first;
+  double v = 0.0;
+  const auto [ptr, ec] = std::from_chars(first, last, v);
+  if (ec == std::errc::result_out_of_range) {
+    // from_chars leaves v alone: tell overflow (too large) from underflow (zero) by the exponent.
+    const auto e = text.find_first_of("eE");
+    const bool tiny = e != std::string::npos && text.find('-', e) != std::string::npos;
+    return tiny ? 0.0 : (text[0] == '-' ? -HUGE_VAL : HUGE_VAL);
+  }
+  (void)ptr;
+  return v;
+}
+
 struct ValueLowering {
   using result_type = Value;
   ErrorHandler& h;
   bool& ok;
 
   Quantity number(const ast::Number& n, const ast::Unit* outer) const {
-    double v = n.value;
+    double v = to_double(n.text);
     Dimension d = Dimension::none;
     const ast::Unit* u = n.unit ? &*n.unit : outer;
     if (u) {
@@ -102,6 +120,17 @@ bool check_property(ErrorHandler& h, const ast::Property& p, const ParamSpec& sp
     }
   }
   return true;
+}
+
+/// True when a primitive of the action moves to the invocation's goal place (arm_move(goal)).
+bool uses_goal(const ActionDef& action) {
+  for (const auto& step : action.steps) {
+    for (const PrimitiveCall& call : step) {
+      const Value* target = call.arg("target");
+      if (target && target->symbol() && target->symbol()->name == "goal") return true;
+    }
+  }
+  return false;
 }
 
 // ---- the pass
@@ -299,6 +328,7 @@ class Lowerer {
     if (a.aliases)
       for (const ast::Ident& alias : *a.aliases) def.aliases.push_back(alias.name);
     bool structure_ok = true;  // false: names were wrong, so the ontology checks would only echo them
+    bool roles_ok = true;
     std::map<std::string, int> seen_items;
     auto once = [&](const x3::position_tagged& node, const char* what) {
       if (seen_items[what]++ == 0) return true;
@@ -323,7 +353,7 @@ class Lowerer {
           std::optional<Role> same;
           if (d.same_as) same = role(h, *d.same_as);
           if (!role_value || (d.same_as && !same)) {
-            structure_ok = false;
+            structure_ok = roles_ok = false;
             continue;
           }
           def.roles.push_back({*role_value, same});
@@ -362,12 +392,13 @@ class Lowerer {
           }
           RowRules out{{*ra, *rb}, {}};
           for (const ast::Number& n : row.rules) {
-            if (n.unit || n.value != std::floor(n.value)) {
+            const double value = to_double(n.text);
+            if (n.unit || value != std::floor(value)) {
               h.error(h.where(n), "a rule is a whole number (thesis Table 2.3 numbers them 1 to 9)");
               structure_ok = false;
               continue;
             }
-            out.rules.push_back(static_cast<int>(std::clamp(n.value, -1e6, 1e6)));
+            out.rules.push_back(static_cast<int>(std::clamp(value, -1e6, 1e6)));
           }
           def.rules.push_back(std::move(out));
           pos.rules.push_back(h.where(row));
@@ -407,8 +438,10 @@ class Lowerer {
       for (const std::string& r : roles) {
         if (r != "manipulator") targets.push_back(r);
       }
+      // A role declaration was wrong (and reported): do not report each use of that role again.
+      if (!roles_ok) targets = all_role_names();
       for (const ast::Step& step : primitives->steps) {
-        const double i = step.index.value;
+        const double i = to_double(step.index.text);
         if (step.index.unit || i != std::floor(i) || i < 1 || i > 1000) {
           h.error(h.where(step.index), "a step number is a whole number from 1: step i is the transition "
                                        "from column i to column i+1");
@@ -533,6 +566,12 @@ class Lowerer {
   }
 
   void scene_object(ErrorHandler& h, const ast::SceneObject& o, Scene& scene) {
+    const std::size_t errors_before = h.errors();
+    place_object(h, o, scene);
+    if (h.errors() != errors_before && !scene.find(o.name.name)) broken_objects_[scene.name].insert(o.name.name);
+  }
+
+  void place_object(ErrorHandler& h, const ast::SceneObject& o, Scene& scene) {
     if (scene.find(o.name.name)) {
       h.error(h.where(o.name), fmt::format("object '{}' is already in scene {}", o.name.name, scene.name));
       return;
@@ -588,6 +627,7 @@ class Lowerer {
 
   bool object_in(ErrorHandler& h, const Scene& scene, const ast::Ident& id, const std::string& name) {
     if (scene.find(name)) return true;
+    if (broken_objects_[scene.name].count(name)) return false;  // its own error was reported
     h.error(h.where(id), fmt::format("scene {} has no object '{}'{}", scene.name, name,
                                      did_you_mean(name, scene.object_names())));
     return false;
@@ -627,7 +667,9 @@ class Lowerer {
       if (d.role != Role::manipulator) names.emplace_back(role_name(d.role));
     }
     for (const auto& [param, v] : action.params) names.push_back(param);
+    if (uses_goal(action)) names.emplace_back("goal");
     std::map<Role, Iterator> bound_at;
+    std::set<Role> attempted;  // bound, rightly or not: a wrong binding is reported once
     for (const ast::Property& b : inv.bindings) {
       const std::string& name = b.name.name;
       if (name == "manipulator") {
@@ -638,6 +680,7 @@ class Lowerer {
       Value v = ValueLowering{h, ok}(b.value);
       if (!ok) continue;
       if (auto r = role_from_name(name); r && action.has_role(*r)) {
+        attempted.insert(*r);
         const Symbol* object = v.symbol();
         if (!object) {
           h.error(h.where(b.value), fmt::format("role '{}' is bound to an object by name, not to {}", name, kind_name(v)));
@@ -650,6 +693,19 @@ class Lowerer {
           continue;
         }
         bound_at[*r] = h.where(b.name);
+        continue;
+      }
+      if (name == "goal" && uses_goal(action)) {
+        const Vector* g = v.vector();
+        const bool place = g && (g->elements.size() == 2 || g->elements.size() == 3) &&
+                           std::all_of(g->elements.begin(), g->elements.end(), [](const Quantity& q) {
+                             return dimension_fits(Dimension::length, q.dimension);
+                           });
+        if (!place) {
+          h.error(h.where(b.value), "goal is a place (x, y) on the secondary object, in lengths");
+          continue;
+        }
+        out.params.insert_or_assign(name, std::move(v));
         continue;
       }
       auto param = action.params.find(name);
@@ -668,7 +724,7 @@ class Lowerer {
     // Every role but the supports (inferred from the scene) and the same-object ones must be bound.
     std::vector<std::string> missing;
     for (const RoleDecl& d : action.roles) {
-      if (d.role == Role::manipulator || is_support(d.role) || d.same_as || out.roles.count(d.role)) continue;
+      if (d.role == Role::manipulator || is_support(d.role) || d.same_as || attempted.count(d.role)) continue;
       missing.emplace_back(role_name(d.role));
     }
     if (!missing.empty())
@@ -747,7 +803,7 @@ class Lowerer {
       }
       out.when.action = static_cast<int>(first.value);
       if (f.column) {
-        const double c = f.column->value;
+        const double c = to_double(f.column->text);
         if (!whole(*f.column, c)) return std::nullopt;
         const ActionDef* a = actions[out.when.action - 1];
         if (a && c > static_cast<double>(a->sec.columns())) {
@@ -819,6 +875,7 @@ class Lowerer {
   Program& p_;
   std::map<std::string, Definition> classes_seen_, robots_seen_, actions_seen_, scenes_seen_, tasks_seen_, goals_seen_;
   std::set<std::string> broken_actions_, broken_classes_, broken_robots_, broken_scenes_;
+  std::map<std::string, std::set<std::string>> broken_objects_;  // by scene
 };
 
 }  // namespace

@@ -66,7 +66,7 @@ void print_category(const Ontology& ontology, const CategoryNode& node, std::vec
   std::cout << fmt::format("{:{}}{} — {}\n", "", depth * 2, node.name, node.title);
   for (const ActionDef* a : ontology.in_category(path)) {
     std::string aka = a->aliases.empty() ? "" : fmt::format(" (aka {})", fmt::join(a->aliases, ", "));
-    std::cout << fmt::format("{:{}}{:<32} {}\n", "", depth * 2 + 4, a->id + aka, a->title);
+    std::cout << fmt::format("{:{}}{:<44} {}\n", "", depth * 2 + 4, a->id + aka, a->title);
   }
   if (!node.children.empty() || depth > 0) {
     if (node.children.empty() && ontology.in_category(path).empty())

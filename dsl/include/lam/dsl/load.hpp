@@ -20,6 +20,8 @@ struct LoadOptions {
   PrimitiveCatalog primitives = PrimitiveCatalog::standard();
   /// Also load `std.act` (the whole library) before the given files.
   bool with_std = false;
+  /// Follow `import` statements (off for fuzzing: an import then is an error).
+  bool follow_imports = true;
 
   /// `LAM_ACT_PATH` (colon-separated), then the source tree's actions/ and robots/, then the
   /// install prefix's share folder.

@@ -1,0 +1,4 @@
+# libFuzzer targets (clang only): cmake -DLAM_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++; see docs/dsl.md.
+add_executable(act_fuzzer act_fuzzer.cpp)
+target_link_libraries(act_fuzzer PRIVATE lam::dsl lam::core)
+target_link_options(act_fuzzer PRIVATE -fsanitize=fuzzer)

@@ -1,0 +1,78 @@
+#include "lam/core/primitive.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace lam {
+namespace {
+
+using ::testing::HasSubstr;
+
+Value sym(std::string s) { return Value{Symbol{std::move(s)}}; }
+Value len3(double x, double y, double z) {
+  return Value{Vector{{{x, Dimension::length}, {y, Dimension::length}, {z, Dimension::length}}}};
+}
+
+const std::vector<std::string> kRoles{"main", "primary", "secondary"};
+
+TEST(PrimitiveCatalog, HasTheSevenPrimitivesOfThesis2_1_2_3) {
+  const auto names = PrimitiveCatalog::standard().names();
+  EXPECT_EQ(names, (std::vector<std::string>{"arm_exert", "arm_move", "arm_move_periodic", "arm_rotate",
+                                             "hand_grasp", "hand_preshape", "hand_release"}));
+}
+
+TEST(BindCall, ThePositionalTargetOfArmMoveAndNamedArguments) {
+  const auto catalog = PrimitiveCatalog::standard();
+  PrimitiveCall out;
+  const auto issues =
+      bind_call(Call{"arm_move", {{"", sym("main")}, {"offset", len3(0, 0, 0.08)}}}, *catalog.find("arm_move"), kRoles, out);
+  EXPECT_TRUE(issues.empty());
+  ASSERT_NE(out.arg("target"), nullptr);
+  EXPECT_EQ(out.arg("target")->symbol()->name, "main");
+  EXPECT_EQ(out.arg("offset")->vector()->elements[2].value, 0.08);
+}
+
+TEST(BindCall, ALengthWhereALengthIsExpected) {
+  const auto catalog = PrimitiveCatalog::standard();
+  PrimitiveCall out;
+  Value seconds{Vector{{{0, Dimension::none}, {0, Dimension::none}, {8, Dimension::time}}}};
+  const auto issues = bind_call(Call{"arm_move", {{"", sym("main")}, {"offset", seconds}}}, *catalog.find("arm_move"), kRoles, out);
+  ASSERT_EQ(issues.size(), 1u);
+  EXPECT_EQ(issues[0].arg, 1);
+  EXPECT_EQ(issues[0].message, "'offset' must be a length, not a time");
+}
+
+TEST(BindCall, UnknownParametersGetASuggestion) {
+  const auto catalog = PrimitiveCatalog::standard();
+  PrimitiveCall out;
+  const auto issues = bind_call(Call{"arm_move", {{"", sym("main")}, {"ofset", len3(0, 0, 0)}}}, *catalog.find("arm_move"), kRoles, out);
+  ASSERT_EQ(issues.size(), 1u);
+  EXPECT_EQ(issues[0].message, "arm_move has no parameter 'ofset' (did you mean 'offset'?)");
+}
+
+TEST(BindCall, RequiredParametersAndRoleTargets) {
+  const auto catalog = PrimitiveCatalog::standard();
+  PrimitiveCall out;
+  auto issues = bind_call(Call{"arm_move_periodic", {}}, *catalog.find("arm_move_periodic"), kRoles, out);
+  ASSERT_EQ(issues.size(), 2u);
+  EXPECT_EQ(issues[0].message, "arm_move_periodic needs 'omega'");
+  issues = bind_call(Call{"arm_move", {{"", sym("tool")}}}, *catalog.find("arm_move"), kRoles, out);
+  ASSERT_EQ(issues.size(), 1u);
+  EXPECT_THAT(issues[0].message, HasSubstr("'tool' is not a role of this action nor one of free, goal"));
+  issues = bind_call(Call{"arm_move", {{"", sym("free")}}}, *catalog.find("arm_move"), kRoles, out);
+  EXPECT_TRUE(issues.empty());
+}
+
+TEST(BindCall, PositionalAfterNamedAndDuplicatesAreErrors) {
+  const auto catalog = PrimitiveCatalog::standard();
+  PrimitiveCall out;
+  auto issues = bind_call(Call{"arm_move", {{"target", sym("main")}, {"", len3(0, 0, 0)}}}, *catalog.find("arm_move"), kRoles, out);
+  ASSERT_EQ(issues.size(), 1u);
+  EXPECT_EQ(issues[0].message, "a positional argument cannot follow a named one");
+  issues = bind_call(Call{"arm_move", {{"", sym("main")}, {"target", sym("primary")}}}, *catalog.find("arm_move"), kRoles, out);
+  ASSERT_EQ(issues.size(), 1u);
+  EXPECT_EQ(issues[0].message, "'target' is given twice");
+}
+
+}  // namespace
+}  // namespace lam

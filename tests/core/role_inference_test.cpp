@@ -1,0 +1,52 @@
+#include "lam/core/role_inference.hpp"
+
+#include <gtest/gtest.h>
+
+#include "fixtures.hpp"
+
+namespace lam {
+namespace {
+
+using test::rels;
+
+TEST(RoleInference, PutOnTopDemonstrationOfFigure3_6GivesTable3_1) {
+  const std::vector<ObjectPairRelations> relations = {
+      {"hand", "bottle", rels("NTTTN")},        {"hand", "table", rels("NNNNN")},
+      {"hand", "bottle_holder", rels("NNNNN")}, {"bottle", "table", rels("TTNNN")},
+      {"bottle", "bottle_holder", rels("NNNTT")}, {"table", "bottle_holder", rels("TTTTT")},
+  };
+  const InferredRoles roles = infer_roles(relations, {{"table", 0.0}, {"bottle_holder", 0.05}, {"bottle", 0.1}});
+  const std::map<Role, std::string> table3_1 = {{Role::manipulator, "hand"},
+                                                {Role::main, "bottle"},
+                                                {Role::primary, "table"},
+                                                {Role::secondary, "bottle_holder"},
+                                                {Role::secondary_support, "table"}};
+  EXPECT_EQ(roles.objects, table3_1);
+}
+
+TEST(RoleInference, InsertDemonstrationOfFigure3_7GivesTable3_1) {
+  const std::vector<ObjectPairRelations> relations = {
+      {"bottle", "table", rels("TTTTTTT")}, {"jar", "table", rels("TTTTTTT")},
+      {"bottle_cap", "table", rels("TTTTTTT")}, {"knife", "table", rels("TTTTNNN")},
+      {"hand", "table", rels("NTTNNNN")},  {"jar", "knife", rels("NNNNNTT")},
+      {"hand", "knife", rels("NNTTTTN")},
+  };
+  const InferredRoles roles =
+      infer_roles(relations, {{"table", 0.0}, {"jar", 0.06}, {"bottle", 0.1}, {"bottle_cap", 0.2}, {"knife", 0.01}});
+  const std::map<Role, std::string> table3_1 = {{Role::manipulator, "hand"},
+                                                {Role::main, "knife"},
+                                                {Role::primary, "table"},
+                                                {Role::secondary, "jar"},
+                                                {Role::secondary_support, "table"}};
+  EXPECT_EQ(roles.objects, table3_1);
+  EXPECT_FALSE(roles.notes.empty());
+}
+
+TEST(RoleInference, WithoutAnNTNRelationNoRolesAreFound) {
+  const InferredRoles roles = infer_roles({{"a", "b", rels("TTT")}, {"b", "c", rels("NNN")}});
+  EXPECT_TRUE(roles.objects.empty());
+  ASSERT_EQ(roles.notes.size(), 1u);
+}
+
+}  // namespace
+}  // namespace lam

@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# lamrun's commands, output and exit codes (DESIGN §8), as a user runs them.
+set -u
+lamrun=$1
+failures=0
+total=0
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+expect() {  # expect NAME EXIT_CODE PATTERN -- COMMAND...
+  local name=$1 code=$2 pattern=$3
+  total=$((total + 1))
+  shift 4
+  local out rc
+  out=$("$@" 2>&1)
+  rc=$?
+  if [[ $rc -ne $code ]]; then
+    echo "FAIL $name: exit $rc, expected $code"; echo "$out" | head -20; failures=$((failures + 1)); return
+  fi
+  if ! grep -qE -- "$pattern" <<<"$out"; then
+    echo "FAIL $name: output lacks /$pattern/"; echo "$out" | head -20; failures=$((failures + 1)); return
+  fi
+  echo "ok   $name"
+}
+
+printf 'action a {\n  roles manipulator, mian\n}\n' > "$tmp/bad.act"
+expect check_error      1 "^$tmp/bad.act:2:22: error: unknown role 'mian' \(did you mean 'main'\?\)" -- "$lamrun" check "$tmp/bad.act"
+expect check_caret      1 "^                     \^$" -- "$lamrun" check "$tmp/bad.act"
+expect check_library    0 "^ok: 6 files, 31 actions" -- "$lamrun" check actions/std.act
+expect check_examples   0 "^ok:" -- "$lamrun" check examples/chained.act
+expect check_missing    1 "nowhere.act: error: cannot open the file" -- "$lamrun" check "$tmp/nowhere.act"
+expect list             0 "put_on_top +Put on top" -- "$lamrun" list
+expect list_tree        0 "^  primary_is_secondary_support" -- "$lamrun" list
+expect list_alias       0 "push_with_grasp \(aka push\)" -- "$lamrun" list
+expect show             0 "main, secondary_support +T  T  N  N  N   variable +7" -- "$lamrun" show put_on_top
+expect show_alias       0 "^poke — Poke" -- "$lamrun" show press
+expect show_operator    0 "operatorTakeDown\(main, primary, secondary, primary_support\)" -- "$lamrun" show take_down
+expect show_unknown     2 "unknown action 'put_ontop' \(did you mean 'put_on_top'\?\)" -- "$lamrun" show put_ontop
+expect fsm              0 "U\(5\) = R\(main, secondary_support\)" -- "$lamrun" fsm put_on_top
+expect fsm_dot          0 "^digraph \"put_on_top\"" -- "$lamrun" fsm put_on_top --dot
+expect help             0 "lamrun check FILE" -- "$lamrun" --help
+expect version          0 "^lamrun [0-9]+\.[0-9]+\.[0-9]+" -- "$lamrun" --version
+expect usage_error      2 "not expected|Extra|unknown|Could not|The following" -- "$lamrun" --no-such-option
+expect no_arguments     2 "Usage" -- "$lamrun"
+expect run_invalid_file 2 "unknown role 'mian'" -- "$lamrun" "$tmp/bad.act"
+expect run_not_built    2 "cannot run it" -- "$lamrun" examples/chained.act
+printf 'import "std.act"\nscene s { }\ntask a in s { }\ntask b in s { }\n' > "$tmp/two.act"
+expect run_which_task   2 "has 2 tasks; name the one to run" -- "$lamrun" "$tmp/two.act"
+expect run_unknown_task 2 "has no task 'c'" -- "$lamrun" "$tmp/two.act" c
+expect act_path         0 "^ok:" -- "$lamrun" --act-path actions check examples/chained.act
+
+echo "$((total - failures)) passed, $failures failed"
+[[ $failures -eq 0 ]]
