@@ -11,6 +11,7 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(LAM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LAM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(LAM_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)
@@ -39,6 +40,9 @@ install(DIRECTORY actions robots DESTINATION ${CMAKE_INSTALL_DATADIR}/lam FILES_
 if(LAM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(LAM_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
 endif()
 if(LAM_FUZZ)
   add_subdirectory(fuzz)

@@ -294,7 +294,6 @@ class Lowerer {
 
   struct ActionPositions {
     Iterator name = nullptr;
-    Iterator primitives = nullptr;
     std::vector<Iterator> category, roles, rows, rules;
     std::vector<std::vector<Iterator>> cells;
     std::vector<Iterator> steps;
@@ -304,7 +303,10 @@ class Lowerer {
         return i >= 0 && static_cast<std::size_t>(i) < list.size() && list[i] ? list[i] : name;
       };
       switch (v.where) {
-        case Violation::Where::action: return v.column >= 0 && primitives ? primitives : name;
+        case Violation::Where::action:
+          // A column without primitives: point at the column itself, in the first SEC row.
+          if (v.column >= 0 && !cells.empty()) return at(cells.front(), v.column);
+          return name;
         case Violation::Where::category: return at(category, std::max(v.index, 0));
         case Violation::Where::role: return at(roles, v.index);
         case Violation::Where::row: return at(rows, v.index);
@@ -381,7 +383,6 @@ class Lowerer {
         def.sec = SecMatrix(std::move(rows));
       } else if (const auto* p = boost::get<ast::Primitives>(&item.get())) {
         if (once(*p, "primitives")) primitives = p;
-        pos.primitives = h.where(*p);
       } else if (const auto* r = boost::get<ast::Rules>(&item.get())) {
         if (!once(*r, "rules")) continue;
         for (const ast::RuleRow& row : r->rows) {

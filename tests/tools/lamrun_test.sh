@@ -49,5 +49,11 @@ expect run_which_task   2 "has 2 tasks; name the one to run" -- "$lamrun" "$tmp/
 expect run_unknown_task 2 "has no task 'c'" -- "$lamrun" "$tmp/two.act" c
 expect act_path         0 "^ok:" -- "$lamrun" --act-path actions check examples/chained.act
 
+# The examples in the README and the language guide are real, checked files.
+sed -n '/^import "std.act"/,/^task tap_it/p' README.md > "$tmp/readme.act"
+expect readme_example   0 "^ok: 7 files, 32 actions" -- "$lamrun" check "$tmp/readme.act"
+sed -n '/^action put_on_top "Put on top" aka place_on/,/^}/p' docs/dsl.md > "$tmp/dsl_action.act"
+expect dsl_md_action    0 "^ok: 1 file, 1 actions" -- "$lamrun" check "$tmp/dsl_action.act"
+
 echo "$((total - failures)) passed, $failures failed"
 [[ $failures -eq 0 ]]
