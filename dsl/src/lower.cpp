@@ -732,6 +732,7 @@ class Lowerer {
       h.error(h.where(inv.action), fmt::format("{} needs {} bound: {}", action.id,
                                                missing.size() == 1 ? "the role" : "the roles",
                                                fmt::join(missing, ", ")));
+    check_preshapes(h, inv, action, scene, out);
     // Roles that are one object: declared the same, or bound to the same object.
     for (const auto& [r1, o1] : out.roles) {
       for (const auto& [r2, o2] : out.roles) {
@@ -746,6 +747,41 @@ class Lowerer {
       }
     }
     return out;
+  }
+
+  /// The preshapes an action uses must be the robot's: named ones directly, and for
+  /// hand_preshape() the `grasp` of the class of the object the hand takes.
+  void check_preshapes(ErrorHandler& h, const ast::Invocation& inv, const ActionDef& action, const Scene& scene,
+                       const Invocation& bound) {
+    if (!scene.robot) return;
+    const RobotDecl& robot = p_.robots.at(*scene.robot);
+    const std::vector<std::string> shapes = robot.preshapes();
+    std::set<std::string> reported;
+    auto require = [&](const std::string& shape, const std::string& why) {
+      if (std::find(shapes.begin(), shapes.end(), shape) != shapes.end() || !reported.insert(shape).second) return;
+      h.error(h.where(inv.action), fmt::format("{} {} preshape '{}', which robot {} does not declare{}", action.id,
+                                               why, shape, robot.name, did_you_mean(shape, shapes)));
+    };
+    for (const auto& step : action.steps) {
+      for (const PrimitiveCall& c : step) {
+        if (c.name != "hand_preshape") continue;
+        if (const Value* shape = c.arg("shape")) {
+          require(shape->symbol()->name, "uses");
+          continue;
+        }
+        auto held = bound.roles.find(action.handled());
+        if (held == bound.roles.end()) continue;
+        const SceneObject* object = scene.find(held->second);
+        const Value* grasp = object->overrides.count("grasp") ? &object->overrides.at("grasp")
+                                                              : p_.classes.property(object->cls, "grasp");
+        if (!grasp) {
+          h.error(h.where(inv.action), fmt::format("{} grasps {} with its class's grasp, but class {} sets no 'grasp'",
+                                                   action.id, object->name, object->cls));
+          return;
+        }
+        require(grasp->symbol()->name, fmt::format("grasps {} with its", object->name).c_str());
+      }
+    }
   }
 
   /// Two roles bound to one object: their rows then describe the same object pairs and must agree.
