@@ -20,6 +20,7 @@ include(LamCompilerSettings)
 # Boost 1.81 (Spirit X3, Boost.DLL) lives beside 1.74 on Debian 12; take 1.81 explicitly.
 find_package(Boost 1.81.0 EXACT REQUIRED CONFIG)
 find_package(fmt REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 
 if(LAM_FUZZ)

@@ -3,6 +3,10 @@ add_library(lam_core
   src/category.cpp
   src/did_you_mean.cpp
   src/fsm.cpp
+  src/motion/cartesian_dmp.cpp
+  src/motion/dmp.cpp
+  src/motion/force_control.cpp
+  src/motion/periodic.cpp
   src/object_class.cpp
   src/ontology.cpp
   src/planning.cpp
@@ -22,5 +26,5 @@ add_library(lam::core ALIAS lam_core)
 target_include_directories(lam_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(lam_core PRIVATE fmt::fmt lam_warnings)
+target_link_libraries(lam_core PUBLIC Eigen3::Eigen PRIVATE fmt::fmt lam_warnings)
 set_target_properties(lam_core PROPERTIES OUTPUT_NAME lam_core)

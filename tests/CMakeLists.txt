@@ -13,6 +13,9 @@ lam_test_program(core_tests
   core/category_test.cpp
   core/did_you_mean_test.cpp
   core/fsm_test.cpp
+  core/motion/dmp_test.cpp
+  core/motion/force_control_test.cpp
+  core/motion/periodic_test.cpp
   core/planning_test.cpp
   core/primitive_test.cpp
   core/role_inference_test.cpp

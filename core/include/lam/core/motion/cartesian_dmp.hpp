@@ -1,0 +1,45 @@
+#pragma once
+// A Cartesian movement: one DMP per axis for the position and one for the rotation angle about a
+// fixed axis (axis/angle, thesis 2.1.2.3: "a single DMP for θ(t) from zero to θ_eq", weights zero).
+
+#include <array>
+
+#include <Eigen/Geometry>
+
+#include "lam/core/motion/dmp.hpp"
+
+namespace lam::motion {
+
+struct Pose {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+};
+
+class CartesianDmp {
+ public:
+  /// From `start` to `goal` in about `duration` seconds; `weights[axis]` shape each position
+  /// axis (empty: straight), scaled by α_ω (eq. 2.8) from `learned_distance` when it is > 0.
+  CartesianDmp(const Pose& start, const Pose& goal, double duration,
+               const std::array<std::vector<double>, 3>& weights = {}, double learned_distance = 0.0,
+               DmpParams params = {});
+
+  /// Joining: continue from the current position and velocity of the movement before.
+  void join(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity);
+
+  /// Advances by dt and returns the new desired pose.
+  Pose step(double dt);
+  Pose pose() const;
+  Eigen::Vector3d velocity() const;
+  double time() const { return axes_[0].time(); }
+  /// Position within `tolerance` of the goal and at rest (speed below 1 mm/s).
+  bool reached(double tolerance) const;
+
+ private:
+  std::array<Dmp, 3> axes_;
+  Dmp angle_;
+  Eigen::Vector3d axis_ = Eigen::Vector3d::UnitZ();
+  Eigen::Quaterniond start_orientation_;
+  Eigen::Vector3d goal_;
+};
+
+}  // namespace lam::motion
