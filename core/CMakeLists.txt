@@ -15,6 +15,7 @@ add_library(lam_core
   src/robot.cpp
   src/role.cpp
   src/role_inference.cpp
+  src/rules.cpp
   src/scene.cpp
   src/sec.cpp
   src/sec_extraction.cpp

@@ -19,6 +19,7 @@ lam_test_program(core_tests
   core/planning_test.cpp
   core/primitive_test.cpp
   core/role_inference_test.cpp
+  core/rules_test.cpp
   core/sec_extraction_test.cpp
   core/sec_test.cpp
   core/validation_test.cpp
