@@ -2,6 +2,7 @@ add_library(lam_core
   src/action.cpp
   src/category.cpp
   src/did_you_mean.cpp
+  src/engine.cpp
   src/fsm.cpp
   src/motion/cartesian_dmp.cpp
   src/motion/dmp.cpp

@@ -1,0 +1,122 @@
+#pragma once
+// The action execution engine (thesis 2.3.2, Figure 2.14; error handling of 4.1).
+//
+// Each control tick the engine reads the real relations of the action's rows, compares them
+// with the SEC and drives the primitives:
+//   - the relations reach the next column: the running primitive ends at once, on to that column;
+//   - a relation takes a value that neither the current nor the next column allows, or a constant
+//     relation changes: Error;
+//   - a primitive finishes and nothing changed: the next primitive; none left: Error.
+// Error stops everything, opens the hand unless it still holds what it should, retracts, asks for
+// a new perception and goes to EvaluateRelations, which resumes from the last column the relations
+// match or fails. Recoveries are bounded; every failure names the action, the column, the
+// relation and the expected and observed values.
+//
+// The engine decides; an ExecutionWorld carries out (a backend with its primitives, drivers and
+// perception, or a test double).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lam/core/action.hpp"
+#include "lam/core/sec_extraction.hpp"
+
+namespace lam {
+
+enum class EngineState {
+  Initialize,
+  CheckInitialRelations,
+  GoToNextColumn,
+  SelectPrimitive,
+  ExecutePrimitive,
+  Error,
+  EvaluateRelations,
+  Failure,
+  Success,
+};
+
+std::string_view engine_state_name(EngineState state);
+
+/// What a primitive reports each tick.
+struct PrimitiveStatus {
+  enum class Kind { running, done, failed };
+  Kind kind = Kind::running;
+  std::string reason;  ///< for failed
+
+  static PrimitiveStatus running() { return {}; }
+  static PrimitiveStatus done() { return {Kind::done, {}}; }
+  static PrimitiveStatus failed(std::string why) { return {Kind::failed, std::move(why)}; }
+};
+
+/// The world an action runs in, as the engine sees it.
+class ExecutionWorld {
+ public:
+  virtual ~ExecutionWorld() = default;
+  /// The detected relation of every SEC row of the action, in row order.
+  virtual std::vector<Rel> relations() = 0;
+  virtual void start_primitive(const PrimitiveCall& call) = 0;
+  /// Advances the running primitive by dt.
+  virtual PrimitiveStatus tick_primitive(double dt) = 0;
+  /// Ends the running primitive now (its relations were reached, or an error stops it).
+  virtual void stop_primitive() = 0;
+  /// Starts the recovery motion of thesis 4.1: open the hand if asked, retract to a safe pose.
+  virtual void start_recovery(bool open_hand) = 0;
+  /// Advances the recovery motion; true once it is complete.
+  virtual bool tick_recovery(double dt) = 0;
+  /// Takes a new picture of the scene (perception) before the relations are evaluated again.
+  virtual void reperceive() = 0;
+};
+
+struct EngineConfig {
+  int max_retries = 3;  ///< recoveries before the action fails
+};
+
+/// One recovery: where the error happened, why, and the column execution resumed from.
+struct Recovery {
+  int column = 0;  ///< 1-based
+  std::string cause;
+  int resumed_at = 0;  ///< 1-based
+};
+
+class ActionExecutor {
+ public:
+  ActionExecutor(const ActionDef& action, ExecutionWorld& world, EngineConfig config = {});
+
+  /// One control tick of dt seconds. Does nothing once the action succeeded or failed.
+  void tick(double dt);
+  bool finished() const { return state_ == EngineState::Success || state_ == EngineState::Failure; }
+
+  EngineState state() const { return state_; }
+  int current_column() const { return column_ + 1; }  ///< 1-based, as the thesis counts
+  /// The primitive being executed, or nullptr.
+  const PrimitiveCall* current_primitive() const;
+  int retries() const { return static_cast<int>(recoveries_.size()); }
+  const std::vector<Recovery>& recoveries() const { return recoveries_; }
+  const std::string& failure_reason() const { return failure_; }
+  /// Every tick's relations, for extracting the SEC the run produced.
+  const RelationSeries& observed() const { return observed_; }
+
+ private:
+  void observe(const std::vector<Rel>& u);
+  bool matches_column(const std::vector<Rel>& u, std::size_t column) const;
+  std::optional<std::string> unexpected_change(const std::vector<Rel>& u) const;
+  std::string mismatch(const std::vector<Rel>& u, std::size_t column) const;
+  void fail(std::string reason);
+  void error(std::string cause);
+
+  const ActionDef& action_;
+  ExecutionWorld& world_;
+  EngineConfig config_;
+  EngineState state_ = EngineState::Initialize;
+  std::size_t column_ = 0;     // 0-based current column
+  std::size_t primitive_ = 0;  // index in the current step
+  bool primitive_running_ = false;
+  std::string pending_cause_;
+  int error_column_ = 0;
+  std::vector<Recovery> recoveries_;
+  std::string failure_;
+  RelationSeries observed_;
+};
+
+}  // namespace lam

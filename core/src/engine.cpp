@@ -1,0 +1,185 @@
+#include "lam/core/engine.hpp"
+
+#include <fmt/format.h>
+
+namespace lam {
+
+std::string_view engine_state_name(EngineState state) {
+  switch (state) {
+    case EngineState::Initialize: return "Initialize";
+    case EngineState::CheckInitialRelations: return "CheckInitialRelations";
+    case EngineState::GoToNextColumn: return "GoToNextColumn";
+    case EngineState::SelectPrimitive: return "SelectPrimitive";
+    case EngineState::ExecutePrimitive: return "ExecutePrimitive";
+    case EngineState::Error: return "Error";
+    case EngineState::EvaluateRelations: return "EvaluateRelations";
+    case EngineState::Failure: return "Failure";
+    case EngineState::Success: return "Success";
+  }
+  return "?";
+}
+
+ActionExecutor::ActionExecutor(const ActionDef& action, ExecutionWorld& world, EngineConfig config)
+    : action_(action), world_(world), config_(config) {
+  for (const SecRow& r : action_.sec.rows()) observed_.pairs.push_back(r.pair);
+}
+
+const PrimitiveCall* ActionExecutor::current_primitive() const {
+  if (state_ != EngineState::ExecutePrimitive || column_ >= action_.steps.size()) return nullptr;
+  const auto& step = action_.steps[column_];
+  return primitive_ < step.size() ? &step[primitive_] : nullptr;
+}
+
+void ActionExecutor::observe(const std::vector<Rel>& u) { observed_.samples.push_back(u); }
+
+bool ActionExecutor::matches_column(const std::vector<Rel>& u, std::size_t column) const {
+  const std::vector<Rel> expected = action_.sec.column(column);
+  for (std::size_t r = 0; r < expected.size() && r < u.size(); ++r) {
+    if (!matches(expected[r], u[r])) return false;
+  }
+  return true;
+}
+
+/// The first row whose observed value does not fit column `column`, as a sentence.
+std::string ActionExecutor::mismatch(const std::vector<Rel>& u, std::size_t column) const {
+  const std::vector<Rel> expected = action_.sec.column(column);
+  for (std::size_t r = 0; r < expected.size() && r < u.size(); ++r) {
+    if (!matches(expected[r], u[r]))
+      return fmt::format("relation '{}' is {}, column {} expects {}", to_string(action_.sec.rows()[r].pair),
+                         to_char(u[r]), column + 1, to_char(expected[r]));
+  }
+  return {};
+}
+
+std::optional<std::string> ActionExecutor::unexpected_change(const std::vector<Rel>& u) const {
+  const std::vector<Rel> now = action_.sec.column(column_);
+  const std::vector<Rel> next = action_.sec.column(column_ + 1);
+  for (std::size_t r = 0; r < now.size() && r < u.size(); ++r) {
+    const SecRow& row = action_.sec.rows()[r];
+    if (row.type() == RowType::constant && !matches(now[r], u[r]))
+      return fmt::format("constant relation '{}' changed to {} in column {} (expected {})", to_string(row.pair),
+                         to_char(u[r]), column_ + 1, to_char(now[r]));
+    if (!matches(now[r], u[r]) && !matches(next[r], u[r]))
+      return fmt::format("relation '{}' changed to {} in column {}: column {} expects {} and column {} expects {}",
+                         to_string(row.pair), to_char(u[r]), column_ + 1, column_ + 1, to_char(now[r]),
+                         column_ + 2, to_char(next[r]));
+  }
+  return std::nullopt;
+}
+
+void ActionExecutor::fail(std::string reason) {
+  if (primitive_running_) world_.stop_primitive();
+  primitive_running_ = false;
+  failure_ = "action " + action_.id + ": " + std::move(reason);
+  state_ = EngineState::Failure;
+}
+
+void ActionExecutor::error(std::string cause) {
+  if (primitive_running_) world_.stop_primitive();
+  primitive_running_ = false;
+  pending_cause_ = std::move(cause);
+  error_column_ = static_cast<int>(column_) + 1;
+  if (static_cast<int>(recoveries_.size()) >= config_.max_retries) {
+    fail(fmt::format("{} (after {} recoveries)", pending_cause_, recoveries_.size()));
+    return;
+  }
+  // Open the hand unless it still holds what it should (thesis 4.1, Figures 4.1–4.4).
+  const int handled = action_.sec.find({Role::manipulator, action_.handled()});
+  const std::vector<Rel> u = world_.relations();
+  const bool holding = handled >= 0 && static_cast<std::size_t>(handled) < u.size() && u[handled] == Rel::T;
+  world_.start_recovery(!holding);
+  state_ = EngineState::Error;
+}
+
+void ActionExecutor::tick(double dt) {
+  switch (state_) {
+    case EngineState::Initialize:
+      column_ = 0;
+      primitive_ = 0;
+      state_ = EngineState::CheckInitialRelations;
+      [[fallthrough]];
+    case EngineState::CheckInitialRelations: {
+      const std::vector<Rel> u = world_.relations();
+      observe(u);
+      if (!matches_column(u, 0)) {
+        fail("the scene does not match the first column: " + mismatch(u, 0));
+        return;
+      }
+      state_ = EngineState::SelectPrimitive;
+      return;
+    }
+    case EngineState::GoToNextColumn:
+      ++column_;
+      primitive_ = 0;
+      state_ = column_ + 1 >= action_.sec.columns() ? EngineState::Success : EngineState::SelectPrimitive;
+      return;
+    case EngineState::SelectPrimitive: {
+      const auto& step = action_.steps[column_];
+      if (primitive_ >= step.size()) {
+        const std::vector<Rel> u = world_.relations();
+        error(fmt::format("the primitives of column {} ended before the relations reached column {}: {}",
+                          column_ + 1, column_ + 2, mismatch(u, column_ + 1)));
+        return;
+      }
+      world_.start_primitive(step[primitive_]);
+      primitive_running_ = true;
+      state_ = EngineState::ExecutePrimitive;
+      return;
+    }
+    case EngineState::ExecutePrimitive: {
+      const PrimitiveStatus status = world_.tick_primitive(dt);
+      const std::vector<Rel> u = world_.relations();
+      observe(u);
+      if (matches_column(u, column_ + 1)) {
+        world_.stop_primitive();  // the relations are there: end the primitive at once
+        primitive_running_ = false;
+        state_ = EngineState::GoToNextColumn;
+        return;
+      }
+      if (auto change = unexpected_change(u)) {
+        error(*change);
+        return;
+      }
+      if (status.kind == PrimitiveStatus::Kind::failed) {
+        error(fmt::format("{} failed in column {}: {}", action_.steps[column_][primitive_].name, column_ + 1,
+                          status.reason));
+      } else if (status.kind == PrimitiveStatus::Kind::done) {
+        primitive_running_ = false;
+        ++primitive_;
+        state_ = EngineState::SelectPrimitive;
+      }
+      return;
+    }
+    case EngineState::Error:
+      if (!world_.tick_recovery(dt)) return;
+      world_.reperceive();
+      state_ = EngineState::EvaluateRelations;
+      return;
+    case EngineState::EvaluateRelations: {
+      // Resume from the last known state: the latest column up to the one that failed that the
+      // new relations match (columns repeat, e.g. a tool held before and after its use); failing
+      // that, a later column (the scene moved on by itself).
+      const std::vector<Rel> u = world_.relations();
+      observe(u);
+      std::vector<std::size_t> order;
+      for (std::size_t c = column_ + 1; c-- > 0;) order.push_back(c);
+      for (std::size_t c = column_ + 1; c < action_.sec.columns(); ++c) order.push_back(c);
+      for (std::size_t c : order) {
+        if (!matches_column(u, c)) continue;
+        recoveries_.push_back({error_column_, pending_cause_, static_cast<int>(c) + 1});
+        column_ = c;
+        primitive_ = 0;
+        state_ = c + 1 == action_.sec.columns() ? EngineState::Success : EngineState::SelectPrimitive;
+        return;
+      }
+      fail(fmt::format("{}; after the recovery the relations match no column ({})", pending_cause_,
+                       mismatch(u, column_)));
+      return;
+    }
+    case EngineState::Failure:
+    case EngineState::Success:
+      return;
+  }
+}
+
+}  // namespace lam
