@@ -11,6 +11,8 @@ add_library(lam_core
   src/object_class.cpp
   src/ontology.cpp
   src/planning.cpp
+  src/plugin.cpp
+  src/plugin_registry.cpp
   src/primitive.cpp
   src/rel.cpp
   src/robot.cpp
@@ -28,5 +30,10 @@ add_library(lam::core ALIAS lam_core)
 target_include_directories(lam_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(lam_core PUBLIC Eigen3::Eigen PRIVATE fmt::fmt lam_warnings)
+target_link_libraries(lam_core PUBLIC Eigen3::Eigen Boost::headers PRIVATE fmt::fmt ${CMAKE_DL_LIBS} lam_warnings)
+# Where plugins are looked for after --plugin-path and LAM_PLUGIN_PATH (DESIGN §5).
+set(LAM_BUILD_PLUGIN_DIR ${PROJECT_BINARY_DIR}/plugins)
+set(LAM_INSTALL_PLUGIN_DIR ${CMAKE_INSTALL_FULL_LIBDIR}/lam/plugins)
+set_source_files_properties(src/plugin_registry.cpp PROPERTIES COMPILE_DEFINITIONS
+  "LAM_BUILD_PLUGIN_DIR=\"${LAM_BUILD_PLUGIN_DIR}\";LAM_INSTALL_PLUGIN_DIR=\"${LAM_INSTALL_PLUGIN_DIR}\"")
 set_target_properties(lam_core PROPERTIES OUTPUT_NAME lam_core)

@@ -18,6 +18,7 @@ lam_test_program(core_tests
   core/motion/force_control_test.cpp
   core/motion/periodic_test.cpp
   core/planning_test.cpp
+  core/plugin_registry_test.cpp
   core/primitive_test.cpp
   core/role_inference_test.cpp
   core/rules_test.cpp
@@ -25,6 +26,16 @@ lam_test_program(core_tests
   core/sec_test.cpp
   core/validation_test.cpp
 )
+
+# Real plugins, good and broken, for the plugin registry's tests.
+set(LAM_TEST_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/test_plugins)
+foreach(plugin good missing_symbol wrong_version throwing throwing_registration duplicate)
+  add_library(lam_test_${plugin} MODULE plugins/${plugin}_plugin.cpp)
+  target_link_libraries(lam_test_${plugin} PRIVATE lam::core)
+  set_target_properties(lam_test_${plugin} PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${LAM_TEST_PLUGIN_DIR})
+  add_dependencies(core_tests lam_test_${plugin})
+endforeach()
+target_compile_definitions(core_tests PRIVATE LAM_TEST_PLUGIN_DIR="${LAM_TEST_PLUGIN_DIR}")
 
 lam_test_program(dsl_tests
   dsl/golden_test.cpp
@@ -38,5 +49,5 @@ lam_test_program(library_tests
   actions/objects_test.cpp
 )
 
-add_test(NAME lamrun_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/lamrun_test.sh $<TARGET_FILE:lamrun>
+add_test(NAME lamrun_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/lamrun_test.sh $<TARGET_FILE:lamrun> ${LAM_TEST_PLUGIN_DIR}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

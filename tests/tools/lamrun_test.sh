@@ -2,6 +2,7 @@
 # lamrun's commands, output and exit codes (DESIGN §8), as a user runs them.
 set -u
 lamrun=$1
+test_plugins=$2   # the test plugins, good and broken (tests/plugins/)
 failures=0
 total=0
 tmp=$(mktemp -d)
@@ -48,6 +49,14 @@ printf 'import "std.act"\nscene s { }\ntask a in s { }\ntask b in s { }\n' > "$t
 expect run_which_task   2 "has 2 tasks; name the one to run" -- "$lamrun" "$tmp/two.act"
 expect run_unknown_task 2 "has no task 'c'" -- "$lamrun" "$tmp/two.act" c
 expect act_path         0 "^ok:" -- "$lamrun" --act-path actions check examples/chained.act
+expect act_path_after   0 "^$" -- "$lamrun" check --act-path actions --act-path robots examples/chained.act --quiet
+
+expect plugins_none     0 "No plugin components found" -- "$lamrun" plugins
+expect plugins_found    0 "primitive +test_broken" -- "$lamrun" plugins --plugin-path "$test_plugins"
+expect plugins_refused  0 "liblam_test_wrong_version.so: built for plugin API version 999" -- "$lamrun" plugins --plugin-path "$test_plugins"
+printf 'action w {\n  category with_main_support / main_only\n  roles manipulator, main, main_support\n  sec {\n    manipulator, main : N T N\n    main, main_support : T T T\n  }\n  primitives {\n    1: test_broken()\n    2: arm_move(free)\n  }\n}\n' > "$tmp/wave.act"
+expect check_plugin_primitive 0 "^ok:" -- "$lamrun" check --plugin-path "$test_plugins" "$tmp/wave.act"
+expect check_no_plugin  1 "no plugin provides the primitive 'test_broken'" -- "$lamrun" check "$tmp/wave.act"
 
 # The examples in the README and the language guide are real, checked files.
 sed -n '/^import "std.act"/,/^task tap_it/p' README.md > "$tmp/readme.act"

@@ -9,16 +9,29 @@
 #include "lam/core/did_you_mean.hpp"
 #include "lam/core/fsm.hpp"
 #include "lam/core/planning.hpp"
+#include "lam/core/plugin_registry.hpp"
 #include "lam/dsl/load.hpp"
 
 namespace lam::tools {
 
 namespace {
 
+/// The primitives calls are checked against: the standard seven and those the plugins found
+/// along the search path provide.
+PrimitiveCatalog primitive_catalog(const CommonOptions& options) {
+  PrimitiveCatalog catalog = PrimitiveCatalog::standard();
+  PluginRegistry registry;
+  registry.load_from(PluginRegistry::search_path(options.plugin_path));
+  const PrimitiveCatalog found = registry.primitives();
+  for (const std::string& name : found.names()) catalog.add(*found.find(name));
+  return catalog;
+}
+
 dsl::LoadOptions load_options(const CommonOptions& options, bool with_std) {
   dsl::LoadOptions out;
   out.act_path.insert(out.act_path.begin(), options.act_path.begin(), options.act_path.end());
   out.with_std = with_std;
+  out.primitives = primitive_catalog(options);
   return out;
 }
 
@@ -159,6 +172,25 @@ int fsm(const std::string& name, bool dot, const std::vector<std::filesystem::pa
   if (!a) return 2;
   const MooreMachine m = make_fsm(*a);
   std::cout << (dot ? to_dot(m) : to_text(m));
+  return 0;
+}
+
+int plugins(const CommonOptions& options) {
+  PluginRegistry registry;
+  registry.load_from(PluginRegistry::search_path(options.plugin_path));
+  std::cout << "Searched:\n";
+  for (const auto& dir : registry.searched()) std::cout << "  " << dir.string() << "\n";
+  if (registry.components().empty()) {
+    std::cout << "No plugin components found. The seven standard primitives are built in.\n";
+  } else {
+    std::cout << "Components:\n";
+    for (const FoundComponent& c : registry.components())
+      std::cout << fmt::format("  {:<12} {:<24} {}\n", component_kind_name(c.kind), c.name, c.library.string());
+  }
+  if (!registry.refusals().empty()) {
+    std::cout << "Refused:\n";
+    for (const Refusal& r : registry.refusals()) std::cout << fmt::format("  {}: {}\n", r.library.string(), r.reason);
+  }
   return 0;
 }
 

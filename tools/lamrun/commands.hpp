@@ -9,7 +9,8 @@
 namespace lam::tools {
 
 struct CommonOptions {
-  std::vector<std::filesystem::path> act_path;  ///< --act-path, searched before LAM_ACT_PATH
+  std::vector<std::filesystem::path> act_path;     ///< --act-path, searched before LAM_ACT_PATH
+  std::vector<std::filesystem::path> plugin_path;  ///< --plugin-path, searched before LAM_PLUGIN_PATH
   bool quiet = false;
 };
 
@@ -18,6 +19,7 @@ int list(const std::vector<std::filesystem::path>& files, const CommonOptions& o
 int show(const std::string& action, const std::vector<std::filesystem::path>& files, const CommonOptions& options);
 int fsm(const std::string& action, bool dot, const std::vector<std::filesystem::path>& files,
         const CommonOptions& options);
+int plugins(const CommonOptions& options);
 int run(const std::filesystem::path& file, const std::string& task, const CommonOptions& options);
 
 }  // namespace lam::tools

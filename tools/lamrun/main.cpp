@@ -13,7 +13,8 @@ int main(int argc, char** argv) {
                "  lamrun check FILE...     parse and validate; errors as PATH:LINE:COL: error: ...\n"
                "  lamrun list              the ontology: category tree, actions and aliases\n"
                "  lamrun show ACTION       an action's SEC, roles, primitives and planning operator\n"
-               "  lamrun fsm ACTION        the action's Moore machine (--dot for Graphviz)\n\n"
+               "  lamrun fsm ACTION        the action's Moore machine (--dot for Graphviz)\n"
+               "  lamrun plugins           the plugins found, their components, and refusals\n\n"
                "Exit codes: 0 success, 1 an action failed or a checked file has errors,\n"
                "2 the input or the set-up is wrong.",
                "lamrun"};
@@ -21,17 +22,28 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
 
   CommonOptions common;
-  std::string out_dir, backend = "ode", plugin_path;
+  std::string out_dir, backend = "ode";
   unsigned seed = 1;
   bool json = false;
-  app.add_option("--act-path", common.act_path, "a folder searched for imports and std.act (repeatable)")
-      ->type_name("DIR");
-  app.add_flag("-q,--quiet", common.quiet, "print nothing but errors");
-  app.add_option("--out", out_dir, "where a run writes trace.csv, report.json and plots")->type_name("DIR");
-  app.add_option("--seed", seed, "random seed of a run")->capture_default_str();
-  app.add_option("--backend", backend, "the world a run acts in")->capture_default_str();
-  app.add_option("--plugin-path", plugin_path, "a folder searched for plugins")->type_name("DIR");
-  app.add_flag("--json", json, "progress of a run as JSON lines");
+  // The common options, on the main command and on every subcommand alike.
+  auto add_common = [&](CLI::App& cmd) {
+    cmd.add_option("--act-path", common.act_path, "a folder searched for imports and std.act (repeatable)")
+        ->type_name("DIR")
+        ->expected(1)
+        ->allow_extra_args(false)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    cmd.add_option("--plugin-path", common.plugin_path, "a folder searched for plugins (repeatable)")
+        ->type_name("DIR")
+        ->expected(1)
+        ->allow_extra_args(false)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    cmd.add_flag("-q,--quiet", common.quiet, "print nothing but errors");
+    cmd.add_option("--out", out_dir, "where a run writes trace.csv, report.json and plots")->type_name("DIR");
+    cmd.add_option("--seed", seed, "random seed of a run")->capture_default_str();
+    cmd.add_option("--backend", backend, "the world a run acts in")->capture_default_str();
+    cmd.add_flag("--json", json, "progress of a run as JSON lines");
+  };
+  add_common(app);
 
   std::filesystem::path run_file;
   std::string run_task;
@@ -57,7 +69,9 @@ int main(int argc, char** argv) {
   fsm_cmd->add_flag("--dot", dot, "print Graphviz dot instead of text");
   fsm_cmd->add_option("files", extra, "more .act files whose actions to include")->type_name("FILE");
 
-  for (CLI::App* sub : {check_cmd, list_cmd, show_cmd, fsm_cmd}) sub->fallthrough();
+  auto* plugins_cmd = app.add_subcommand("plugins", "the plugins found, their components, and refusals");
+
+  for (CLI::App* sub : {check_cmd, list_cmd, show_cmd, fsm_cmd, plugins_cmd}) add_common(*sub);
 
   try {
     app.parse(argc, argv);
@@ -77,6 +91,7 @@ int main(int argc, char** argv) {
     if (*list_cmd) return list(extra, common);
     if (*show_cmd) return show(action, extra, common);
     if (*fsm_cmd) return fsm(action, dot, extra, common);
+    if (*plugins_cmd) return plugins(common);
     if (run_file.empty()) {
       std::cerr << app.help();
       return 2;
