@@ -36,6 +36,19 @@ add_subdirectory(core)
 add_subdirectory(dsl)
 add_subdirectory(tools)
 
+# Installation: lamrun, the libraries and headers with a CMake package (find_package(lam)), and
+# the .act library.
+include(CMakePackageConfigHelpers)
+install(TARGETS lam_core lam_dsl EXPORT lamTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY core/include/ dsl/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT lamTargets NAMESPACE lam:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lam)
+configure_package_config_file(cmake/lamConfig.cmake.in ${PROJECT_BINARY_DIR}/lamConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lam)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/lamConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/lamConfig.cmake ${PROJECT_BINARY_DIR}/lamConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lam)
 install(DIRECTORY actions robots DESTINATION ${CMAKE_INSTALL_DATADIR}/lam FILES_MATCHING PATTERN "*.act")
 
 if(LAM_BUILD_TESTS)

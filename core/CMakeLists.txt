@@ -30,10 +30,11 @@ add_library(lam::core ALIAS lam_core)
 target_include_directories(lam_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(lam_core PUBLIC Eigen3::Eigen Boost::headers PRIVATE fmt::fmt ${CMAKE_DL_LIBS} lam_warnings)
+target_link_libraries(lam_core PUBLIC Eigen3::Eigen Boost::headers PRIVATE fmt::fmt ${CMAKE_DL_LIBS}
+                      $<BUILD_INTERFACE:lam_warnings>)
 # Where plugins are looked for after --plugin-path and LAM_PLUGIN_PATH (DESIGN §5).
 set(LAM_BUILD_PLUGIN_DIR ${PROJECT_BINARY_DIR}/plugins)
 set(LAM_INSTALL_PLUGIN_DIR ${CMAKE_INSTALL_FULL_LIBDIR}/lam/plugins)
 set_source_files_properties(src/plugin_registry.cpp PROPERTIES COMPILE_DEFINITIONS
   "LAM_BUILD_PLUGIN_DIR=\"${LAM_BUILD_PLUGIN_DIR}\";LAM_INSTALL_PLUGIN_DIR=\"${LAM_INSTALL_PLUGIN_DIR}\"")
-set_target_properties(lam_core PROPERTIES OUTPUT_NAME lam_core)
+set_target_properties(lam_core PROPERTIES OUTPUT_NAME lam_core EXPORT_NAME core)

@@ -12,7 +12,8 @@ add_library(lam::dsl ALIAS lam_dsl)
 target_include_directories(lam_dsl PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(lam_dsl PUBLIC lam::core PRIVATE Boost::headers fmt::fmt lam_warnings)
+target_link_libraries(lam_dsl PUBLIC lam::core PRIVATE Boost::headers fmt::fmt $<BUILD_INTERFACE:lam_warnings>)
+set_target_properties(lam_dsl PROPERTIES EXPORT_NAME dsl)
 # Where the library's .act files are found before installation, and after.
 target_compile_definitions(lam_dsl PRIVATE
   LAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

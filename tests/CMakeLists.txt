@@ -51,3 +51,6 @@ lam_test_program(library_tests
 
 add_test(NAME lamrun_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/lamrun_test.sh $<TARGET_FILE:lamrun> ${LAM_TEST_PLUGIN_DIR}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+add_test(NAME plugin_template_builds_against_the_installed_package
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/plugin_template_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})

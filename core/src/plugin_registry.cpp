@@ -36,6 +36,11 @@ std::vector<fs::path> PluginRegistry::search_path(const std::vector<fs::path>& u
     }
   }
   out.emplace_back(LAM_BUILD_PLUGIN_DIR);
+  // The install prefix: found from where this program is, so an installed tree can move.
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  const fs::path beside = exe.parent_path().parent_path() / "lib" / "lam" / "plugins";
+  if (!ec && beside != fs::path(LAM_INSTALL_PLUGIN_DIR)) out.push_back(beside);
   out.emplace_back(LAM_INSTALL_PLUGIN_DIR);
   return out;
 }

@@ -27,9 +27,15 @@ std::vector<fs::path> LoadOptions::default_act_path() {
       if (!dir.empty()) out.emplace_back(dir);
     }
   }
-  for (const char* root : {LAM_SOURCE_DIR, LAM_SHARE_DIR}) {
-    out.push_back(fs::path(root) / "actions");
-    out.push_back(fs::path(root) / "robots");
+  std::vector<fs::path> roots{LAM_SOURCE_DIR};
+  // The install prefix: found from where this program is, so an installed tree can move.
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) roots.push_back(exe.parent_path().parent_path() / "share" / "lam");
+  roots.emplace_back(LAM_SHARE_DIR);
+  for (const fs::path& root : roots) {
+    out.push_back(root / "actions");
+    out.push_back(root / "robots");
   }
   return out;
 }

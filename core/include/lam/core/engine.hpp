@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "lam/core/action.hpp"
+#include "lam/core/primitive_runtime.hpp"
 #include "lam/core/sec_extraction.hpp"
 
 namespace lam {
@@ -37,17 +38,6 @@ enum class EngineState {
 };
 
 std::string_view engine_state_name(EngineState state);
-
-/// What a primitive reports each tick.
-struct PrimitiveStatus {
-  enum class Kind { running, done, failed };
-  Kind kind = Kind::running;
-  std::string reason;  ///< for failed
-
-  static PrimitiveStatus running() { return {}; }
-  static PrimitiveStatus done() { return {Kind::done, {}}; }
-  static PrimitiveStatus failed(std::string why) { return {Kind::failed, std::move(why)}; }
-};
 
 /// The world an action runs in, as the engine sees it.
 class ExecutionWorld {

@@ -1,0 +1,31 @@
+#pragma once
+// What vision reports (thesis 2.1.2.1–2.1.2.2): object positions (centre of mass), a yaw for
+// elongated objects from their major axis, and how far apart two objects' surfaces are, from
+// which touching relations follow (Figure 2.4).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "lam/core/plugin.hpp"
+
+namespace lam {
+
+struct PerceivedObject {
+  std::string name;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< centre of mass, world frame
+  std::optional<double> yaw;                            ///< elongated objects only, radians
+  double top = 0.0;                                     ///< height of the object's top face
+};
+
+class BOOST_SYMBOL_VISIBLE Perception : public Component {
+ public:
+  /// A new picture of the scene.
+  virtual std::vector<PerceivedObject> perceive() = 0;
+  /// The distance between the surfaces of two objects in the last picture (0 when touching).
+  virtual double surface_distance(const std::string& a, const std::string& b) const = 0;
+};
+
+}  // namespace lam

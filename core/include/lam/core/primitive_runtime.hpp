@@ -1,0 +1,50 @@
+#pragma once
+// The running side of a primitive (thesis 2.1.2.3): the engine starts it with its bound call,
+// ticks it every control cycle, and stops it as soon as the relations reach the next column.
+// Plugins provide primitives by implementing this interface (docs/plugins.md).
+
+#include <string>
+#include <vector>
+
+#include "lam/core/drivers.hpp"
+#include "lam/core/perception.hpp"
+#include "lam/core/primitive.hpp"
+#include "lam/core/role.hpp"
+
+namespace lam {
+
+/// What a primitive reports each tick.
+struct PrimitiveStatus {
+  enum class Kind { running, done, failed };
+  Kind kind = Kind::running;
+  std::string reason;  ///< why it failed
+
+  static PrimitiveStatus running() { return {}; }
+  static PrimitiveStatus done() { return {Kind::done, {}}; }
+  static PrimitiveStatus failed(std::string why) { return {Kind::failed, std::move(why)}; }
+};
+
+/// What a primitive may use while it runs.
+class PrimitiveContext {
+ public:
+  virtual ~PrimitiveContext() = default;
+  virtual ArmDriver& arm() = 0;
+  virtual HandDriver& hand() = 0;
+  /// The object bound to a role as perceived now, or at the start of the action; nullptr when the
+  /// role is not bound or the object is not seen.
+  virtual const PerceivedObject* object(Role role, bool at_start = false) const = 0;
+  /// The joint angles of one of the robot's preshapes; empty when it has none of that name.
+  virtual std::vector<double> preshape(const std::string& name) const = 0;
+  /// The invocation's goal place, if it gave one.
+  virtual std::optional<Eigen::Vector3d> goal() const = 0;
+};
+
+class BOOST_SYMBOL_VISIBLE Primitive : public Component {
+ public:
+  virtual void start(const PrimitiveCall& call, PrimitiveContext& context) = 0;
+  virtual PrimitiveStatus tick(PrimitiveContext& context, double dt) = 0;
+  /// Ends the primitive now; it must leave the robot in a safe, still state.
+  virtual void stop(PrimitiveContext& context) = 0;
+};
+
+}  // namespace lam
