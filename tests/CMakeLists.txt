@@ -54,3 +54,6 @@ add_test(NAME lamrun_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/lamrun_test.s
 
 add_test(NAME plugin_template_builds_against_the_installed_package
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/plugin_template_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+
+lam_test_program(kinematic_tests plugins/kinematic/kinematic_backend_test.cpp)
+target_link_libraries(kinematic_tests PRIVATE lam_kinematic)

@@ -1,0 +1,401 @@
+#include "kinematic_backend.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace lam::kinematic {
+
+namespace {
+
+constexpr double kGraspReach = 0.015;    // m: an object this close to the palm is between the fingers
+constexpr double kSqueeze = 0.15;        // rad of closing on an object before the pads feel it
+constexpr double kLetGo = 0.10;          // rad of opening before the object is free
+constexpr double kPadForce = 1.5;        // N on each pad of a gripping hand
+constexpr double kFlexionLimit = M_PI / 2;
+
+double number(const Call& c, std::string_view arg) {
+  const Value* v = c.arg(arg);
+  return v && v->quantity() ? v->quantity()->value : 0.0;
+}
+
+/// The half extents and kind of a class's shape (docs/dsl.md, shapes).
+void shape_into(const Value* shape, Body& b) {
+  if (!shape || !shape->call()) throw std::invalid_argument(fmt::format("object {} has no shape", b.name));
+  const Call& s = *shape->call();
+  if (s.name == "box") {
+    const auto& e = s.arg("size")->vector()->elements;
+    b.half = {e[0].value / 2, e[1].value / 2, e[2].value / 2};
+    b.elongated = e[0].value > 2.5 * e[1].value;
+  } else if (s.name == "sphere") {
+    b.half = Eigen::Vector3d::Constant(number(s, "radius"));
+  } else if (s.name == "cylinder") {
+    b.half = {number(s, "radius"), number(s, "radius"), number(s, "length") / 2};
+  } else if (s.name == "capsule") {
+    const double r = number(s, "radius");
+    b.half = {number(s, "length") / 2 + r, r, r};
+    b.elongated = true;
+  } else if (s.name == "vessel") {
+    b.half = {number(s, "radius"), number(s, "radius"), number(s, "height") / 2};
+    b.open_top = true;
+    b.wall = number(s, "wall");
+  } else {
+    throw std::invalid_argument(fmt::format("object {}: the kinematic backend has no shape '{}'", b.name, s.name));
+  }
+}
+
+bool overlaps_xy(const Eigen::Vector3d& ca, const Eigen::Vector3d& ha, const Eigen::Vector3d& cb,
+                 const Eigen::Vector3d& hb) {
+  return std::abs(ca.x() - cb.x()) < ha.x() + hb.x() && std::abs(ca.y() - cb.y()) < ha.y() + hb.y();
+}
+
+double box_distance(const Eigen::Vector3d& ca, const Eigen::Vector3d& ha, const Eigen::Vector3d& cb,
+                    const Eigen::Vector3d& hb) {
+  const Eigen::Vector3d gap = ((ca - cb).cwiseAbs() - ha - hb).cwiseMax(0.0);
+  const double d = gap.norm();
+  return d < 1e-9 ? 0.0 : d;  // resting and touching bodies meet exactly, up to rounding
+}
+
+}  // namespace
+
+Eigen::Vector3d Body::box() const {
+  const double c = std::abs(std::cos(yaw)), s = std::abs(std::sin(yaw));
+  return {c * half.x() + s * half.y(), s * half.x() + c * half.y(), half.z()};
+}
+
+double surface_distance(const Body& a, const Body& b) { return box_distance(a.position, a.box(), b.position, b.box()); }
+
+// ---- drivers
+
+class KinematicBackend::Arm : public ArmDriver {
+ public:
+  explicit Arm(KinematicBackend& w) : w_(w) {}
+  motion::Pose pose() const override { return w_.ee_; }
+  Eigen::Vector3d velocity() const override { return w_.velocity_; }
+  void command_pose(const motion::Pose& desired) override { w_.commanded_ = desired; }
+  void command_force(const Eigen::Vector3d& force) override { w_.force_cmd_ = force; }
+  Eigen::Vector3d external_force() const override { return w_.external_; }
+
+ private:
+  KinematicBackend& w_;
+};
+
+class KinematicBackend::Hand : public HandDriver {
+ public:
+  explicit Hand(KinematicBackend& w) : w_(w) {}
+  std::vector<double> positions() const override { return w_.q_; }
+  void command_positions(const std::vector<double>& q, double speed) override {
+    w_.q_target_ = q;
+    w_.q_target_.resize(w_.q_.size(), 0.0);
+    w_.q_speed_ = speed;
+    w_.velocity_mode_ = false;
+  }
+  void command_velocities(const std::vector<double>& qdot) override {
+    w_.qdot_ = qdot;
+    w_.qdot_.resize(w_.q_.size(), 0.0);
+    w_.velocity_mode_ = true;
+  }
+  std::vector<double> tactile() const override {
+    return std::vector<double>(6, w_.held_.empty() ? 0.0 : kPadForce);
+  }
+  std::vector<int> pad_fingers() const override { return {0, 0, 1, 1, 2, 2}; }
+
+ private:
+  KinematicBackend& w_;
+};
+
+class KinematicBackend::Vision : public Perception {
+ public:
+  explicit Vision(KinematicBackend& w) : w_(w) {}
+  std::vector<PerceivedObject> perceive() override {
+    std::vector<PerceivedObject> out;
+    std::normal_distribution<double> pos(0.0, 1.0);
+    for (const Body& b : w_.bodies_) {
+      PerceivedObject o{b.name, b.position, std::nullopt, b.top()};
+      if (w_.position_noise_ > 0)
+        o.position += w_.position_noise_ * Eigen::Vector3d(pos(w_.rng_), pos(w_.rng_), pos(w_.rng_));
+      if (b.elongated) o.yaw = b.yaw + (w_.yaw_noise_ > 0 ? w_.yaw_noise_ * pos(w_.rng_) : 0.0);
+      out.push_back(std::move(o));
+    }
+    return out;
+  }
+  double surface_distance(const std::string& a, const std::string& b) const override {
+    const Body* x = w_.body(a);
+    const Body* y = w_.body(b);
+    return x && y ? kinematic::surface_distance(*x, *y) : 1e9;
+  }
+
+ private:
+  KinematicBackend& w_;
+};
+
+// ---- the world
+
+KinematicBackend::KinematicBackend()
+    : arm_(std::make_unique<Arm>(*this)), hand_(std::make_unique<Hand>(*this)), vision_(std::make_unique<Vision>(*this)) {}
+KinematicBackend::~KinematicBackend() = default;
+
+ArmDriver& KinematicBackend::arm() { return *arm_; }
+HandDriver& KinematicBackend::hand() { return *hand_; }
+Perception& KinematicBackend::perception() { return *vision_; }
+
+Body* KinematicBackend::find(const std::string& name) {
+  for (Body& b : bodies_) {
+    if (b.name == name) return &b;
+  }
+  return nullptr;
+}
+const Body* KinematicBackend::body(const std::string& name) const {
+  return const_cast<KinematicBackend*>(this)->find(name);
+}
+
+double KinematicBackend::surface_below(const Eigen::Vector3d& centre, const Eigen::Vector3d& box,
+                                       const std::string& ignore, std::string* on) const {
+  double surface = -1e9;
+  for (const Body& b : bodies_) {
+    if (b.name == ignore || b.name == held_) continue;
+    const Eigen::Vector3d bb = b.box();
+    if (!overlaps_xy(centre, box, b.position, bb)) continue;
+    double top = b.top();
+    // Something that fits through a vessel's opening rests on its inner bottom.
+    if (b.open_top && std::abs(centre.x() - b.position.x()) + box.x() <= bb.x() - b.wall &&
+        std::abs(centre.y() - b.position.y()) + box.y() <= bb.y() - b.wall)
+      top = b.bottom() + b.wall;
+    if (b.bottom() >= centre.z() + box.z() - 1e-6) continue;  // above the probe, not below it
+    if (top > surface) {
+      surface = top;
+      if (on) *on = b.name;
+    }
+  }
+  return surface;
+}
+
+void KinematicBackend::drop(Body& body) {
+  const double surface = surface_below(body.position, body.box(), body.name);
+  if (surface > -1e8) body.position.z() = surface + body.half.z();
+}
+
+void KinematicBackend::load(const WorldSpec& spec) {
+  if (!spec.scene || !spec.classes || !spec.robot) throw std::invalid_argument("the world needs a scene, classes and a robot");
+  bodies_.clear();
+  held_.clear();
+  time_ = 0.0;
+  rng_.seed(spec.seed);
+  const Scene& scene = *spec.scene;
+  if (auto it = scene.properties.find("noise"); it != scene.properties.end()) position_noise_ = it->second.quantity()->value;
+  if (auto it = scene.properties.find("yaw_noise"); it != scene.properties.end()) yaw_noise_ = it->second.quantity()->value;
+  // The table first, then the objects in the order written, each resting on what is below it.
+  std::vector<const SceneObject*> order;
+  for (const SceneObject& o : scene.objects) {
+    if (o.name == "table") order.insert(order.begin(), &o);
+    else order.push_back(&o);
+  }
+  for (const SceneObject* o : order) {
+    Body b;
+    b.name = o->name;
+    b.cls = o->cls;
+    b.yaw = o->yaw.value_or(0.0);
+    const Value* shape = o->overrides.count("shape") ? &o->overrides.at("shape") : spec.classes->property(o->cls, "shape");
+    shape_into(shape, b);
+    b.position = {o->at[0], o->at[1], o->at.size() == 3 ? o->at[2] : 0.0};
+    if (o->at.size() == 2) {
+      b.position.z() = 10.0;  // from above, onto whatever is there
+      const double surface = surface_below(b.position, b.box(), b.name);
+      b.position.z() = (surface > -1e8 ? surface : 0.0) + b.half.z();
+    }
+    bodies_.push_back(b);
+  }
+  // The arm starts above the table with the hand open and pointing down.
+  ee_.position = {0.40, 0.0, 0.45};
+  ee_.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
+  commanded_ = ee_;
+  force_cmd_.setZero();
+  external_.setZero();
+  velocity_.setZero();
+  q_.assign(7, 0.0);
+  q_target_ = q_;
+  qdot_.assign(7, 0.0);
+}
+
+void KinematicBackend::move_arm(double dt) {
+  const Eigen::Vector3d before = ee_.position;
+  // The impedance law: the force command shifts the equilibrium by F / k. The hand travels
+  // towards it at most at the arm's top speed, so it never jumps over an obstacle.
+  const Eigen::Vector3d desired = commanded_.position + force_cmd_ / kStiffness;
+  Eigen::Vector3d target = desired;
+  const Eigen::Vector3d travel = target - before;
+  const double reach = kMaxSpeed * dt;
+  if (travel.norm() > reach) target = before + travel * (reach / travel.norm());
+  const double shortfall = desired.z() - target.z();  // how much further down the arm is told to go
+  Body* held = held_.empty() ? nullptr : find(held_);
+  // What stops the hand from below: the palm itself, or the bottom of what it holds.
+  Eigen::Vector3d lowest_box(1e-6, 1e-6, 0.0);  // the palm: a point
+  Eigen::Vector3d lowest_centre = target;
+  if (held) {
+    lowest_box = held->box();
+    lowest_centre = target + held_offset_;
+  }
+  std::string on;
+  Eigen::Vector3d probe = lowest_centre;
+  probe.z() = std::max(lowest_centre.z(), before.z() + (held ? held_offset_.z() : 0.0));
+  const double surface = surface_below(probe, lowest_box, held ? held->name : std::string(), &on);
+  const double bottom = lowest_centre.z() - lowest_box.z();
+  external_.setZero();
+  pressed_.clear();
+  if (surface > -1e8 && bottom < surface) {
+    target.z() += surface - bottom;
+    // The spring between where the arm is told to be and where it is stopped pushes back.
+    const double blocked = surface - (bottom + shortfall);
+    external_.z() = kStiffness * std::max(blocked, surface - bottom);
+    if (!held) pressed_ = on;
+  }
+  // Pressing on top of an object and moving sideways drags it (push by holding); it stops where
+  // it meets another object.
+  Eigen::Vector3d shift = target - before;
+  shift.z() = 0.0;
+  Body* dragged = held ? held : (pressed_.empty() ? nullptr : find(pressed_));
+  if (dragged && dragged->name != "table" && shift.norm() > 0.0) {
+    const Eigen::Vector3d moved = dragged->position + shift;
+    for (const Body& other : bodies_) {
+      if (&other == dragged || other.name == "table") continue;
+      const bool below = std::abs(other.top() - dragged->bottom()) < 2e-3;
+      const bool on_top = std::abs(dragged->top() - other.bottom()) < 2e-3;
+      if (below || on_top) continue;
+      if (box_distance(moved, dragged->box(), other.position, other.box()) <= 0.0 &&
+          box_distance(dragged->position, dragged->box(), other.position, other.box()) <= 1e-9) {
+        target.x() = before.x();  // already in contact: it goes no further that way
+        target.y() = before.y();
+        break;
+      }
+    }
+    if (!held) dragged->position += target - before - Eigen::Vector3d(0, 0, target.z() - before.z());
+  }
+  ee_.position = target;
+  ee_.orientation = commanded_.orientation;
+  if (held) held->position = ee_.position + held_offset_;
+  velocity_ = dt > 0 ? Eigen::Vector3d((ee_.position - before) / dt) : Eigen::Vector3d::Zero();
+}
+
+void KinematicBackend::release() {
+  Body* b = find(held_);
+  held_.clear();
+  if (b) drop(*b);
+}
+
+void KinematicBackend::move_hand(double dt) {
+  bool closing = false, opening = false;
+  const double flexion_before = q_[1];
+  for (std::size_t j = 0; j < q_.size(); ++j) {
+    double next;
+    if (velocity_mode_) {
+      next = q_[j] + qdot_[j] * dt;
+    } else {
+      const double step = std::clamp(q_target_[j] - q_[j], -q_speed_ * dt, q_speed_ * dt);
+      next = q_[j] + step;
+    }
+    next = std::clamp(next, -kFlexionLimit, kFlexionLimit);
+    if (j > 0) {  // joint 0 turns fingers; 1–6 flex them
+      closing = closing || next > q_[j] + 1e-12;
+      opening = opening || next < q_[j] - 1e-12;
+    }
+    q_[j] = next;
+  }
+  if (held_.empty()) {
+    // Closing on an object between the fingers grips it after a short squeeze.
+    const Body* candidate = nullptr;
+    double best = kGraspReach;
+    for (const Body& b : bodies_) {
+      if (b.name == "table") continue;
+      const double d = box_distance(ee_.position, Eigen::Vector3d::Zero(), b.position, b.box());
+      if (d <= best) {
+        best = d;
+        candidate = &b;
+      }
+    }
+    if (closing && candidate) {
+      closed_since_contact_ += std::max(0.0, q_[1] - flexion_before);
+      if (closed_since_contact_ >= kSqueeze) {
+        held_ = candidate->name;
+        held_offset_ = candidate->position - ee_.position;
+        grip_angle_ = q_[1];
+        qdot_.assign(q_.size(), 0.0);  // the fingers stop on the object
+        q_target_ = q_;
+      }
+    } else if (!closing) {
+      closed_since_contact_ = 0.0;
+    }
+  } else if (opening && q_[1] < grip_angle_ - kLetGo) {
+    release();
+    closed_since_contact_ = 0.0;
+  } else if (!opening) {
+    // A gripping hand does not close further.
+    for (std::size_t j = 1; j < q_.size(); ++j) q_[j] = std::min(q_[j], grip_angle_ + 1e-9);
+  }
+}
+
+void KinematicBackend::step(double dt) {
+  move_hand(dt);
+  move_arm(dt);
+  time_ += dt;
+}
+
+std::vector<std::string> KinematicBackend::objects() const {
+  std::vector<std::string> out;
+  for (const Body& b : bodies_) out.push_back(b.name);
+  return out;
+}
+
+std::optional<std::string> KinematicBackend::support_of(const std::string& object) const {
+  const Body* b = body(object);
+  if (!b) return std::nullopt;
+  std::optional<std::string> best;
+  double best_top = -1e9;
+  for (const Body& other : bodies_) {
+    if (&other == b) continue;
+    if (!overlaps_xy(b->position, b->box(), other.position, other.box())) continue;
+    double top = other.top();
+    if (other.open_top && box_distance(b->position, b->box(), other.position, other.box()) <= 0.0 &&
+        b->bottom() < other.top())
+      top = other.bottom() + other.wall;
+    if (std::abs(top - b->bottom()) < 2e-3 && top > best_top) {
+      best = other.name;
+      best_top = top;
+    }
+  }
+  return best;
+}
+
+void KinematicBackend::apply_fault(const Call& op) {
+  if (op.name == "snatch") {
+    // Take what the hand holds and set it down on the table below the hand (thesis Figure 4.4).
+    Body* b = find(held_);
+    held_.clear();
+    if (b) {
+      b->position.z() = b->half.z();
+      if (const Body* table = body("table")) b->position.z() = table->top() + b->half.z();
+    }
+    return;
+  }
+  const std::string name = op.args.empty() || !op.args[0].value.symbol() ? std::string() : op.args[0].value.symbol()->name;
+  Body* b = find(name);
+  if (!b) throw std::invalid_argument(fmt::format("{}: there is no object '{}'", op.name, name));
+  if (name == held_) held_.clear();
+  if (op.name == "remove") {
+    bodies_.erase(bodies_.begin() + (b - bodies_.data()));
+    return;
+  }
+  const Value* by = op.arg("by");
+  const Value* to = op.arg("to");
+  const auto& e = (by ? by : to)->vector()->elements;
+  const Eigen::Vector3d v(e[0].value, e[1].value, e.size() > 2 ? e[2].value : 0.0);
+  if (by) b->position += v;
+  else b->position = {v.x(), v.y(), e.size() > 2 ? v.z() : b->position.z()};
+  if (e.size() == 2 || (by && v.z() == 0.0)) {
+    b->position.z() = 10.0;
+    drop(*b);
+  }
+}
+
+}  // namespace lam::kinematic

@@ -1,0 +1,105 @@
+#pragma once
+// The kinematic backend (`--backend kinematic`): like ros2_control's mock hardware, a world for
+// fast tests and dry runs of .act files, never the default and never a stand-in for the physics.
+//
+// - The arm reaches every commanded pose at once, but never through an object: whatever is below
+//   the hand (or below what it holds) stops it, and the arm's stiffness turns the blocked motion
+//   into an external force along z, as the impedance law would (eq. 2.13 with F_cmd).
+// - The hand's joints move at their commanded speed. Closing by velocity on an object within the
+//   fingers grips it after a short squeeze: the pads report force and the object moves with the
+//   hand. Opening lets it go; it drops onto whatever is below.
+// - Pressing on top of an object and moving sideways drags it along until it meets another one.
+// - Objects are boxes for geometry (their shape's bounding box, turned by their yaw); vision
+//   reports their positions with seeded Gaussian noise and their surface distances exactly.
+
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "lam/core/backend.hpp"
+
+namespace lam::kinematic {
+
+struct Body {
+  std::string name;
+  std::string cls;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< centre
+  double yaw = 0.0;
+  Eigen::Vector3d half = Eigen::Vector3d::Constant(0.01);  ///< half extents before the yaw
+  bool elongated = false;
+  bool open_top = false;  ///< a vessel: things can go inside
+  double wall = 0.0;
+
+  /// The half extents of the axis-aligned box around the body, its yaw applied.
+  Eigen::Vector3d box() const;
+  double top() const { return position.z() + half.z(); }
+  double bottom() const { return position.z() - half.z(); }
+};
+
+/// The distance between the surfaces of two bodies' boxes (0 when they touch or overlap).
+double surface_distance(const Body& a, const Body& b);
+
+class KinematicBackend : public Backend {
+ public:
+  KinematicBackend();
+  ~KinematicBackend() override;
+
+  void load(const WorldSpec& spec) override;
+  void step(double dt) override;
+  double time() const override { return time_; }
+  ArmDriver& arm() override;
+  HandDriver& hand() override;
+  Perception& perception() override;
+  std::vector<std::string> objects() const override;
+  std::optional<std::string> support_of(const std::string& object) const override;
+  void apply_fault(const Call& operation) override;
+
+  /// For tests: the true state.
+  const Body* body(const std::string& name) const;
+  const std::string& held() const { return held_; }
+
+  static constexpr double kStiffness = 1500.0;  ///< N/m, the arm's Cartesian stiffness along z
+  static constexpr double kMaxSpeed = 1.5;      ///< m/s, the fastest the hand moves
+
+ private:
+  class Arm;
+  class Hand;
+  class Vision;
+  friend class Arm;
+  friend class Hand;
+  friend class Vision;
+
+  Body* find(const std::string& name);
+  /// The highest surface under a footprint (x, y, half extents), ignoring some bodies.
+  double surface_below(const Eigen::Vector3d& centre, const Eigen::Vector3d& box, const std::string& ignore,
+                       std::string* on = nullptr) const;
+  void drop(Body& body);  ///< lets a body fall onto what is below it
+  void move_arm(double dt);
+  void move_hand(double dt);
+  void release();
+
+  std::vector<Body> bodies_;
+  double time_ = 0.0;
+  std::mt19937 rng_;
+  double position_noise_ = 0.0, yaw_noise_ = 0.0;
+
+  // Arm
+  motion::Pose ee_, commanded_;
+  Eigen::Vector3d force_cmd_ = Eigen::Vector3d::Zero(), external_ = Eigen::Vector3d::Zero(), velocity_ = Eigen::Vector3d::Zero();
+  std::string pressed_;  ///< the body the hand presses on from the top, if any
+
+  // Hand
+  std::vector<double> q_, q_target_, qdot_;
+  double q_speed_ = 0.5;
+  bool velocity_mode_ = false;
+  std::string held_;
+  Eigen::Vector3d held_offset_ = Eigen::Vector3d::Zero();
+  double closed_since_contact_ = 0.0, grip_angle_ = 0.0;
+
+  std::unique_ptr<Arm> arm_;
+  std::unique_ptr<Hand> hand_;
+  std::unique_ptr<Vision> vision_;
+};
+
+}  // namespace lam::kinematic
