@@ -106,12 +106,14 @@ void ActionExecutor::tick(double dt) {
         return;
       }
       state_ = EngineState::SelectPrimitive;
+      world_.enter_column(1);
       return;
     }
     case EngineState::GoToNextColumn:
       ++column_;
       primitive_ = 0;
       state_ = column_ + 1 >= action_.sec.columns() ? EngineState::Success : EngineState::SelectPrimitive;
+      world_.enter_column(static_cast<int>(column_) + 1);
       return;
     case EngineState::SelectPrimitive: {
       const auto& step = action_.steps[column_];
@@ -170,6 +172,7 @@ void ActionExecutor::tick(double dt) {
         column_ = c;
         primitive_ = 0;
         state_ = c + 1 == action_.sec.columns() ? EngineState::Success : EngineState::SelectPrimitive;
+        world_.enter_column(static_cast<int>(c) + 1);
         return;
       }
       fail(fmt::format("{}; after the recovery the relations match no column ({})", pending_cause_,

@@ -56,6 +56,9 @@ class ExecutionWorld {
   virtual bool tick_recovery(double dt) = 0;
   /// Takes a new picture of the scene (perception) before the relations are evaluated again.
   virtual void reperceive() = 0;
+  /// The engine now works in this column (1-based): at the start, after each change of column,
+  /// and where it resumes after a recovery. Forces exerted for a transition end here.
+  virtual void enter_column(int column) { (void)column; }
 };
 
 struct EngineConfig {

@@ -35,8 +35,13 @@ class PrimitiveContext {
   virtual const PerceivedObject* object(Role role, bool at_start = false) const = 0;
   /// The joint angles of one of the robot's preshapes; empty when it has none of that name.
   virtual std::vector<double> preshape(const std::string& name) const = 0;
-  /// The invocation's goal place, if it gave one.
+  /// Where arm_move(goal) takes the main object's centre: the invocation's `goal = (x, y)` on
+  /// the secondary object, or the main object's start moved by the action's `shift`.
   virtual std::optional<Eigen::Vector3d> goal() const = 0;
+  /// The preshape hand_preshape() uses without a shape: the `grasp` of the handled object's class.
+  virtual std::string default_preshape() const = 0;
+  /// The mean tactile force of every finger over the robot's threshold (thesis 2.1.2.2).
+  virtual bool grasped() const = 0;
 };
 
 class BOOST_SYMBOL_VISIBLE Primitive : public Component {
@@ -45,6 +50,8 @@ class BOOST_SYMBOL_VISIBLE Primitive : public Component {
   virtual PrimitiveStatus tick(PrimitiveContext& context, double dt) = 0;
   /// Ends the primitive now; it must leave the robot in a safe, still state.
   virtual void stop(PrimitiveContext& context) = 0;
+  /// Where the primitive is taking the end effector, for traces and plots; none by default.
+  virtual std::optional<Eigen::Vector3d> goal() const { return std::nullopt; }
 };
 
 }  // namespace lam

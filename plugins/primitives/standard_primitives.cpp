@@ -1,0 +1,275 @@
+#include "standard_primitives.hpp"
+
+#include <cmath>
+#include <optional>
+
+#include <fmt/format.h>
+
+#include "lam/core/motion/cartesian_dmp.hpp"
+#include "lam/core/motion/periodic.hpp"
+
+namespace lam::primitives {
+
+namespace {
+
+const Value* arg(const PrimitiveCall& c, std::string_view name) { return c.arg(name); }
+double number(const PrimitiveCall& c, std::string_view name, double fallback) {
+  const Value* v = arg(c, name);
+  return v && v->quantity() ? v->quantity()->value : fallback;
+}
+Eigen::Vector3d vector3(const PrimitiveCall& c, std::string_view name) {
+  const Value* v = arg(c, name);
+  if (!v || !v->vector()) return Eigen::Vector3d::Zero();
+  const auto& e = v->vector()->elements;
+  return {e.size() > 0 ? e[0].value : 0.0, e.size() > 1 ? e[1].value : 0.0, e.size() > 2 ? e[2].value : 0.0};
+}
+std::string symbol(const PrimitiveCall& c, std::string_view name, std::string fallback = {}) {
+  const Value* v = arg(c, name);
+  return v && v->symbol() ? v->symbol()->name : fallback;
+}
+
+/// Runs a Cartesian DMP to a goal pose, then lets the arm settle.
+class DmpMotion {
+ public:
+  void start(const motion::Pose& from, const motion::Pose& to, double duration, bool bulge, ArmDriver& arm) {
+    std::array<std::vector<double>, 3> weights;
+    if (bulge) weights[2] = motion::half_sine_weights(10, -30.0);
+    dmp_.emplace(from, to, duration, weights);
+    dmp_->join(from.position, arm.velocity());  // joining: continue the motion before
+    duration_ = duration;
+    goal_ = to.position;
+  }
+  PrimitiveStatus tick(ArmDriver& arm, double dt) {
+    arm.command_pose(dmp_->step(dt));
+    const bool settled = dmp_->time() >= duration_ && (dmp_->reached(1e-3) || dmp_->time() >= duration_ + 1.0);
+    return settled ? PrimitiveStatus::done() : PrimitiveStatus::running();
+  }
+  void hold(ArmDriver& arm) const { arm.command_pose(arm.pose()); }
+  const Eigen::Vector3d& goal() const { return goal_; }
+
+ private:
+  std::optional<motion::CartesianDmp> dmp_;
+  double duration_ = 1.0;
+  Eigen::Vector3d goal_ = Eigen::Vector3d::Zero();
+};
+
+class ArmMove : public Primitive {
+ public:
+  void start(const PrimitiveCall& call, PrimitiveContext& ctx) override {
+    error_.clear();
+    const std::string target = symbol(call, "target");
+    const bool initial = symbol(call, "pose", "current") == "initial";
+    Eigen::Vector3d point = kSafePosition;
+    double top = point.z();
+    if (target == "goal") {
+      const auto g = ctx.goal();
+      if (!g) {
+        error_ = "arm_move(goal): the invocation gives no goal and the action no shift";
+        return;
+      }
+      point = *g;
+      top = point.z();
+    } else if (target != "free") {
+      const auto role = role_from_name(target);
+      const PerceivedObject* o = role ? ctx.object(*role, initial) : nullptr;
+      if (!o) {
+        error_ = fmt::format("arm_move({}): the {} object is not seen", target, target);
+        return;
+      }
+      point = o->position;
+      top = o->top;
+    }
+    if (symbol(call, "from", "center") == "top") point.z() = top;
+    if (const std::string over = symbol(call, "over"); !over.empty()) {
+      const PerceivedObject* o = ctx.object(*role_from_name(over), false);
+      if (o) point = {o->position.x(), o->position.y(), top};
+    }
+    Eigen::Vector3d offset = vector3(call, "offset");
+    // away_from / toward: the offset's x axis along the line between the two objects.
+    for (const char* key : {"away_from", "toward"}) {
+      const std::string other = symbol(call, key);
+      if (other.empty()) continue;
+      const PerceivedObject* o = ctx.object(*role_from_name(other), false);
+      if (!o) continue;
+      Eigen::Vector3d dir = point - o->position;
+      if (std::string_view(key) == "toward") dir = -dir;
+      dir.z() = 0.0;
+      if (dir.norm() < 1e-9) continue;
+      dir.normalize();
+      const Eigen::Vector3d side(-dir.y(), dir.x(), 0.0);
+      offset = dir * offset.x() + side * offset.y() + Eigen::Vector3d::UnitZ() * offset.z();
+    }
+    motion::Pose goal = ctx.arm().pose();
+    goal.position = point + offset;
+    if (goal.position.head<2>().norm() > kReach) {
+      error_ = fmt::format("the goal ({:.2f}, {:.2f}, {:.2f}) m is out of reach: {:.2f} m from the base, the arm "
+                           "reaches {:.2f} m",
+                           goal.position.x(), goal.position.y(), goal.position.z(), goal.position.head<2>().norm(),
+                           kReach);
+      return;
+    }
+    const double distance = (goal.position - ctx.arm().pose().position).norm();
+    double duration = number(call, "duration", 0.0);
+    if (duration <= 0.0) duration = std::max(0.8, distance / 0.15);  // about 15 cm/s
+    motion_.start(ctx.arm().pose(), goal, duration, symbol(call, "dmp", "straight") == "half_sine", ctx.arm());
+  }
+  PrimitiveStatus tick(PrimitiveContext& ctx, double dt) override {
+    if (!error_.empty()) return PrimitiveStatus::failed(error_);
+    return motion_.tick(ctx.arm(), dt);
+  }
+  void stop(PrimitiveContext& ctx) override {
+    if (error_.empty()) motion_.hold(ctx.arm());
+  }
+  std::optional<Eigen::Vector3d> goal() const override {
+    if (!error_.empty()) return std::nullopt;
+    return motion_.goal();
+  }
+
+ private:
+  DmpMotion motion_;
+  std::string error_;
+};
+
+class ArmMovePeriodic : public Primitive {
+ public:
+  void start(const PrimitiveCall& call, PrimitiveContext& ctx) override {
+    motion_ = {ctx.arm().pose().position, vector3(call, "a"), vector3(call, "b"), number(call, "omega", 1.0)};
+    pose_ = ctx.arm().pose();
+    duration_ = number(call, "duration", motion_.period());
+    t_ = 0.0;
+  }
+  PrimitiveStatus tick(PrimitiveContext& ctx, double dt) override {
+    t_ += dt;
+    motion::Pose p = pose_;
+    p.position = motion_.at(t_);
+    ctx.arm().command_pose(p);
+    return t_ >= duration_ ? PrimitiveStatus::done() : PrimitiveStatus::running();
+  }
+  void stop(PrimitiveContext& ctx) override { ctx.arm().command_pose(ctx.arm().pose()); }
+
+ private:
+  motion::PeriodicMotion motion_;
+  motion::Pose pose_;
+  double duration_ = 1.0, t_ = 0.0;
+};
+
+class ArmRotate : public Primitive {
+ public:
+  void start(const PrimitiveCall& call, PrimitiveContext& ctx) override {
+    const Eigen::Vector3d axis = vector3(call, "axis").normalized();
+    const double angle = number(call, "angle", 0.0);
+    motion::Pose goal = ctx.arm().pose();
+    goal.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(angle, axis)) * goal.orientation;
+    double duration = number(call, "duration", 0.0);
+    if (duration <= 0.0) duration = std::max(0.8, std::abs(angle) / (M_PI / 3));  // 60°/s
+    motion_.start(ctx.arm().pose(), goal, duration, false, ctx.arm());
+  }
+  PrimitiveStatus tick(PrimitiveContext& ctx, double dt) override { return motion_.tick(ctx.arm(), dt); }
+  void stop(PrimitiveContext& ctx) override { motion_.hold(ctx.arm()); }
+
+ private:
+  DmpMotion motion_;
+};
+
+class ArmExert : public Primitive {
+ public:
+  void start(const PrimitiveCall& call, PrimitiveContext& ctx) override {
+    force_ = vector3(call, "force");
+    duration_ = number(call, "duration", 0.0);
+    t_ = 0.0;
+    ctx.arm().command_force(force_);
+  }
+  PrimitiveStatus tick(PrimitiveContext& ctx, double dt) override {
+    t_ += dt;
+    if (duration_ <= 0.0) return PrimitiveStatus::done();  // stays in effect for the transition
+    if (t_ < duration_) return PrimitiveStatus::running();
+    ctx.arm().command_force(Eigen::Vector3d::Zero());
+    return PrimitiveStatus::done();
+  }
+  void stop(PrimitiveContext& ctx) override {
+    if (duration_ > 0.0) ctx.arm().command_force(Eigen::Vector3d::Zero());
+  }
+
+ private:
+  Eigen::Vector3d force_ = Eigen::Vector3d::Zero();
+  double duration_ = 0.0, t_ = 0.0;
+};
+
+class HandPreshape : public Primitive {
+ public:
+  void start(const PrimitiveCall& call, PrimitiveContext& ctx) override {
+    const std::string shape = symbol(call, "shape", ctx.default_preshape());
+    q_ = ctx.preshape(shape);
+    error_ = q_.empty() ? fmt::format("the robot has no preshape '{}'", shape) : std::string();
+    if (error_.empty()) ctx.hand().command_positions(q_, 1.0);
+    t_ = 0.0;
+  }
+  PrimitiveStatus tick(PrimitiveContext& ctx, double dt) override {
+    if (!error_.empty()) return PrimitiveStatus::failed(error_);
+    t_ += dt;
+    const auto q = ctx.hand().positions();
+    double worst = 0.0;
+    for (std::size_t j = 0; j < q.size() && j < q_.size(); ++j) worst = std::max(worst, std::abs(q[j] - q_[j]));
+    return worst < 0.01 || t_ > 4.0 ? PrimitiveStatus::done() : PrimitiveStatus::running();
+  }
+  void stop(PrimitiveContext& ctx) override { ctx.hand().command_positions(ctx.hand().positions(), 1.0); }
+
+ private:
+  std::vector<double> q_;
+  std::string error_;
+  double t_ = 0.0;
+};
+
+/// Closes (grasp) or opens (release) the fingers by velocity until the pads say so.
+class HandMove : public Primitive {
+ public:
+  explicit HandMove(bool close) : close_(close) {}
+  void start(const PrimitiveCall& call, PrimitiveContext& ctx) override {
+    const double speed = number(call, "speed", 0.5) * (close_ ? 1.0 : -1.0);
+    std::vector<double> qdot(ctx.hand().positions().size(), speed);
+    if (!qdot.empty()) qdot[0] = 0.0;  // joint 0 turns fingers about the palm; it keeps the preshape
+    ctx.hand().command_velocities(qdot);
+    start_ = ctx.hand().positions();
+    t_ = 0.0;
+  }
+  PrimitiveStatus tick(PrimitiveContext& ctx, double dt) override {
+    t_ += dt;
+    const auto q = ctx.hand().positions();
+    const double moved = q.size() > 1 && start_.size() > 1 ? std::abs(q[1] - start_[1]) : 0.0;
+    if (close_ && ctx.grasped()) return finish(ctx);
+    if (!close_ && !ctx.grasped() && moved > 0.3) return finish(ctx);
+    const bool at_limit = q.size() > 1 && std::abs(q[1]) >= M_PI / 2 - 1e-6;
+    return at_limit || t_ > 5.0 ? finish(ctx) : PrimitiveStatus::running();
+  }
+  void stop(PrimitiveContext& ctx) override { ctx.hand().command_velocities(std::vector<double>(ctx.hand().positions().size(), 0.0)); }
+
+ private:
+  PrimitiveStatus finish(PrimitiveContext& ctx) {
+    stop(ctx);
+    return PrimitiveStatus::done();
+  }
+  bool close_;
+  std::vector<double> start_;
+  double t_ = 0.0;
+};
+
+}  // namespace
+
+std::unique_ptr<Primitive> make(const std::string& name) {
+  if (name == "arm_move") return std::make_unique<ArmMove>();
+  if (name == "arm_move_periodic") return std::make_unique<ArmMovePeriodic>();
+  if (name == "arm_rotate") return std::make_unique<ArmRotate>();
+  if (name == "arm_exert") return std::make_unique<ArmExert>();
+  if (name == "hand_preshape") return std::make_unique<HandPreshape>();
+  if (name == "hand_grasp") return std::make_unique<HandMove>(true);
+  if (name == "hand_release") return std::make_unique<HandMove>(false);
+  return nullptr;
+}
+
+void register_all(PluginRegistrar& registrar) {
+  const PrimitiveCatalog catalog = PrimitiveCatalog::standard();
+  for (const std::string& name : catalog.names())
+    registrar.add_primitive(*catalog.find(name), [name] { return make(name); });
+}
+
+}  // namespace lam::primitives
