@@ -51,7 +51,7 @@ expect run_unknown_task 2 "has no task 'c'" -- "$lamrun" "$tmp/two.act" c
 expect act_path         0 "^ok:" -- "$lamrun" --act-path actions check examples/chained.act
 expect act_path_after   0 "^$" -- "$lamrun" check --act-path actions --act-path robots examples/chained.act --quiet
 
-expect plugins_none     0 "No plugin components found" -- "$lamrun" plugins
+expect plugins_standard 0 "primitive +arm_move +.*liblam_primitives.so" -- "$lamrun" plugins
 expect plugins_found    0 "primitive +test_broken" -- "$lamrun" plugins --plugin-path "$test_plugins"
 expect plugins_refused  0 "liblam_test_wrong_version.so: built for plugin API version 999" -- "$lamrun" plugins --plugin-path "$test_plugins"
 printf 'action w {\n  category with_main_support / main_only\n  roles manipulator, main, main_support\n  sec {\n    manipulator, main : N T N\n    main, main_support : T T T\n  }\n  primitives {\n    1: test_broken()\n    2: arm_move(free)\n  }\n}\n' > "$tmp/wave.act"
