@@ -22,6 +22,8 @@ add_library(lam_core
   src/scene.cpp
   src/sec.cpp
   src/sec_extraction.cpp
+  src/task_runner.cpp
+  src/trace.cpp
   src/units.cpp
   src/validation.cpp
   src/value.cpp

@@ -314,7 +314,10 @@ void KinematicBackend::move_hand(double dt) {
         candidate = &b;
       }
     }
-    if (closing && candidate) {
+    // Only a grasp (closing by velocity) grips; a preshape that happens to close some joints
+    // does not.
+    const bool grasping = closing && velocity_mode_ && qdot_.size() > 1 && qdot_[1] > 0.0;
+    if (grasping && candidate) {
       closed_since_contact_ += std::max(0.0, q_[1] - flexion_before);
       if (closed_since_contact_ >= kSqueeze) {
         held_ = candidate->name;
@@ -323,7 +326,7 @@ void KinematicBackend::move_hand(double dt) {
         qdot_.assign(q_.size(), 0.0);  // the fingers stop on the object
         q_target_ = q_;
       }
-    } else if (!closing) {
+    } else if (!grasping) {
       closed_since_contact_ = 0.0;
     }
   } else if (opening && q_[1] < grip_angle_ - kLetGo) {

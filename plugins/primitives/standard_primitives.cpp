@@ -68,7 +68,8 @@ class ArmMove : public Primitive {
         return;
       }
       point = *g;
-      top = point.z();
+      const PerceivedObject* main = ctx.object(Role::main, true);
+      top = point.z() + (main ? main->top - main->position.z() : 0.0);  // main's top, once there
     } else if (target != "free") {
       const auto role = role_from_name(target);
       const PerceivedObject* o = role ? ctx.object(*role, initial) : nullptr;

@@ -44,7 +44,11 @@ expect version          0 "^lamrun [0-9]+\.[0-9]+\.[0-9]+" -- "$lamrun" --versio
 expect usage_error      2 "not expected|Extra|unknown|Could not|The following" -- "$lamrun" --no-such-option
 expect no_arguments     2 "Usage" -- "$lamrun"
 expect run_invalid_file 2 "unknown role 'mian'" -- "$lamrun" "$tmp/bad.act"
-expect run_not_built    2 "cannot run it" -- "$lamrun" examples/chained.act
+expect run_no_ode_yet   2 "no plugin provides the backend 'ode'; found: kinematic" -- "$lamrun" examples/chained.act
+expect run_kinematic    0 "chained: success in" -- "$lamrun" --backend kinematic --out "$tmp/run" examples/chained.act
+expect run_report       0 '"outcome": "success"' -- cat "$tmp/run/report.json"
+expect run_trace        0 "^t,action,column,primitive,ee_x,ee_y,ee_z,ee_qw,ee_qx,ee_qy,ee_qz,goal_x,goal_y,goal_z,hand_q0" -- head -1 "$tmp/run/trace.csv"
+expect run_json         0 '^\{"action":1,"actions":3' -- "$lamrun" --backend kinematic --json --out "$tmp/run2" examples/chained.act
 printf 'import "std.act"\nscene s { }\ntask a in s { }\ntask b in s { }\n' > "$tmp/two.act"
 expect run_which_task   2 "has 2 tasks; name the one to run" -- "$lamrun" "$tmp/two.act"
 expect run_unknown_task 2 "has no task 'c'" -- "$lamrun" "$tmp/two.act" c

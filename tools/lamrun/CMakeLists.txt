@@ -1,4 +1,5 @@
-add_executable(lamrun main.cpp commands.cpp)
-target_link_libraries(lamrun PRIVATE lam::dsl lam::core CLI11::CLI11 fmt::fmt lam_warnings)
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(lamrun main.cpp commands.cpp run.cpp)
+target_link_libraries(lamrun PRIVATE lam::dsl lam::core CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json lam_warnings)
 target_compile_definitions(lamrun PRIVATE LAM_VERSION="${PROJECT_VERSION}")
 install(TARGETS lamrun RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

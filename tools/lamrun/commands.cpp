@@ -194,33 +194,4 @@ int plugins(const CommonOptions& options) {
   return 0;
 }
 
-int run(const std::filesystem::path& file, const std::string& task_name, const CommonOptions& options) {
-  const dsl::LoadResult result = dsl::load_files({file}, load_options(options, false));
-  print_diagnostics(result.diagnostics);
-  if (!result.ok()) return 2;
-  const auto& tasks = result.program.tasks;
-  const Task* task = nullptr;
-  if (!task_name.empty()) {
-    task = result.program.find_task(task_name);
-    if (!task) {
-      std::vector<std::string> names;
-      for (const Task& t : tasks) names.push_back(t.name);
-      std::cerr << fmt::format("lamrun: {} has no task '{}'{}\n", file.string(), task_name,
-                               did_you_mean(task_name, names));
-      return 2;
-    }
-  } else if (tasks.size() == 1) {
-    task = &tasks.front();
-  } else {
-    std::cerr << fmt::format("lamrun: {} has {} tasks; name the one to run: lamrun {} TASK\n", file.string(),
-                             tasks.size(), file.string());
-    return 2;
-  }
-  std::cerr << fmt::format(
-      "lamrun: task '{}' is valid, but this build cannot run it: the execution engine and the "
-      "simulation backend are not part of lam {} yet (see README, 'What works today')\n",
-      task->name, LAM_VERSION);
-  return 2;
-}
-
 }  // namespace lam::tools

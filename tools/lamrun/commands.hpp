@@ -19,7 +19,18 @@ int list(const std::vector<std::filesystem::path>& files, const CommonOptions& o
 int show(const std::string& action, const std::vector<std::filesystem::path>& files, const CommonOptions& options);
 int fsm(const std::string& action, bool dot, const std::vector<std::filesystem::path>& files,
         const CommonOptions& options);
+/// The options only a run uses.
+struct RunOptions {
+  std::string backend = "ode";
+  std::string robot;  ///< --robot: the robot when the scene names none
+  std::string out;    ///< --out; default lam-out/<task>-<timestamp>/
+  unsigned seed = 1;
+  bool seed_given = false;
+  bool json = false;
+};
+
 int plugins(const CommonOptions& options);
-int run(const std::filesystem::path& file, const std::string& task, const CommonOptions& options);
+int run(const std::filesystem::path& file, const std::string& task, const CommonOptions& options,
+        const RunOptions& run_options);
 
 }  // namespace lam::tools

@@ -22,9 +22,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
 
   CommonOptions common;
-  std::string out_dir, backend = "ode";
-  unsigned seed = 1;
-  bool json = false;
+  RunOptions run_options;
   // The common options, on the main command and on every subcommand alike.
   auto add_common = [&](CLI::App& cmd) {
     cmd.add_option("--act-path", common.act_path, "a folder searched for imports and std.act (repeatable)")
@@ -38,10 +36,13 @@ int main(int argc, char** argv) {
         ->allow_extra_args(false)
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
     cmd.add_flag("-q,--quiet", common.quiet, "print nothing but errors");
-    cmd.add_option("--out", out_dir, "where a run writes trace.csv, report.json and plots")->type_name("DIR");
-    cmd.add_option("--seed", seed, "random seed of a run")->capture_default_str();
-    cmd.add_option("--backend", backend, "the world a run acts in")->capture_default_str();
-    cmd.add_flag("--json", json, "progress of a run as JSON lines");
+    cmd.add_option("--out", run_options.out, "where a run writes trace.csv and report.json "
+                                              "(default lam-out/TASK-TIMESTAMP)")->type_name("DIR");
+    cmd.add_option("--seed", run_options.seed, "random seed of a run (default: the scene's seed, else 1)");
+    cmd.add_option("--backend", run_options.backend, "the world a run acts in: ode, or kinematic for fast dry runs")
+        ->capture_default_str();
+    cmd.add_option("--robot", run_options.robot, "the robot, when the scene names none")->type_name("NAME");
+    cmd.add_flag("--json", run_options.json, "progress of a run as JSON lines");
   };
   add_common(app);
 
@@ -96,7 +97,8 @@ int main(int argc, char** argv) {
       std::cerr << app.help();
       return 2;
     }
-    return run(run_file, run_task, common);
+    run_options.seed_given = app.count("--seed") > 0;
+    return run(run_file, run_task, common, run_options);
   } catch (const std::exception& e) {
     std::cerr << "lamrun: internal error: " << e.what() << "\n";
     return 2;

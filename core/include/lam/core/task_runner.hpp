@@ -1,0 +1,81 @@
+#pragma once
+// Running a task (DESIGN §4, thesis 2.4.3): its actions one after the other on a backend, each
+// through the execution engine, with relations detected by the rules of thesis Table 2.3 from the
+// backend's sensors and vision, the faults of the task applied when they are due, and a trace
+// sampled for the report and plots. A failed action stops the task.
+
+#include <atomic>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lam/core/backend.hpp"
+#include "lam/core/engine.hpp"
+#include "lam/core/ontology.hpp"
+#include "lam/core/task.hpp"
+#include "lam/core/trace.hpp"
+
+namespace lam {
+
+using PrimitiveFactory = std::function<std::shared_ptr<Primitive>(const std::string& name)>;
+
+struct RunSettings {
+  double dt = 0.001;                ///< control tick, s
+  double sample_period = 0.01;      ///< trace sampling (100 Hz)
+  double action_time_limit = 300;   ///< simulated seconds an action may take
+  EngineConfig engine;
+  const std::atomic<bool>* stop = nullptr;  ///< set (e.g. by Ctrl-C) to end the run cleanly
+  /// Called at each change of action, column or primitive, and about once a simulated second.
+  std::function<void(const struct Progress&)> on_progress;
+};
+
+struct Progress {
+  int action = 0;  ///< 1-based
+  int actions = 0;
+  std::string action_id;
+  int column = 0;
+  int columns = 0;
+  std::string primitive;
+  double sim_time = 0.0;
+};
+
+struct ActionResult {
+  int index = 0;
+  std::string action;
+  std::map<std::string, std::string> bindings;  ///< role → object, supports inferred
+  std::string outcome = "not_run";              ///< success, failure, not_run
+  std::string reason;
+  int columns = 0;
+  int column_reached = 0;
+  std::vector<Recovery> recoveries;
+  double t_start = 0.0, t_end = 0.0;
+  SecMatrix sec_expected, sec_observed;
+  bool sec_match = false;
+};
+
+struct TaskResult {
+  std::string task;
+  bool success = false;
+  std::string reason;
+  double sim_time = 0.0;
+  bool interrupted = false;
+  std::vector<ActionResult> actions;
+};
+
+/// Everything a run needs besides the backend.
+struct RunInputs {
+  const Task* task = nullptr;
+  const Ontology* ontology = nullptr;
+  const ClassLibrary* classes = nullptr;
+  const Scene* scene = nullptr;
+  const RobotDecl* robot = nullptr;
+};
+
+/// Runs the task on a loaded backend. Never throws for a failing action; throws
+/// std::invalid_argument when the task cannot be set up (an action or object missing).
+TaskResult run_task(const RunInputs& inputs, Backend& backend, const PrimitiveFactory& primitives,
+                    const RunSettings& settings, Trace* trace = nullptr);
+
+}  // namespace lam

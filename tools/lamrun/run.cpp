@@ -1,0 +1,199 @@
+// lamrun FILE.act [TASK]: run a task on a backend, show progress, leave trace.csv and report.json.
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "lam/core/did_you_mean.hpp"
+#include "lam/core/plugin_registry.hpp"
+#include "lam/core/task_runner.hpp"
+#include "lam/dsl/load.hpp"
+
+namespace lam::tools {
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+void on_interrupt(int) { g_stop = true; }
+
+nlohmann::json sec_json(const SecMatrix& sec) {
+  nlohmann::json rows = nlohmann::json::array(), values = nlohmann::json::array();
+  for (const SecRow& r : sec.rows()) {
+    rows.push_back(std::string(role_name(r.pair.a)) + "," + std::string(role_name(r.pair.b)));
+    nlohmann::json v = nlohmann::json::array();
+    for (Rel x : r.values) v.push_back(std::string(1, to_char(x)));
+    values.push_back(v);
+  }
+  return {{"rows", rows}, {"values", values}};
+}
+
+nlohmann::json report_json(const TaskResult& r, const std::string& file, unsigned seed, const std::string& backend,
+                           double wall) {
+  nlohmann::json actions = nlohmann::json::array();
+  for (const ActionResult& a : r.actions) {
+    nlohmann::json recoveries = nlohmann::json::array();
+    for (const Recovery& rec : a.recoveries)
+      recoveries.push_back({{"column", rec.column}, {"cause", rec.cause}, {"resumed_at", rec.resumed_at}});
+    actions.push_back({{"index", a.index},
+                       {"action", a.action},
+                       {"bindings", a.bindings},
+                       {"outcome", a.outcome},
+                       {"reason", a.reason.empty() ? nlohmann::json(nullptr) : nlohmann::json(a.reason)},
+                       {"columns", a.columns},
+                       {"column_reached", a.outcome == "not_run" ? 0 : a.column_reached},
+                       {"retries", a.recoveries.size()},
+                       {"recoveries", recoveries},
+                       {"t_start", a.t_start},
+                       {"t_end", a.t_end},
+                       {"sec_expected", sec_json(a.sec_expected)},
+                       {"sec_observed", a.outcome == "not_run" ? nlohmann::json(nullptr) : sec_json(a.sec_observed)},
+                       {"sec_match", a.sec_match}});
+  }
+  return {{"task", r.task},
+          {"file", file},
+          {"seed", seed},
+          {"backend", backend},
+          {"outcome", r.success ? "success" : "failure"},
+          {"reason", r.reason.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.reason)},
+          {"sim_time", r.sim_time},
+          {"wall_time", wall},
+          {"real_time_factor", wall > 0 ? r.sim_time / wall : 0.0},
+          {"interrupted", r.interrupted},
+          {"actions", actions}};
+}
+
+std::string timestamp() {
+  const std::time_t now = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", std::localtime(&now));
+  return buf;
+}
+
+}  // namespace
+
+int run(const std::filesystem::path& file, const std::string& task_name, const CommonOptions& options,
+        const RunOptions& run_options) {
+  dsl::LoadOptions load;
+  load.act_path.insert(load.act_path.begin(), options.act_path.begin(), options.act_path.end());
+  PluginRegistry registry;
+  registry.load_from(PluginRegistry::search_path(options.plugin_path));
+  const PrimitiveCatalog found = registry.primitives();
+  for (const std::string& name : found.names()) load.primitives.add(*found.find(name));
+  const dsl::LoadResult loaded = dsl::load_files({file}, load);
+  for (const dsl::Diagnostic& d : loaded.diagnostics) std::cerr << dsl::format(d);
+  if (!loaded.ok()) return 2;
+  const dsl::Program& program = loaded.program;
+
+  const Task* task = nullptr;
+  if (!task_name.empty()) {
+    task = program.find_task(task_name);
+    if (!task) {
+      std::vector<std::string> names;
+      for (const Task& t : program.tasks) names.push_back(t.name);
+      std::cerr << fmt::format("lamrun: {} has no task '{}'{}\n", file.string(), task_name, did_you_mean(task_name, names));
+      return 2;
+    }
+  } else if (program.tasks.size() == 1) {
+    task = &program.tasks.front();
+  } else {
+    std::cerr << fmt::format("lamrun: {} has {} tasks; name the one to run: lamrun {} TASK\n", file.string(),
+                             program.tasks.size(), file.string());
+    return 2;
+  }
+  const Scene& scene = program.scenes.at(task->scene);
+  const std::string robot_name = !run_options.robot.empty() ? run_options.robot : scene.robot.value_or("");
+  if (robot_name.empty()) {
+    std::cerr << fmt::format("lamrun: scene {} has no robot; add `robot NAME` to it or pass --robot NAME\n", scene.name);
+    return 2;
+  }
+  auto robot = program.robots.find(robot_name);
+  if (robot == program.robots.end()) {
+    std::cerr << fmt::format("lamrun: no robot '{}' is declared\n", robot_name);
+    return 2;
+  }
+  unsigned seed = run_options.seed;
+  if (!run_options.seed_given && scene.properties.count("seed"))
+    seed = static_cast<unsigned>(scene.properties.at("seed").quantity()->value);
+
+  std::shared_ptr<Backend> backend;
+  try {
+    backend = registry.create_as<Backend>(ComponentKind::backend, run_options.backend);
+    backend->load({&scene, &program.classes, &robot->second, seed});
+  } catch (const std::exception& e) {
+    std::cerr << "lamrun: " << e.what() << "\n";
+    return 2;
+  }
+
+  const bool tty = ::isatty(STDOUT_FILENO) != 0;
+  RunSettings settings;
+  settings.stop = &g_stop;
+  if (!options.quiet) {
+    settings.on_progress = [&](const Progress& p) {
+      if (run_options.json) {
+        std::cout << nlohmann::json{{"action", p.action}, {"actions", p.actions}, {"id", p.action_id},
+                                    {"column", p.column}, {"columns", p.columns}, {"primitive", p.primitive},
+                                    {"sim_time", p.sim_time}}
+                         .dump()
+                  << std::endl;
+      } else {
+        const std::string line = fmt::format("[{}/{}] {:<18} column {}/{}  {:<20} t = {:7.2f} s", p.action, p.actions,
+                                             p.action_id, p.column, p.columns, p.primitive, p.sim_time);
+        std::cout << (tty ? "\r\033[K" + line : line + "\n") << std::flush;
+      }
+    };
+  }
+  std::signal(SIGINT, on_interrupt);
+  Trace trace;
+  const auto wall_start = std::chrono::steady_clock::now();
+  TaskResult result;
+  try {
+    result = run_task({task, &program.ontology, &program.classes, &scene, &robot->second}, *backend,
+                      [&](const std::string& name) { return registry.create_as<Primitive>(ComponentKind::primitive, name); },
+                      settings, &trace);
+  } catch (const std::exception& e) {
+    std::cerr << "\nlamrun: " << e.what() << "\n";
+    return 2;
+  }
+  std::signal(SIGINT, SIG_DFL);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  if (tty && !options.quiet && !run_options.json) std::cout << "\n";
+
+  const std::filesystem::path out = !run_options.out.empty()
+                                        ? std::filesystem::path(run_options.out)
+                                        : std::filesystem::path("lam-out") / (task->name + "-" + timestamp());
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) {
+    std::cerr << fmt::format("lamrun: cannot create {}: {}\n", out.string(), ec.message());
+    return 2;
+  }
+  std::ofstream(out / "report.json") << report_json(result, file.string(), seed, run_options.backend, wall).dump(2) << "\n";
+  std::ofstream csv(out / "trace.csv");
+  trace.write_csv(csv);
+
+  if (!options.quiet) {
+    std::cout << fmt::format("\n{:<3} {:<18} {:<9} {:>9} {:>8}  {}\n", "#", "action", "outcome", "duration", "retries",
+                             "SEC as defined");
+    for (const ActionResult& a : result.actions)
+      std::cout << fmt::format("{:<3} {:<18} {:<9} {:>8.1f}s {:>8}  {}\n", a.index, a.action, a.outcome,
+                               a.t_end - a.t_start, a.recoveries.size(),
+                               a.outcome == "not_run" ? "-" : a.sec_match ? "yes" : "no");
+    std::cout << fmt::format("\n{}: {} in {:.1f} s simulated, {:.2f} s wall ({:.0f}x real time). Output: {}\n",
+                             task->name, result.success ? "success" : "FAILURE", result.sim_time, wall,
+                             wall > 0 ? result.sim_time / wall : 0.0, out.string());
+    if (!result.success) std::cout << result.reason << "\n";
+  }
+  return result.success ? 0 : 1;
+}
+
+}  // namespace lam::tools
