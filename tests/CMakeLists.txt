@@ -57,3 +57,6 @@ add_test(NAME plugin_template_builds_against_the_installed_package
 
 lam_test_program(kinematic_tests plugins/kinematic/kinematic_backend_test.cpp)
 target_link_libraries(kinematic_tests PRIVATE lam_kinematic)
+
+lam_test_program(integration_tests integration/kinematic_run_test.cpp)
+target_link_libraries(integration_tests PRIVATE lam_kinematic lam_primitives)

@@ -52,6 +52,17 @@ class ActionWorld : public ExecutionWorld, public PrimitiveContext {
     grasp_threshold_ = robot_number(*in.robot, "grasp_threshold", 0.5);
     contact_threshold_ = robot_number(*in.robot, "contact_threshold", 3.0);
     for (const SecRow& r : action.sec.rows()) rows_.push_back({r.pair, object_of(r.pair.a), object_of(r.pair.b)});
+    // Rows that describe one object pair (same-object roles, or roles bound to one object) are
+    // one relation: detect it with all their rules together.
+    for (const Row& r : rows_) {
+      std::vector<int> rules;
+      for (const Row& o : rows_) {
+        const bool same = (o.a == r.a && o.b == r.b) || (o.a == r.b && o.b == r.a);
+        const RowRules* own = action.rules_for(o.pair);
+        if (same && own) rules.insert(rules.end(), own->rules.begin(), own->rules.end());
+      }
+      pair_rules_.push_back(std::move(rules));
+    }
     snapshot_ = backend_.perception().perceive();
     initial_ = snapshot_;
     relations_ = vision_relations();
@@ -60,7 +71,8 @@ class ActionWorld : public ExecutionWorld, public PrimitiveContext {
   // ---- ExecutionWorld
   std::vector<Rel> relations() override { return relations_; }
   void start_primitive(const PrimitiveCall& call) override {
-    snapshot_ = backend_.perception().perceive();
+    // Primitives aim at the objects as last pictured (at the start, or after a recovery): as in
+    // the thesis, an object moved meanwhile is missed, and the error handling takes a new picture.
     running_ = primitive(call.name);
     primitive_name_ = call.name;
     running_->start(call, *this);
@@ -144,7 +156,12 @@ class ActionWorld : public ExecutionWorld, public PrimitiveContext {
                          : action_.params.count("shift") ? &action_.params.at("shift") : nullptr;
     if (!shift || !shift->vector()) return std::nullopt;
     const auto& e = shift->vector()->elements;
-    return main->position + Eigen::Vector3d(e[0].value, e.size() > 1 ? e[1].value : 0.0, e.size() > 2 ? e[2].value : 0.0);
+    // Where main started, moved by the shift, standing on the secondary (or its own support).
+    const PerceivedObject* on = object(Role::secondary, false);
+    if (!on) on = object(Role::main_support, false);
+    Eigen::Vector3d g = main->position + Eigen::Vector3d(e[0].value, e.size() > 1 ? e[1].value : 0.0, 0.0);
+    g.z() = (on ? on->top : main->position.z() - half_height) + half_height + (e.size() > 2 ? e[2].value : 0.0);
+    return g;
   }
   std::string default_preshape() const override {
     auto it = objects_.find(action_.handled());
@@ -239,20 +256,20 @@ class ActionWorld : public ExecutionWorld, public PrimitiveContext {
         continue;
       }
       if (relations_[i] == Rel::A) relations_[i] = Rel::N;  // it came back
-      const RowRules* rules = action_.rules_for(r.pair);
       RelationInput input;
       input.flags = flags;
       const PerceivedObject* a = r.a == kHand ? nullptr : find(now, r.a);
       const PerceivedObject* b = find(now, r.b);
       input.manip_distance_a = a ? point_distance(ee, *a) : 0.0;
       input.manip_distance_b = b ? point_distance(ee, *b) : 1e9;
-      if (r.a != kHand) {
+      if (r.a == kHand) {
+        input.object_distance = input.manip_distance_b;  // vision sees the hand as an object too
+      } else {
         input.object_distance = backend_.perception().surface_distance(r.a, r.b);
         input.manip_a = hand_relation(r.a);
         input.manip_b = hand_relation(r.b);
       }
-      const std::vector<int> none;
-      relations_[i] = apply_rules(relations_[i], rules ? rules->rules : none, input, d_);
+      relations_[i] = apply_rules(relations_[i], pair_rules_[i], input, d_);
     }
   }
 
@@ -311,6 +328,7 @@ class ActionWorld : public ExecutionWorld, public PrimitiveContext {
   RuleThresholds d_;
   double grasp_threshold_ = 0.5, contact_threshold_ = 3.0;
   std::vector<Row> rows_;
+  std::vector<std::vector<int>> pair_rules_;  // per row: the rules of every row of its object pair
   std::vector<Rel> relations_;
   std::vector<PerceivedObject> snapshot_, initial_;
   std::map<std::string, std::shared_ptr<Primitive>> cache_;
@@ -409,7 +427,15 @@ TaskResult run_task(const RunInputs& in, Backend& backend, const PrimitiveFactor
     r.t_end = backend.time();
     r.column_reached = engine.current_column();
     r.recoveries = engine.recoveries();
-    r.sec_observed = extract_sec(engine.observed());
+    // The rows the action does not care about change as they please (the hand brushing the box
+    // next to it); they make no states of their own.
+    RelationSeries observed = engine.observed();
+    for (auto& sample : observed.samples) {
+      for (std::size_t k = 0; k < sample.size() && k < action->sec.rows().size(); ++k) {
+        if (action->sec.rows()[k].type() == RowType::dont_care) sample[k] = Rel::Any;
+      }
+    }
+    r.sec_observed = extract_sec(observed);
     r.sec_match = compare_sec(action->sec, r.sec_observed).equal;
     if (engine.state() == EngineState::Success) {
       r.outcome = "success";

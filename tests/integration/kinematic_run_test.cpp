@@ -1,0 +1,152 @@
+// Library actions run by the engine on the kinematic backend (issue: engine tests on mock
+// hardware): nominal runs end in Success with the SEC they define; faults are recovered from;
+// an impossible action fails after the retry bound with its reason.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "kinematic_backend.hpp"
+#include "lam/core/task_runner.hpp"
+#include "lam/dsl/load.hpp"
+#include "standard_primitives.hpp"
+
+namespace lam {
+namespace {
+
+using ::testing::HasSubstr;
+
+struct Run {
+  dsl::LoadResult program;
+  TaskResult result;
+  kinematic::KinematicBackend backend;
+};
+
+/// Runs the task `t` of a file made of std.act, a scene with these items, and the task's lines.
+std::unique_ptr<Run> run(const std::string& scene_items, const std::string& task_lines) {
+  auto r = std::make_unique<Run>();
+  dsl::LoadOptions options;
+  options.act_path = {"actions", "robots"};
+  r->program = dsl::load_source("import \"std.act\"\nscene s {\n  robot lwr_sdh\n  noise = 1 mm\n" + scene_items +
+                                    "\n}\ntask t in s {\n" + task_lines + "\n}\n",
+                                "run.act", options);
+  std::string text;
+  for (const auto& d : r->program.diagnostics) text += dsl::format(d);
+  if (!r->program.ok()) throw std::runtime_error(text);
+  const dsl::Program& p = r->program.program;
+  const Scene& scene = p.scenes.at("s");
+  r->backend.load({&scene, &p.classes, &p.robots.at("lwr_sdh"), 3});
+  RunSettings settings;
+  r->result = run_task({&p.tasks.front(), &p.ontology, &p.classes, &scene, &p.robots.at("lwr_sdh")}, r->backend,
+                       [](const std::string& name) { return std::shared_ptr<Primitive>(primitives::make(name)); },
+                       settings);
+  return r;
+}
+
+std::string describe(const TaskResult& t) {
+  std::string out = t.reason;
+  for (const ActionResult& a : t.actions) out += "\n  " + a.action + ": " + a.outcome + " " + a.reason;
+  return out;
+}
+
+void expect_success(const Run& r) {
+  EXPECT_TRUE(r.result.success) << describe(r.result);
+  for (const ActionResult& a : r.result.actions) {
+    EXPECT_EQ(a.outcome, "success") << a.action << ": " << a.reason;
+    EXPECT_TRUE(a.sec_match) << a.action << " produced\n" << to_string(a.sec_observed) << "instead of\n"
+                             << to_string(a.sec_expected);
+    EXPECT_TRUE(a.recoveries.empty()) << a.action;
+  }
+}
+
+// ---- thesis Table 2.6's benchmark actions that need no tool physics
+
+TEST(KinematicRun, PickAndPlace) {
+  expect_success(*run("object a : red_apple at (0.5, 0.0)", "pick_and_place(main = a, primary = table, secondary = table, goal = (0.5, 0.2))"));
+}
+TEST(KinematicRun, PushWithGrasp) { expect_success(*run("object a : orange at (0.5, 0.0)", "push_with_grasp(main = a)")); }
+TEST(KinematicRun, PushByHolding) { expect_success(*run("object b : box at (0.5, 0.0)", "push_by_holding(main = b)")); }
+TEST(KinematicRun, Poke) { expect_success(*run("object b : box at (0.5, 0.0)", "poke(main = b)")); }
+TEST(KinematicRun, PutOnTop) {
+  expect_success(*run("object a : red_apple at (0.45, -0.2)\nobject b : box at (0.55, 0.1)",
+                      "put_on_top(main = a, primary = table, secondary = b)"));
+}
+TEST(KinematicRun, TakeDown) {
+  expect_success(*run("object b : box at (0.55, 0.1)\nobject a : red_apple at (0.55, 0.1)",
+                      "take_down(main = a, primary = b, secondary = table)"));
+}
+TEST(KinematicRun, PushApart) {
+  expect_success(*run("object b : box at (0.5, 0.0)\nobject a : green_apple at (0.5, 0.1)",
+                      "push_apart(main = a, primary = b)"));
+}
+TEST(KinematicRun, PushTogether) {
+  expect_success(*run("object b : box at (0.5, 0.0)\nobject a : green_apple at (0.5, 0.2)",
+                      "push_together(main = a, secondary = b)"));
+}
+
+// ---- the thesis's first chained scenario (Figure 2.22)
+
+TEST(KinematicRun, TheChainedScenarioOfFigure2_22) {
+  const auto r = run("object box1 : box at (0.55, 0.10)\nobject red : red_apple at (0.55, 0.10)\n"
+                     "object green : green_apple at (0.45, -0.20)",
+                     "take_down(main = red, primary = box1, secondary = table, goal = (0.45, 0.25))\n"
+                     "push_by_holding(main = box1, goal = (0.60, 0.05))\n"
+                     "put_on_top(main = green, primary = table, secondary = box1)");
+  expect_success(*r);
+  EXPECT_EQ(r->backend.support_of("green"), "box1");
+  EXPECT_EQ(r->backend.support_of("red"), "table");
+  EXPECT_NEAR(r->backend.body("box1")->position.y(), 0.05, 0.01);
+}
+
+// ---- error handling (thesis 4.1, Figures 4.1 and 4.4)
+
+TEST(KinematicRun, AGraspThatMissesIsRecovered) {
+  // The apple is moved while the hand approaches it: the grasp closes on nothing.
+  const auto r = run("object a : red_apple at (0.5, 0.0)\nobject b : box at (0.55, 0.25)",
+                     "put_on_top(main = a, primary = table, secondary = b)\n"
+                     "fault when action 1 column 1 : move(a, by = (0, -10 cm, 0))");
+  ASSERT_TRUE(r->result.success) << describe(r->result);
+  const ActionResult& a = r->result.actions[0];
+  ASSERT_GE(a.recoveries.size(), 1u);
+  EXPECT_EQ(a.recoveries[0].column, 1);
+  EXPECT_EQ(a.recoveries[0].resumed_at, 1);
+  EXPECT_THAT(a.recoveries[0].cause, HasSubstr("relation 'manipulator, main' is N, column 2 expects T"))
+      << a.recoveries[0].cause;
+  EXPECT_EQ(r->backend.support_of("a"), "b");
+}
+
+TEST(KinematicRun, AnObjectTakenFromTheHandIsRecovered) {
+  const auto r = run("object a : red_apple at (0.5, 0.0)\nobject b : box at (0.55, 0.25)",
+                     "put_on_top(main = a, primary = table, secondary = b)\n"
+                     "fault when action 1 column 3 : snatch()");
+  ASSERT_TRUE(r->result.success) << describe(r->result);
+  const ActionResult& a = r->result.actions[0];
+  ASSERT_GE(a.recoveries.size(), 1u);
+  EXPECT_EQ(a.recoveries[0].column, 3);
+  EXPECT_EQ(a.recoveries[0].resumed_at, 1);
+  EXPECT_THAT(a.recoveries[0].cause, HasSubstr("relation 'manipulator, main' changed to N in column 3"));
+  EXPECT_EQ(r->backend.support_of("a"), "b");
+}
+
+TEST(KinematicRun, AnImpossibleActionFailsAfterTheRetryBoundWithItsReason) {
+  // Nothing can be put on top of an object that is not there: the box is removed first.
+  const auto r = run("object a : red_apple at (0.5, 0.0)\nobject b : box at (0.55, 0.25)",
+                     "put_on_top(main = a, primary = table, secondary = b)\n"
+                     "fault when action 1 column 3 : remove(b)");
+  ASSERT_FALSE(r->result.success);
+  const ActionResult& a = r->result.actions[0];
+  EXPECT_EQ(a.outcome, "failure");
+  EXPECT_THAT(a.reason, HasSubstr("action put_on_top:"));
+  EXPECT_THAT(r->result.reason, HasSubstr("action 1 (put_on_top) failed"));
+}
+
+TEST(KinematicRun, AFailedActionStopsTheTask) {
+  const auto r = run("object a : red_apple at (0.5, 0.0)\nobject b : box at (0.55, 0.25)",
+                     "put_on_top(main = a, primary = table, secondary = b)\npoke(main = b)\n"
+                     "fault when action 1 column 3 : remove(b)");
+  ASSERT_EQ(r->result.actions.size(), 2u);
+  EXPECT_EQ(r->result.actions[0].outcome, "failure");
+  EXPECT_EQ(r->result.actions[1].outcome, "not_run");
+}
+
+}  // namespace
+}  // namespace lam
