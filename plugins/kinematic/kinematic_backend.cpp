@@ -159,8 +159,9 @@ double KinematicBackend::surface_below(const Eigen::Vector3d& centre, const Eige
     const Eigen::Vector3d bb = b.box();
     if (!overlaps_xy(centre, box, b.position, bb)) continue;
     double top = b.top();
-    // Something that fits through a vessel's opening rests on its inner bottom.
-    if (b.open_top && std::abs(centre.x() - b.position.x()) + box.x() <= bb.x() - b.wall &&
+    // Something that fits through a vessel's opening rests on its inner bottom; the palm of an
+    // empty hand does not reach in (the fingers stop at the rim).
+    if (b.open_top && box.z() > 0.0 && std::abs(centre.x() - b.position.x()) + box.x() <= bb.x() - b.wall &&
         std::abs(centre.y() - b.position.y()) + box.y() <= bb.y() - b.wall)
       top = b.bottom() + b.wall;
     if (b.bottom() >= centre.z() + box.z() - 1e-6) continue;  // above the probe, not below it

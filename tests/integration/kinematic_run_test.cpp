@@ -150,3 +150,51 @@ TEST(KinematicRun, AFailedActionStopsTheTask) {
 
 }  // namespace
 }  // namespace lam
+
+// ---- the rest of the library, where the kinematic world can show it. Not here yet, because the
+// mock world lacks what they need: stir, shake, put_over (vessels held by the rim and moved in
+// circles), pick_apart, break_off (pulling a part out of a group), drop (a fall takes no time
+// here), and the actions whose relations change by object physics: cut_away, load, pipette,
+// unload, pour.
+namespace lam {
+namespace {
+
+TEST(KinematicRunLibrary, Punch) { expect_success(*run("object b : box at (0.5, 0.0)", "punch(main = b)")); }
+TEST(KinematicRunLibrary, Flick) { expect_success(*run("object b : box at (0.5, 0.0)", "flick(main = b)")); }
+TEST(KinematicRunLibrary, Rotate) { expect_success(*run("object b : box at (0.5, 0.0)", "rotate(main = b)")); }
+TEST(KinematicRunLibrary, Align) { expect_success(*run("object b : box at (0.5, 0.0)", "align(main = b)")); }
+TEST(KinematicRunLibrary, Cut) {
+  expect_success(*run("object k : yellow_knife at (0.45, -0.25)\nobject board : cutting_board at (0.55, 0.1)\n"
+                      "object c : cucumber at (0.55, 0.1)", "cut(tool = k, main = c)"));
+}
+TEST(KinematicRunLibrary, Chop) {
+  expect_success(*run("object k : red_knife at (0.45, -0.25)\nobject board : cutting_board at (0.55, 0.1)\n"
+                      "object c : carrot at (0.55, 0.1)", "chop(tool = k, main = c)"));
+}
+TEST(KinematicRunLibrary, PushFromTo) {
+  expect_success(*run("object p : box at (0.5, -0.1)\nobject a : green_apple at (0.5, 0.0)\nobject s : small_cube at (0.5, 0.3)",
+                      "push_from_to(main = a, primary = p, secondary = s)"));
+}
+TEST(KinematicRunLibrary, Invert) {
+  expect_success(*run("object c : blue_cup at (0.5, 0.0)", "invert(main = c, primary = table, secondary = table)"));
+}
+TEST(KinematicRunLibrary, Lay) {
+  expect_success(*run("object b : banana at (0.45, -0.2)\nobject p : gray_board at (0.55, 0.15)",
+                      "lay(main = b, primary = table, secondary = p)"));
+}
+TEST(KinematicRunLibrary, Insert) {
+  expect_success(*run("object k : red_knife at (0.45, -0.2)\nobject c : yellow_cup at (0.55, 0.15)",
+                      "insert(main = k, primary = table, secondary = c)"));
+}
+TEST(KinematicRunLibrary, Screw) {
+  // A lid (the small cube) onto a box: the kinematic world has no threads, only contact.
+  expect_success(*run("object l : small_cube at (0.45, -0.2)\nobject b : box at (0.55, 0.15)",
+                      "screw(main = l, primary = table, secondary = b)"));
+}
+TEST(KinematicRunLibrary, Unscrew) {
+  expect_success(*run("object b : box at (0.55, 0.15)\nobject l : small_cube at (0.55, 0.15)",
+                      "unscrew(main = l, primary = b, secondary = table)"));
+}
+
+}  // namespace
+}  // namespace lam
