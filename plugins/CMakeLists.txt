@@ -1,2 +1,3 @@
 add_subdirectory(kinematic)
 add_subdirectory(primitives)
+add_subdirectory(sensors)

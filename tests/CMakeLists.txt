@@ -59,4 +59,7 @@ lam_test_program(kinematic_tests plugins/kinematic/kinematic_backend_test.cpp)
 target_link_libraries(kinematic_tests PRIVATE lam_kinematic)
 
 lam_test_program(integration_tests integration/kinematic_run_test.cpp)
-target_link_libraries(integration_tests PRIVATE lam_kinematic lam_primitives)
+target_link_libraries(integration_tests PRIVATE lam_kinematic lam_primitives lam_sensors)
+
+lam_test_program(sensor_tests plugins/sensors/standard_sensors_test.cpp)
+target_link_libraries(sensor_tests PRIVATE lam_sensors)

@@ -45,12 +45,11 @@ double point_distance(const Eigen::Vector3d& p, const PerceivedObject& o) {
 class ActionWorld : public ExecutionWorld, public PrimitiveContext {
  public:
   ActionWorld(const ActionDef& action, const std::map<Role, std::string>& objects, const Invocation& inv,
-              const RunInputs& in, Backend& backend, const PrimitiveFactory& primitives, const RunSettings& settings,
-              Trace* trace, int index, double& next_sample)
+              const RunInputs& in, Backend& backend, const PrimitiveFactory& primitives, const SensorSet& sensors,
+              const RunSettings& settings, Trace* trace, int index, double& next_sample)
       : action_(action), objects_(objects), inv_(inv), in_(in), backend_(backend), primitives_(primitives),
-        settings_(settings), trace_(trace), index_(index), next_sample_(next_sample), d_(thresholds(*in.robot)) {
-    grasp_threshold_ = robot_number(*in.robot, "grasp_threshold", 0.5);
-    contact_threshold_ = robot_number(*in.robot, "contact_threshold", 3.0);
+        sensors_(sensors), settings_(settings), trace_(trace), index_(index), next_sample_(next_sample),
+        d_(thresholds(*in.robot)) {
     for (const SecRow& r : action.sec.rows()) rows_.push_back({r.pair, object_of(r.pair.a), object_of(r.pair.b)});
     // Rows that describe one object pair (same-object roles, or roles bound to one object) are
     // one relation: detect it with all their rules together.
@@ -171,20 +170,7 @@ class ActionWorld : public ExecutionWorld, public PrimitiveContext {
                                                                     : in_.classes->property(o->cls, "grasp");
     return grasp && grasp->symbol() ? grasp->symbol()->name : "power";
   }
-  bool grasped() const override {
-    const auto pads = backend_.hand().tactile();
-    const auto fingers = backend_.hand().pad_fingers();
-    std::map<int, std::pair<double, int>> sum;
-    for (std::size_t i = 0; i < pads.size() && i < fingers.size(); ++i) {
-      sum[fingers[i]].first += pads[i];
-      sum[fingers[i]].second += 1;
-    }
-    if (sum.empty()) return false;
-    for (const auto& [finger, s] : sum) {
-      if (s.first / s.second <= grasp_threshold_) return false;  // every finger must feel it
-    }
-    return true;
-  }
+  bool grasped() const override { return sensors_.grasped->read(backend_.arm(), backend_.hand()); }
 
   const std::string& primitive_name() const { return primitive_name_; }
   double time() const { return backend_.time(); }
@@ -216,7 +202,7 @@ class ActionWorld : public ExecutionWorld, public PrimitiveContext {
     cache_[name] = made;
     return made;
   }
-  bool contact_z() const { return std::abs(backend_.arm().external_force().z()) > contact_threshold_; }
+  bool contact_z() const { return sensors_.contact_z->read(backend_.arm(), backend_.hand()); }
 
   /// Relations from vision alone, as before and after an action (thesis 2.1.2.2).
   std::vector<Rel> vision_relations() const {
@@ -321,12 +307,12 @@ class ActionWorld : public ExecutionWorld, public PrimitiveContext {
   const RunInputs& in_;
   Backend& backend_;
   const PrimitiveFactory& primitives_;
+  const SensorSet& sensors_;
   const RunSettings& settings_;
   Trace* trace_;
   int index_;
   double& next_sample_;
   RuleThresholds d_;
-  double grasp_threshold_ = 0.5, contact_threshold_ = 3.0;
   std::vector<Row> rows_;
   std::vector<std::vector<int>> pair_rules_;  // per row: the rules of every row of its object pair
   std::vector<Rel> relations_;
@@ -363,7 +349,8 @@ std::map<Role, std::string> bind(const ActionDef& action, const Invocation& inv,
 }  // namespace
 
 TaskResult run_task(const RunInputs& in, Backend& backend, const PrimitiveFactory& primitives,
-                    const RunSettings& settings, Trace* trace) {
+                    const SensorSet& sensors, const RunSettings& settings, Trace* trace) {
+  if (!sensors.grasped || !sensors.contact_z) throw std::invalid_argument("the run needs the grasped and contact_z sensors");
   TaskResult result;
   result.task = in.task->name;
   const int count = static_cast<int>(in.task->invocations.size());
@@ -399,7 +386,7 @@ TaskResult run_task(const RunInputs& in, Backend& backend, const PrimitiveFactor
     r.t_start = backend.time();
     r.sec_expected = action->sec;
 
-    ActionWorld world(*action, objects, inv, in, backend, primitives, settings, trace, i + 1, next_sample);
+    ActionWorld world(*action, objects, inv, in, backend, primitives, sensors, settings, trace, i + 1, next_sample);
     ActionExecutor engine(*action, world, settings.engine);
     int last_column = 0;
     std::string last_primitive;

@@ -9,6 +9,7 @@
 #include "lam/core/task_runner.hpp"
 #include "lam/dsl/load.hpp"
 #include "standard_primitives.hpp"
+#include "standard_sensors.hpp"
 
 namespace lam {
 namespace {
@@ -36,9 +37,12 @@ std::unique_ptr<Run> run(const std::string& scene_items, const std::string& task
   const Scene& scene = p.scenes.at("s");
   r->backend.load({&scene, &p.classes, &p.robots.at("lwr_sdh"), 3});
   RunSettings settings;
+  SensorSet sensors{sensors::make("grasped"), sensors::make("contact_z")};
+  sensors.grasped->configure(p.robots.at("lwr_sdh"));
+  sensors.contact_z->configure(p.robots.at("lwr_sdh"));
   r->result = run_task({&p.tasks.front(), &p.ontology, &p.classes, &scene, &p.robots.at("lwr_sdh")}, r->backend,
                        [](const std::string& name) { return std::shared_ptr<Primitive>(primitives::make(name)); },
-                       settings);
+                       sensors, settings);
   return r;
 }
 

@@ -126,9 +126,14 @@ int run(const std::filesystem::path& file, const std::string& task_name, const C
     seed = static_cast<unsigned>(scene.properties.at("seed").quantity()->value);
 
   std::shared_ptr<Backend> backend;
+  SensorSet sensors;
   try {
     backend = registry.create_as<Backend>(ComponentKind::backend, run_options.backend);
     backend->load({&scene, &program.classes, &robot->second, seed});
+    sensors.grasped = registry.create_as<Sensor>(ComponentKind::sensor, "grasped");
+    sensors.contact_z = registry.create_as<Sensor>(ComponentKind::sensor, "contact_z");
+    sensors.grasped->configure(robot->second);
+    sensors.contact_z->configure(robot->second);
   } catch (const std::exception& e) {
     std::cerr << "lamrun: " << e.what() << "\n";
     return 2;
@@ -159,7 +164,7 @@ int run(const std::filesystem::path& file, const std::string& task_name, const C
   try {
     result = run_task({task, &program.ontology, &program.classes, &scene, &robot->second}, *backend,
                       [&](const std::string& name) { return registry.create_as<Primitive>(ComponentKind::primitive, name); },
-                      settings, &trace);
+                      sensors, settings, &trace);
   } catch (const std::exception& e) {
     std::cerr << "\nlamrun: " << e.what() << "\n";
     return 2;

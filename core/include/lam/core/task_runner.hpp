@@ -14,12 +14,19 @@
 #include "lam/core/backend.hpp"
 #include "lam/core/engine.hpp"
 #include "lam/core/ontology.hpp"
+#include "lam/core/sensor.hpp"
 #include "lam/core/task.hpp"
 #include "lam/core/trace.hpp"
 
 namespace lam {
 
 using PrimitiveFactory = std::function<std::shared_ptr<Primitive>(const std::string& name)>;
+
+/// The sensor flags the rules read (thesis 2.1.2.2), made from plugins or in process.
+struct SensorSet {
+  std::shared_ptr<Sensor> grasped;
+  std::shared_ptr<Sensor> contact_z;
+};
 
 struct RunSettings {
   double dt = 0.001;                ///< control tick, s
@@ -75,7 +82,8 @@ struct RunInputs {
 
 /// Runs the task on a loaded backend. Never throws for a failing action; throws
 /// std::invalid_argument when the task cannot be set up (an action or object missing).
+/// `sensors` must be configured for the robot (Sensor::configure).
 TaskResult run_task(const RunInputs& inputs, Backend& backend, const PrimitiveFactory& primitives,
-                    const RunSettings& settings, Trace* trace = nullptr);
+                    const SensorSet& sensors, const RunSettings& settings, Trace* trace = nullptr);
 
 }  // namespace lam

@@ -1,0 +1,60 @@
+// The sensor flags of thesis 2.1.2.2 on recorded readings.
+
+#include "standard_sensors.hpp"
+
+#include <gtest/gtest.h>
+
+namespace lam::sensors {
+namespace {
+
+class FakeArm : public ArmDriver {
+ public:
+  motion::Pose pose() const override { return {}; }
+  Eigen::Vector3d velocity() const override { return Eigen::Vector3d::Zero(); }
+  void command_pose(const motion::Pose&) override {}
+  void command_force(const Eigen::Vector3d&) override {}
+  Eigen::Vector3d external_force() const override { return force; }
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+};
+
+class FakeHand : public HandDriver {
+ public:
+  std::vector<double> positions() const override { return std::vector<double>(7, 0.0); }
+  void command_positions(const std::vector<double>&, double) override {}
+  void command_velocities(const std::vector<double>&) override {}
+  std::vector<double> tactile() const override { return pads; }
+  std::vector<int> pad_fingers() const override { return {0, 0, 1, 1, 2, 2}; }
+  std::vector<double> pads = std::vector<double>(6, 0.0);
+};
+
+RobotDecl robot(double grasp, double contact) {
+  return {"r", {{"grasp_threshold", Value{Quantity{grasp, Dimension::force}}},
+                {"contact_threshold", Value{Quantity{contact, Dimension::force}}}}};
+}
+
+TEST(Sensors, GraspedNeedsEveryFingerOverTheThreshold) {
+  auto grasped = make("grasped");
+  grasped->configure(robot(0.5, 3.0));
+  FakeArm arm;
+  FakeHand hand;
+  EXPECT_FALSE(grasped->read(arm, hand));
+  hand.pads = {1.0, 0.2, 0.9, 0.5, 0.8, 0.4};  // means 0.6, 0.7, 0.6
+  EXPECT_TRUE(grasped->read(arm, hand));
+  hand.pads = {2.0, 2.0, 2.0, 2.0, 0.1, 0.1};  // the third finger feels nothing
+  EXPECT_FALSE(grasped->read(arm, hand));
+}
+
+TEST(Sensors, ContactZIsTheExternalForceAlongZOverTheThreshold) {
+  auto contact = make("contact_z");
+  contact->configure(robot(0.5, 3.0));
+  FakeArm arm;
+  FakeHand hand;
+  arm.force = {10.0, 0.0, 2.0};  // a big force sideways is no contact along z
+  EXPECT_FALSE(contact->read(arm, hand));
+  arm.force = {0.0, 0.0, -4.0};
+  EXPECT_TRUE(contact->read(arm, hand));
+  EXPECT_EQ(make("no_such_flag"), nullptr);
+}
+
+}  // namespace
+}  // namespace lam::sensors
