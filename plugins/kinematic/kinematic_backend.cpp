@@ -182,6 +182,7 @@ void KinematicBackend::load(const WorldSpec& spec) {
   if (!spec.scene || !spec.classes || !spec.robot) throw std::invalid_argument("the world needs a scene, classes and a robot");
   bodies_.clear();
   held_.clear();
+  falling_.clear();
   time_ = 0.0;
   rng_.seed(spec.seed);
   const Scene& scene = *spec.scene;
@@ -280,9 +281,29 @@ void KinematicBackend::move_arm(double dt) {
 }
 
 void KinematicBackend::release() {
-  Body* b = find(held_);
+  if (find(held_)) falling_.push_back({held_, 0.0});
   held_.clear();
-  if (b) drop(*b);
+}
+
+void KinematicBackend::fall(double dt) {
+  // A released object falls freely until it lands on what is below it.
+  for (auto it = falling_.begin(); it != falling_.end();) {
+    Body* b = find(it->first);
+    if (!b) {
+      it = falling_.erase(it);
+      continue;
+    }
+    const double surface = surface_below(b->position, b->box(), b->name);
+    it->second += 9.81 * dt;
+    const double next = b->bottom() - it->second * dt;
+    if (surface > -1e8 && next <= surface) {
+      b->position.z() = surface + b->half.z();
+      it = falling_.erase(it);
+    } else {
+      b->position.z() -= it->second * dt;
+      ++it;
+    }
+  }
 }
 
 void KinematicBackend::move_hand(double dt) {
@@ -342,6 +363,7 @@ void KinematicBackend::move_hand(double dt) {
 void KinematicBackend::step(double dt) {
   move_hand(dt);
   move_arm(dt);
+  fall(dt);
   time_ += dt;
 }
 

@@ -7,7 +7,7 @@
 //   into an external force along z, as the impedance law would (eq. 2.13 with F_cmd).
 // - The hand's joints move at their commanded speed. Closing by velocity on an object within the
 //   fingers grips it after a short squeeze: the pads report force and the object moves with the
-//   hand. Opening lets it go; it drops onto whatever is below.
+//   hand. Opening lets it go; it falls freely onto whatever is below.
 // - Pressing on top of an object and moving sideways drags it along until it meets another one.
 // - Objects are boxes for geometry (their shape's bounding box, turned by their yaw); vision
 //   reports their positions with seeded Gaussian noise and their surface distances exactly.
@@ -78,6 +78,7 @@ class KinematicBackend : public Backend {
   void move_arm(double dt);
   void move_hand(double dt);
   void release();
+  void fall(double dt);
 
   std::vector<Body> bodies_;
   double time_ = 0.0;
@@ -94,6 +95,7 @@ class KinematicBackend : public Backend {
   double q_speed_ = 0.5;
   bool velocity_mode_ = false;
   std::string held_;
+  std::vector<std::pair<std::string, double>> falling_;  ///< released objects and their speed
   Eigen::Vector3d held_offset_ = Eigen::Vector3d::Zero();
   double closed_since_contact_ = 0.0, grip_angle_ = 0.0;
 

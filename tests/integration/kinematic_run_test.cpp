@@ -157,9 +157,8 @@ TEST(KinematicRun, AFailedActionStopsTheTask) {
 
 // ---- the rest of the library, where the kinematic world can show it. Not here yet, because the
 // mock world lacks what they need: stir, shake, put_over (vessels held by the rim and moved in
-// circles), pick_apart, break_off (pulling a part out of a group), drop (a fall takes no time
-// here), and the actions whose relations change by object physics: cut_away, load, pipette,
-// unload, pour.
+// circles), pick_apart, break_off (pulling a part out of a group), and the actions whose
+// relations change by object physics: cut_away, load, pipette, unload, pour.
 namespace lam {
 namespace {
 
@@ -178,6 +177,10 @@ TEST(KinematicRunLibrary, Chop) {
 TEST(KinematicRunLibrary, PushFromTo) {
   expect_success(*run("object p : box at (0.5, -0.1)\nobject a : green_apple at (0.5, 0.0)\nobject s : small_cube at (0.5, 0.3)",
                       "push_from_to(main = a, primary = p, secondary = s)"));
+}
+TEST(KinematicRunLibrary, Drop) {
+  expect_success(*run("object t : gray_board at (0.45, -0.2)\nobject a : red_apple at (0.45, -0.2)\nobject x : orange_bucket at (0.55, 0.2)",
+                      "drop(main = a, primary = t, secondary = x)"));
 }
 TEST(KinematicRunLibrary, Invert) {
   expect_success(*run("object c : blue_cup at (0.5, 0.0)", "invert(main = c, primary = table, secondary = table)"));

@@ -89,7 +89,7 @@ TEST(KinematicBackend, AClosingHandGripsTheObjectBetweenItsFingersAndCarriesIt) 
   EXPECT_GT(w.backend.perception().surface_distance("apple", "table"), 0.1);
   w.open_hand();
   EXPECT_EQ(w.backend.held(), "");
-  EXPECT_NEAR(w.backend.body("apple")->position.z(), 0.04, 1e-9);  // it fell onto the table
+  EXPECT_NEAR(w.backend.body("apple")->position.z(), 0.04, 1e-9);  // it fell onto the table (in 0.2 s)
   EXPECT_EQ(w.backend.hand().tactile()[0], 0.0);
 }
 
