@@ -157,7 +157,7 @@ TEST(KinematicRun, AFailedActionStopsTheTask) {
 
 // ---- the rest of the library, where the kinematic world can show it. Not here yet, because the
 // mock world lacks what they need: stir, shake, put_over (vessels held by the rim and moved in
-// circles), pick_apart, break_off (pulling a part out of a group), and the actions whose
+// circles), break_off (twisting a part off another), and the actions whose
 // relations change by object physics: cut_away, load, pipette, unload, pour.
 namespace lam {
 namespace {
@@ -177,6 +177,10 @@ TEST(KinematicRunLibrary, Chop) {
 TEST(KinematicRunLibrary, PushFromTo) {
   expect_success(*run("object p : box at (0.5, -0.1)\nobject a : green_apple at (0.5, 0.0)\nobject s : small_cube at (0.5, 0.3)",
                       "push_from_to(main = a, primary = p, secondary = s)"));
+}
+TEST(KinematicRunLibrary, PickApart) {
+  expect_success(*run("object p : plate_white at (0.55, 0.1)\nobject a : orange at (0.55, 0.1)",
+                      "pick_apart(main = a, primary = p, secondary = table)"));
 }
 TEST(KinematicRunLibrary, Drop) {
   expect_success(*run("object t : gray_board at (0.45, -0.2)\nobject a : red_apple at (0.45, -0.2)\nobject x : orange_bucket at (0.55, 0.2)",
