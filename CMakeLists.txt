@@ -16,6 +16,7 @@ option(LAM_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" ON)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)
 include(LamCompilerSettings)
+include(LamPlugin)
 
 # Boost 1.81 (Spirit X3, Boost.DLL) lives beside 1.74 on Debian 12; take 1.81 explicitly.
 find_package(Boost 1.81.0 EXACT REQUIRED CONFIG)
