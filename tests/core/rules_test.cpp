@@ -58,7 +58,7 @@ TEST(Rules, Rule5PlacingAHeldObjectIsFeltAsAContact) {
 
 TEST(Rules, Rule6AHeldObjectReachesAnotherWithoutAContact) {
   const std::vector<int> r{6};
-  EXPECT_EQ(apply_rules(Rel::N, r, held_object(0.01, 0.15, true, false), kD), Rel::T);
+  EXPECT_EQ(apply_rules(Rel::N, r, held_object(0.008, 0.15, true, false), kD), Rel::T);
   EXPECT_EQ(apply_rules(Rel::N, r, held_object(0.05, 0.15, true, false), kD), Rel::N);
 }
 

@@ -14,8 +14,8 @@ namespace lam {
 /// (robots/*.act: d11, d21, …); the defaults are lwr_sdh's.
 struct RuleThresholds {
   double d11 = 0.06, d21 = 0.08;
-  double d51 = 0.02, d52 = 0.20;
-  double d61 = 0.02, d62 = 0.20;
+  double d51 = 0.01, d52 = 0.20;
+  double d61 = 0.01, d62 = 0.20;
   double d71 = 0.02, d72 = 0.10;
   double d81 = 0.01, d91 = 0.015;
 };
