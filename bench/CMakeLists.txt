@@ -3,3 +3,6 @@ find_package(benchmark REQUIRED)
 add_executable(dsl_bench dsl_bench.cpp)
 target_link_libraries(dsl_bench PRIVATE lam::dsl lam::core benchmark::benchmark lam_warnings)
 target_compile_definitions(dsl_bench PRIVATE LAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(motion_bench motion_bench.cpp)
+target_link_libraries(motion_bench PRIVATE lam::core benchmark::benchmark lam_warnings)
