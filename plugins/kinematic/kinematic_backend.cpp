@@ -152,10 +152,12 @@ const Body* KinematicBackend::body(const std::string& name) const {
 }
 
 double KinematicBackend::surface_below(const Eigen::Vector3d& centre, const Eigen::Vector3d& box,
-                                       const std::string& ignore, std::string* on) const {
+                                       const std::string& ignore, std::string* on,
+                                       const std::vector<Body*>& also_ignore) const {
   double surface = -1e9;
   for (const Body& b : bodies_) {
     if (b.name == ignore || b.name == held_) continue;
+    if (std::find(also_ignore.begin(), also_ignore.end(), &b) != also_ignore.end()) continue;
     const Eigen::Vector3d bb = b.box();
     if (!overlaps_xy(centre, box, b.position, bb)) continue;
     double top = b.top();
@@ -242,7 +244,9 @@ void KinematicBackend::move_arm(double dt) {
   std::string on;
   Eigen::Vector3d probe = lowest_centre;
   probe.z() = std::max(lowest_centre.z(), before.z() + (held ? held_offset_.z() : 0.0));
-  const double surface = surface_below(probe, lowest_box, held ? held->name : std::string(), &on);
+  // What the held object carries moves with it and does not stop it.
+  const std::vector<Body*> load = held ? carried_by(*held) : std::vector<Body*>{};
+  const double surface = surface_below(probe, lowest_box, held ? held->name : std::string(), &on, load);
   const double bottom = lowest_centre.z() - lowest_box.z();
   external_.setZero();
   pressed_.clear();
@@ -262,6 +266,7 @@ void KinematicBackend::move_arm(double dt) {
     const Eigen::Vector3d moved = dragged->position + shift;
     for (const Body& other : bodies_) {
       if (&other == dragged || other.name == "table") continue;
+      if (std::find(load.begin(), load.end(), &other) != load.end()) continue;  // it moves along
       const bool below = std::abs(other.top() - dragged->bottom()) < 2e-3;
       const bool on_top = std::abs(dragged->top() - other.bottom()) < 2e-3;
       if (below || on_top) continue;
@@ -276,8 +281,31 @@ void KinematicBackend::move_arm(double dt) {
   }
   ee_.position = target;
   ee_.orientation = commanded_.orientation;
-  if (held) held->position = ee_.position + held_offset_;
+  if (held) {
+    // What rests on the held object goes with it, until a tilt past the spill angle lets it go.
+    const Eigen::Vector3d moved = ee_.position + held_offset_ - held->position;
+    held->position += moved;
+    const double tilt = std::acos(std::clamp((grip_orientation_ * Eigen::Vector3d::UnitZ())
+                                                 .dot(ee_.orientation * Eigen::Vector3d::UnitZ()), -1.0, 1.0));
+    for (Body* b : load) {
+      if (tilt > kSpillAngle) falling_.push_back({b->name, 0.0});
+      else b->position += moved;
+    }
+  }
   velocity_ = dt > 0 ? Eigen::Vector3d((ee_.position - before) / dt) : Eigen::Vector3d::Zero();
+}
+
+std::vector<Body*> KinematicBackend::carried_by(const Body& carrier) {
+  std::vector<Body*> out;
+  for (Body& b : bodies_) {
+    if (&b == &carrier) continue;
+    if (std::any_of(falling_.begin(), falling_.end(), [&](const auto& f) { return f.first == b.name; })) continue;
+    if (!overlaps_xy(b.position, b.box(), carrier.position, carrier.box())) continue;
+    const bool on_top = std::abs(b.bottom() - carrier.top()) < 2e-3;
+    const bool inside = carrier.open_top && std::abs(b.bottom() - (carrier.bottom() + carrier.wall)) < 2e-3;
+    if (on_top || inside) out.push_back(&b);
+  }
+  return out;
 }
 
 void KinematicBackend::release() {
@@ -344,6 +372,7 @@ void KinematicBackend::move_hand(double dt) {
       if (closed_since_contact_ >= kSqueeze) {
         held_ = candidate->name;
         held_offset_ = candidate->position - ee_.position;
+        grip_orientation_ = ee_.orientation;
         grip_angle_ = q_[1];
         qdot_.assign(q_.size(), 0.0);  // the fingers stop on the object
         q_target_ = q_;

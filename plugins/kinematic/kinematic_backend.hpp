@@ -7,7 +7,9 @@
 //   into an external force along z, as the impedance law would (eq. 2.13 with F_cmd).
 // - The hand's joints move at their commanded speed. Closing by velocity on an object within the
 //   fingers grips it after a short squeeze: the pads report force and the object moves with the
-//   hand. Opening lets it go; it falls freely onto whatever is below.
+//   hand. Opening lets it go; it falls freely onto whatever is below. What rests on (or in) a held
+//   object is carried with it, and falls off once the hand tilts it past 45° (a board unloaded,
+//   a bottle poured).
 // - Pressing on top of an object and moving sideways drags it along until it meets another one.
 // - Objects are boxes for geometry (their shape's bounding box, turned by their yaw); vision
 //   reports their positions with seeded Gaussian noise and their surface distances exactly.
@@ -61,6 +63,7 @@ class KinematicBackend : public Backend {
 
   static constexpr double kStiffness = 1500.0;  ///< N/m, the arm's Cartesian stiffness along z
   static constexpr double kMaxSpeed = 1.5;      ///< m/s, the fastest the hand moves
+  static constexpr double kSpillAngle = M_PI / 4;  ///< tilt of a held carrier that lets its load go
 
  private:
   class Arm;
@@ -73,12 +76,14 @@ class KinematicBackend : public Backend {
   Body* find(const std::string& name);
   /// The highest surface under a footprint (x, y, half extents), ignoring some bodies.
   double surface_below(const Eigen::Vector3d& centre, const Eigen::Vector3d& box, const std::string& ignore,
-                       std::string* on = nullptr) const;
+                       std::string* on = nullptr, const std::vector<Body*>& also_ignore = {}) const;
   void drop(Body& body);  ///< lets a body fall onto what is below it
   void move_arm(double dt);
   void move_hand(double dt);
   void release();
   void fall(double dt);
+  /// The objects resting on (or in) a body.
+  std::vector<Body*> carried_by(const Body& carrier);
 
   std::vector<Body> bodies_;
   double time_ = 0.0;
@@ -96,6 +101,7 @@ class KinematicBackend : public Backend {
   bool velocity_mode_ = false;
   std::string held_;
   std::vector<std::pair<std::string, double>> falling_;  ///< released objects and their speed
+  Eigen::Quaterniond grip_orientation_ = Eigen::Quaterniond::Identity();
   Eigen::Vector3d held_offset_ = Eigen::Vector3d::Zero();
   double closed_since_contact_ = 0.0, grip_angle_ = 0.0;
 

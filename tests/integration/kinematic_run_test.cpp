@@ -158,7 +158,7 @@ TEST(KinematicRun, AFailedActionStopsTheTask) {
 // ---- the rest of the library, where the kinematic world can show it. Not here yet, because the
 // mock world lacks what they need: stir, shake, put_over (vessels held by the rim and moved in
 // circles), break_off (twisting a part off another), and the actions whose
-// relations change by object physics: cut_away, load, pipette, unload, pour.
+// relations change by object physics: cut_away (a part separating), load, pipette (a load taken up).
 namespace lam {
 namespace {
 
@@ -181,6 +181,16 @@ TEST(KinematicRunLibrary, PushFromTo) {
 TEST(KinematicRunLibrary, PickApart) {
   expect_success(*run("object p : plate_white at (0.55, 0.1)\nobject a : orange at (0.55, 0.1)",
                       "pick_apart(main = a, primary = p, secondary = table)"));
+}
+TEST(KinematicRunLibrary, Unload) {
+  // A cube on a board, carried over a bowl; tilting the board lets it fall in.
+  expect_success(*run("object board : gray_board at (0.45, -0.2)\nobject c : small_cube at (0.53, -0.2)\n"
+                      "object w : white_bowl at (0.55, 0.15)", "unload(main = board, load = c, secondary = w)"));
+}
+TEST(KinematicRunLibrary, Pour) {
+  // The bottle's content (a small load inside it) falls out when the bottle is tipped over the bowl.
+  expect_success(*run("object b : glass_bottle at (0.45, -0.2)\nobject d : small_cube at (0.45, -0.2)\n"
+                      "object w : white_bowl at (0.55, 0.15)", "pour(main = b, load = d, secondary = w)"));
 }
 TEST(KinematicRunLibrary, Drop) {
   expect_success(*run("object t : gray_board at (0.45, -0.2)\nobject a : red_apple at (0.45, -0.2)\nobject x : orange_bucket at (0.55, 0.2)",
