@@ -156,8 +156,7 @@ TEST(KinematicRun, AFailedActionStopsTheTask) {
 }  // namespace lam
 
 // ---- the rest of the library, where the kinematic world can show it. Not here yet, because the
-// mock world lacks what they need: stir, shake, put_over (vessels held by the rim and moved in
-// circles), break_off (twisting a part off another), and the actions whose
+// mock world lacks what they need: shake, put_over (tall vessels held by the rim, turned over), break_off (twisting a part off another), and the actions whose
 // relations change by object physics: cut_away (a part separating), load, pipette (a load taken up).
 namespace lam {
 namespace {
@@ -166,6 +165,9 @@ TEST(KinematicRunLibrary, Punch) { expect_success(*run("object b : box at (0.5, 
 TEST(KinematicRunLibrary, Flick) { expect_success(*run("object b : box at (0.5, 0.0)", "flick(main = b)")); }
 TEST(KinematicRunLibrary, Rotate) { expect_success(*run("object b : box at (0.5, 0.0)", "rotate(main = b)")); }
 TEST(KinematicRunLibrary, Align) { expect_success(*run("object b : box at (0.5, 0.0)", "align(main = b)")); }
+TEST(KinematicRunLibrary, Stir) {
+  expect_success(*run("object s : orange_spoon at (0.45, -0.25)\nobject w : white_bowl at (0.55, 0.1)", "stir(tool = s, main = w)"));
+}
 TEST(KinematicRunLibrary, Cut) {
   expect_success(*run("object k : yellow_knife at (0.45, -0.25)\nobject board : cutting_board at (0.55, 0.1)\n"
                       "object c : cucumber at (0.55, 0.1)", "cut(tool = k, main = c)"));
