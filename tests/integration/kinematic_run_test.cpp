@@ -156,9 +156,9 @@ TEST(KinematicRun, AFailedActionStopsTheTask) {
 }  // namespace lam
 
 // ---- the rest of the library, where the kinematic world can show it. Not here yet, because the
-// mock world lacks what they need: shake, put_over (tall vessels held by the rim, turned over), and
-// the actions whose relations change by object physics: cut_away (a part separating), load and
-// pipette (a load taken up).
+// mock world lacks what they need: put_over (held objects do not turn over in it), and the actions
+// whose relations change by object physics: cut_away (a part separating), load and pipette (a load
+// taken up).
 namespace lam {
 namespace {
 
@@ -199,6 +199,10 @@ TEST(KinematicRunLibrary, BreakOff) {
   // The kinematic world breaks nothing: the part (a cube against the box) only has to be pulled clear.
   expect_success(*run("object p : box at (0.5, 0.0)\nobject a : small_cube at (0.5, 0.085)\nobject s : plate_white at (0.45, -0.25)",
                       "break_off(main = a, primary = p, secondary = s)"));
+}
+TEST(KinematicRunLibrary, Shake) {
+  expect_success(*run("object b : glass_bottle at (0.45, -0.2)\nobject p : plate_white at (0.55, 0.15)",
+                      "shake(main = b, primary = table, secondary = p)"));
 }
 TEST(KinematicRunLibrary, Drop) {
   expect_success(*run("object t : gray_board at (0.45, -0.2)\nobject a : red_apple at (0.45, -0.2)\nobject x : orange_bucket at (0.55, 0.2)",
