@@ -63,7 +63,6 @@ class ScriptedWorld : public ExecutionWorld {
   std::vector<Rel> relations_;
   std::map<int, std::pair<int, std::vector<Rel>>> script_;
   std::map<int, std::vector<Rel>> faults_, reperceived_;
-  std::map<int, std::vector<Rel>> unused_;
   int running_ = -1, ticks_ = 0, tick_ = 0, recovery_ticks_ = 0;
 };
 
