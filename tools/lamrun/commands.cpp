@@ -16,23 +16,24 @@ namespace lam::tools {
 
 namespace {
 
-/// The primitives calls are checked against: the standard seven and those the plugins found
-/// along the search path provide.
-PrimitiveCatalog primitive_catalog(const CommonOptions& options) {
-  PrimitiveCatalog catalog = PrimitiveCatalog::standard();
-  PluginRegistry registry;
-  registry.load_from(PluginRegistry::search_path(options.plugin_path));
-  const PrimitiveCatalog found = registry.primitives();
-  for (const std::string& name : found.names()) catalog.add(*found.find(name));
-  return catalog;
-}
+}  // namespace
 
-dsl::LoadOptions load_options(const CommonOptions& options, bool with_std) {
+dsl::LoadOptions load_options(const CommonOptions& options, bool with_std, const PluginRegistry& plugins) {
   dsl::LoadOptions out;
   out.act_path.insert(out.act_path.begin(), options.act_path.begin(), options.act_path.end());
   out.with_std = with_std;
-  out.primitives = primitive_catalog(options);
+  // Calls are checked against the standard seven and whatever the plugins found provide.
+  const PrimitiveCatalog found = plugins.primitives();
+  for (const std::string& name : found.names()) out.primitives.add(*found.find(name));
   return out;
+}
+
+namespace {
+
+dsl::LoadOptions load_options(const CommonOptions& options, bool with_std) {
+  PluginRegistry registry;
+  registry.load_from(PluginRegistry::search_path(options.plugin_path));
+  return load_options(options, with_std, registry);
 }
 
 void print_diagnostics(const std::vector<dsl::Diagnostic>& diagnostics) {

@@ -6,6 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "lam/core/plugin_registry.hpp"
+#include "lam/dsl/load.hpp"
+
 namespace lam::tools {
 
 struct CommonOptions {
@@ -13,6 +16,9 @@ struct CommonOptions {
   std::vector<std::filesystem::path> plugin_path;  ///< --plugin-path, searched before LAM_PLUGIN_PATH
   bool quiet = false;
 };
+
+/// How .act files are loaded: the --act-path folders first, and the primitives the plugins provide.
+dsl::LoadOptions load_options(const CommonOptions& options, bool with_std, const PluginRegistry& plugins);
 
 int check(const std::vector<std::filesystem::path>& files, const CommonOptions& options);
 int list(const std::vector<std::filesystem::path>& files, const CommonOptions& options);

@@ -83,13 +83,9 @@ std::string timestamp() {
 
 int run(const std::filesystem::path& file, const std::string& task_name, const CommonOptions& options,
         const RunOptions& run_options) {
-  dsl::LoadOptions load;
-  load.act_path.insert(load.act_path.begin(), options.act_path.begin(), options.act_path.end());
   PluginRegistry registry;
   registry.load_from(PluginRegistry::search_path(options.plugin_path));
-  const PrimitiveCatalog found = registry.primitives();
-  for (const std::string& name : found.names()) load.primitives.add(*found.find(name));
-  const dsl::LoadResult loaded = dsl::load_files({file}, load);
+  const dsl::LoadResult loaded = dsl::load_files({file}, load_options(options, false, registry));
   for (const dsl::Diagnostic& d : loaded.diagnostics) std::cerr << dsl::format(d);
   if (!loaded.ok()) return 2;
   const dsl::Program& program = loaded.program;
