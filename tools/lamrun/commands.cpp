@@ -14,10 +14,6 @@
 
 namespace lam::tools {
 
-namespace {
-
-}  // namespace
-
 dsl::LoadOptions load_options(const CommonOptions& options, bool with_std, const PluginRegistry& plugins) {
   dsl::LoadOptions out;
   out.act_path.insert(out.act_path.begin(), options.act_path.begin(), options.act_path.end());
