@@ -63,3 +63,9 @@ target_link_libraries(integration_tests PRIVATE lam_kinematic lam_primitives lam
 
 lam_test_program(sensor_tests plugins/sensors/standard_sensors_test.cpp)
 target_link_libraries(sensor_tests PRIVATE lam_sensors)
+
+find_package(urdfdom REQUIRED)
+find_package(orocos_kdl REQUIRED)
+lam_test_program(robot_tests robots/urdf_test.cpp)
+target_include_directories(robot_tests PRIVATE ${urdfdom_INCLUDE_DIRS} ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(robot_tests PRIVATE ${urdfdom_LIBRARIES} ${orocos_kdl_LIBRARIES})
