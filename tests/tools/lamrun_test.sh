@@ -62,6 +62,12 @@ printf 'action w {\n  category with_main_support / main_only\n  roles manipulato
 expect check_plugin_primitive 0 "^ok:" -- "$lamrun" check --plugin-path "$test_plugins" "$tmp/wave.act"
 expect check_no_plugin  1 "no plugin provides the primitive 'test_broken'" -- "$lamrun" check "$tmp/wave.act"
 
+# Every benchmark example of thesis Table 2.6 runs to Success on the kinematic backend.
+for example in examples/benchmarks/*.act; do
+  name=$(basename "$example" .act)
+  expect "benchmark_$name" 0 ": success in" -- "$lamrun" --backend kinematic --out "$tmp/bench/$name" "$example"
+done
+
 # The examples in the README and the language guide are real, checked files.
 sed -n '/^import "std.act"/,/^task tap_it/p' README.md > "$tmp/readme.act"
 expect readme_example   0 "^ok: 7 files, 32 actions" -- "$lamrun" check "$tmp/readme.act"
