@@ -43,6 +43,23 @@ const Value* RobotDecl::property(std::string_view name) const {
   return nullptr;
 }
 
+double RobotDecl::number(std::string_view name, double fallback) const {
+  const Value* v = property(name);
+  return v && v->quantity() ? v->quantity()->value : fallback;
+}
+
+std::vector<double> RobotDecl::preshape(std::string_view name) const {
+  for (const auto& [n, v] : properties) {
+    if (n != "preshape" || !v.call() || v.call()->name != name) continue;
+    const Value* q = v.call()->arg("q");
+    std::vector<double> out;
+    if (q && q->vector())
+      for (const Quantity& x : q->vector()->elements) out.push_back(x.value);
+    return out;
+  }
+  return {};
+}
+
 std::vector<std::string> RobotDecl::preshapes() const {
   std::vector<std::string> out;
   for (const auto& [n, v] : properties) {

@@ -17,6 +17,11 @@ std::vector<std::string> Scene::object_names() const {
   return out;
 }
 
+const Value* object_property(const SceneObject& object, const ClassLibrary& classes, std::string_view property) {
+  auto it = object.overrides.find(std::string(property));
+  return it != object.overrides.end() ? &it->second : classes.property(object.cls, property);
+}
+
 std::span<const ParamSpec> scene_property_specs() {
   static const std::vector<ParamSpec> kProps = [] {
     auto spec = [](std::string name, ParamKind kind, Dimension d, std::string doc) {

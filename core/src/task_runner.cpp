@@ -16,23 +16,18 @@ namespace {
 
 constexpr const char* kHand = "hand";
 
-double robot_number(const RobotDecl& robot, std::string_view name, double fallback) {
-  const Value* v = robot.property(name);
-  return v && v->quantity() ? v->quantity()->value : fallback;
-}
-
 RuleThresholds thresholds(const RobotDecl& robot) {
   RuleThresholds d;
-  d.d11 = robot_number(robot, "d11", d.d11);
-  d.d21 = robot_number(robot, "d21", d.d21);
-  d.d51 = robot_number(robot, "d51", d.d51);
-  d.d52 = robot_number(robot, "d52", d.d52);
-  d.d61 = robot_number(robot, "d61", d.d61);
-  d.d62 = robot_number(robot, "d62", d.d62);
-  d.d71 = robot_number(robot, "d71", d.d71);
-  d.d72 = robot_number(robot, "d72", d.d72);
-  d.d81 = robot_number(robot, "d81", d.d81);
-  d.d91 = robot_number(robot, "d91", d.d91);
+  d.d11 = robot.number("d11", d.d11);
+  d.d21 = robot.number("d21", d.d21);
+  d.d51 = robot.number("d51", d.d51);
+  d.d52 = robot.number("d52", d.d52);
+  d.d61 = robot.number("d61", d.d61);
+  d.d62 = robot.number("d62", d.d62);
+  d.d71 = robot.number("d71", d.d71);
+  d.d72 = robot.number("d72", d.d72);
+  d.d81 = robot.number("d81", d.d81);
+  d.d91 = robot.number("d91", d.d91);
   return d;
 }
 
@@ -125,15 +120,7 @@ class ActionWorld : public ExecutionWorld, public PrimitiveContext {
     if (it == objects_.end()) return nullptr;
     return find(at_start ? initial_ : snapshot_, it->second);
   }
-  std::vector<double> preshape(const std::string& name) const override {
-    for (const auto& [key, v] : in_.robot->properties) {
-      if (key != "preshape" || !v.call() || v.call()->name != name) continue;
-      std::vector<double> q;
-      for (const Quantity& x : v.call()->arg("q")->vector()->elements) q.push_back(x.value);
-      return q;
-    }
-    return {};
-  }
+  std::vector<double> preshape(const std::string& name) const override { return in_.robot->preshape(name); }
   std::optional<Eigen::Vector3d> goal() const override {
     const PerceivedObject* main = object(Role::main, true);
     if (!main) return std::nullopt;
@@ -166,8 +153,7 @@ class ActionWorld : public ExecutionWorld, public PrimitiveContext {
     auto it = objects_.find(action_.handled());
     if (it == objects_.end()) return "power";
     const SceneObject* o = in_.scene->find(it->second);
-    const Value* grasp = !o ? nullptr : o->overrides.count("grasp") ? &o->overrides.at("grasp")
-                                                                    : in_.classes->property(o->cls, "grasp");
+    const Value* grasp = o ? object_property(*o, *in_.classes, "grasp") : nullptr;
     return grasp && grasp->symbol() ? grasp->symbol()->name : "power";
   }
   bool grasped() const override { return sensors_.grasped->read(backend_.arm(), backend_.hand()); }

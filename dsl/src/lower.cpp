@@ -772,8 +772,7 @@ class Lowerer {
         auto held = bound.roles.find(action.handled());
         if (held == bound.roles.end()) continue;
         const SceneObject* object = scene.find(held->second);
-        const Value* grasp = object->overrides.count("grasp") ? &object->overrides.at("grasp")
-                                                              : p_.classes.property(object->cls, "grasp");
+        const Value* grasp = object_property(*object, p_.classes, "grasp");
         if (!grasp) {
           h.error(h.where(inv.action), fmt::format("{} grasps {} with its class's grasp, but class {} sets no 'grasp'",
                                                    action.id, object->name, object->cls));

@@ -201,7 +201,7 @@ void KinematicBackend::load(const WorldSpec& spec) {
     b.name = o->name;
     b.cls = o->cls;
     b.yaw = o->yaw.value_or(0.0);
-    const Value* shape = o->overrides.count("shape") ? &o->overrides.at("shape") : spec.classes->property(o->cls, "shape");
+    const Value* shape = object_property(*o, *spec.classes, "shape");
     shape_into(shape, b);
     b.position = {o->at[0], o->at[1], o->at.size() == 3 ? o->at[2] : 0.0};
     if (o->at.size() == 2) {

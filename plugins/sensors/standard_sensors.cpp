@@ -7,15 +7,10 @@ namespace lam::sensors {
 
 namespace {
 
-double threshold(const RobotDecl& robot, std::string_view name, double fallback) {
-  const Value* v = robot.property(name);
-  return v && v->quantity() ? v->quantity()->value : fallback;
-}
-
 /// Every finger's mean pad force over the threshold: the hand holds something.
 class Grasped : public Sensor {
  public:
-  void configure(const RobotDecl& robot) override { threshold_ = threshold(robot, "grasp_threshold", 0.5); }
+  void configure(const RobotDecl& robot) override { threshold_ = robot.number("grasp_threshold", 0.5); }
   bool read(const ArmDriver&, const HandDriver& hand) const override {
     const auto pads = hand.tactile();
     const auto fingers = hand.pad_fingers();
@@ -38,7 +33,7 @@ class Grasped : public Sensor {
 /// The external force on the end effector along z over the threshold: the arm touches something.
 class ContactZ : public Sensor {
  public:
-  void configure(const RobotDecl& robot) override { threshold_ = threshold(robot, "contact_threshold", 3.0); }
+  void configure(const RobotDecl& robot) override { threshold_ = robot.number("contact_threshold", 3.0); }
   bool read(const ArmDriver& arm, const HandDriver&) const override {
     return std::abs(arm.external_force().z()) > threshold_;
   }

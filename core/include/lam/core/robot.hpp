@@ -20,8 +20,12 @@ struct RobotDecl {
   std::vector<std::pair<std::string, Value>> properties;  ///< in the order written
 
   const Value* property(std::string_view name) const;
+  /// A numeric property in SI units, or `fallback` when it is not set.
+  double number(std::string_view name, double fallback) const;
   /// The names of the declared preshapes (`preshape = power(…)`).
   std::vector<std::string> preshapes() const;
+  /// The joint angles of a preshape (radians); empty when the robot has none of that name.
+  std::vector<double> preshape(std::string_view name) const;
 };
 
 }  // namespace lam

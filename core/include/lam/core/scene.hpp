@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "lam/core/object_class.hpp"
 #include "lam/core/value.hpp"
 
 namespace lam {
@@ -28,6 +29,10 @@ struct Scene {
   const SceneObject* find(std::string_view object) const;
   std::vector<std::string> object_names() const;
 };
+
+/// An object's property: its own override in the scene, else its class's (with inheritance);
+/// nullptr when neither sets it.
+const Value* object_property(const SceneObject& object, const ClassLibrary& classes, std::string_view property);
 
 /// The scene settings a `scene` block may set.
 std::span<const struct ParamSpec> scene_property_specs();
