@@ -161,7 +161,7 @@ class ActionWorld : public ExecutionWorld, public PrimitiveContext {
   const std::string& primitive_name() const { return primitive_name_; }
   double time() const { return backend_.time(); }
   void set_column(int c) { column_ = c; }
-  void sample() { record(); }
+  void sample() { record(backend_.perception().perceive()); }
 
  private:
   struct Row {
@@ -215,11 +215,11 @@ class ActionWorld : public ExecutionWorld, public PrimitiveContext {
     return Rel::N;
   }
 
-  void update_relations() {
+  /// The relations after this tick, from this tick's picture `now`.
+  void update_relations(const std::vector<PerceivedObject>& now) {
     const std::vector<std::string> exist = backend_.objects();
     auto exists = [&](const std::string& o) { return o == kHand || std::find(exist.begin(), exist.end(), o) != exist.end(); };
     const Eigen::Vector3d ee = backend_.arm().pose().position;
-    const std::vector<PerceivedObject> now = backend_.perception().perceive();
     const SensorFlags flags{grasped(), contact_z()};
     for (std::size_t i = 0; i < rows_.size(); ++i) {
       const Row& r = rows_[i];
@@ -247,14 +247,15 @@ class ActionWorld : public ExecutionWorld, public PrimitiveContext {
 
   void advance(double dt) {
     backend_.step(dt);
-    update_relations();
+    const std::vector<PerceivedObject> now = backend_.perception().perceive();  // one picture a tick
+    update_relations(now);
     if (backend_.time() + 1e-9 >= next_sample_) {
-      record();
+      record(now);
       next_sample_ += settings_.sample_period;
     }
   }
 
-  void record() {
+  void record(const std::vector<PerceivedObject>& now) {
     if (!trace_) return;
     TraceSample s;
     s.t = backend_.time();
@@ -268,7 +269,7 @@ class ActionWorld : public ExecutionWorld, public PrimitiveContext {
     s.grasped = grasped();
     s.force = backend_.arm().external_force();
     s.contact_z = contact_z();
-    for (const PerceivedObject& o : backend_.perception().perceive()) s.objects[o.name] = {o.position, o.yaw.value_or(0.0)};
+    for (const PerceivedObject& o : now) s.objects[o.name] = {o.position, o.yaw.value_or(0.0)};
     // Relations of every object pair, the hand included: the action's own from the rules, the
     // rest from vision.
     std::vector<std::string> names;
