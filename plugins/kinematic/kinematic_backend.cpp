@@ -153,7 +153,8 @@ const Body* KinematicBackend::body(const std::string& name) const {
 
 double KinematicBackend::surface_below(const Eigen::Vector3d& centre, const Eigen::Vector3d& box,
                                        const std::string& ignore, std::string* on,
-                                       const std::vector<Body*>& also_ignore) const {
+                                       const std::vector<Body*>& also_ignore, const Body* probe) const {
+  const bool covering = probe && probe->opens_down();
   double surface = -1e9;
   for (const Body& b : bodies_) {
     if (b.name == ignore || b.name == held_) continue;
@@ -163,9 +164,13 @@ double KinematicBackend::surface_below(const Eigen::Vector3d& centre, const Eige
     double top = b.top();
     // Something that fits through a vessel's opening rests on its inner bottom; the palm of an
     // empty hand does not reach in (the fingers stop at the rim).
-    if (b.open_top && box.z() > 0.0 && std::abs(centre.x() - b.position.x()) + box.x() <= bb.x() - b.wall &&
+    if (b.opens_up() && box.z() > 0.0 && std::abs(centre.x() - b.position.x()) + box.x() <= bb.x() - b.wall &&
         std::abs(centre.y() - b.position.y()) + box.y() <= bb.y() - b.wall)
       top = b.bottom() + b.wall;
+    // An upturned vessel goes down over what fits under its opening, until that meets its inside.
+    if (covering && std::abs(centre.x() - b.position.x()) + bb.x() <= box.x() - probe->wall &&
+        std::abs(centre.y() - b.position.y()) + bb.y() <= box.y() - probe->wall)
+      top = b.top() - (2 * box.z() - probe->wall);
     if (b.bottom() >= centre.z() + box.z() - 1e-6) continue;  // above the probe, not below it
     if (top > surface) {
       surface = top;
@@ -176,7 +181,7 @@ double KinematicBackend::surface_below(const Eigen::Vector3d& centre, const Eige
 }
 
 void KinematicBackend::drop(Body& body) {
-  const double surface = surface_below(body.position, body.box(), body.name);
+  const double surface = surface_below(body.position, body.box(), body.name, nullptr, {}, &body);
   if (surface > -1e8) body.position.z() = surface + body.half.z();
 }
 
@@ -203,6 +208,9 @@ void KinematicBackend::load(const WorldSpec& spec) {
     b.yaw = o->yaw.value_or(0.0);
     const Value* shape = object_property(*o, *spec.classes, "shape");
     shape_into(shape, b);
+    b.blade = spec.classes->is_a(b.cls, "knife");
+    if (const Value* r = object_property(*o, *spec.classes, "cut_resistance"); r && r->quantity())
+      b.cut_resistance = r->quantity()->value;
     b.position = {o->at[0], o->at[1], o->at.size() == 3 ? o->at[2] : 0.0};
     if (o->at.size() == 2) {
       b.position.z() = 10.0;  // from above, onto whatever is there
@@ -234,19 +242,35 @@ void KinematicBackend::move_arm(double dt) {
   if (travel.norm() > reach) target = before + travel * (reach / travel.norm());
   const double shortfall = desired.z() - target.z();  // how much further down the arm is told to go
   Body* held = held_.empty() ? nullptr : find(held_);
+  // A held object turns with the hand about where it is gripped (the grasp centre); a vessel
+  // turned past 90° opens downwards.
+  const Eigen::Quaterniond turn = commanded_.orientation * grip_orientation_.inverse();
+  const double tilt = std::acos(std::clamp((turn * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0));
+  const Eigen::Vector3d offset = held ? held_offset_ : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d offset_before = offset;
+  if (held && held->open_top) held->inverted = tilt > M_PI / 2;
   // What stops the hand from below: the palm itself, or the bottom of what it holds.
   Eigen::Vector3d lowest_box(1e-6, 1e-6, 0.0);  // the palm: a point
   Eigen::Vector3d lowest_centre = target;
   if (held) {
     lowest_box = held->box();
-    lowest_centre = target + held_offset_;
+    lowest_centre = target + offset;
   }
-  std::string on;
   Eigen::Vector3d probe = lowest_centre;
-  probe.z() = std::max(lowest_centre.z(), before.z() + (held ? held_offset_.z() : 0.0));
+  probe.z() = std::max(lowest_centre.z(), before.z() + offset_before.z());
   // What the held object carries moves with it and does not stop it.
-  const std::vector<Body*> load = held ? carried_by(*held) : std::vector<Body*>{};
-  const double surface = surface_below(probe, lowest_box, held ? held->name : std::string(), &on, load);
+  std::vector<Body*> load = held ? carried_by(*held) : std::vector<Body*>{};
+  const std::size_t carried = load.size();
+  std::string on;
+  double surface = surface_below(probe, lowest_box, held ? held->name : std::string(), &on, load, held);
+  // A held open vessel scoops up the loose content it is lowered onto.
+  while (held && held->opens_up() && !on.empty() && surface > lowest_centre.z() - lowest_box.z()) {
+    Body* content = find(on);
+    if (!content || !scoopable(*content, *held, lowest_centre)) break;
+    load.push_back(content);
+    on.clear();
+    surface = surface_below(probe, lowest_box, held->name, &on, load, held);
+  }
   const double bottom = lowest_centre.z() - lowest_box.z();
   external_.setZero();
   pressed_.clear();
@@ -279,20 +303,65 @@ void KinematicBackend::move_arm(double dt) {
     }
     if (!held) dragged->position += target - before - Eigen::Vector3d(0, 0, target.z() - before.z());
   }
+  // A held knife pressed down and drawn sideways cuts into what it presses on.
+  if (held && held->blade && external_.z() > 0.0 && !on.empty()) {
+    Eigen::Vector3d stroke = target - before;
+    stroke.z() = 0.0;
+    if (Body* cut = find(on)) saw(*cut, external_.z(), stroke.norm());
+  }
   ee_.position = target;
   ee_.orientation = commanded_.orientation;
   if (held) {
     // What rests on the held object goes with it, until a tilt past the spill angle lets it go.
-    const Eigen::Vector3d moved = ee_.position + held_offset_ - held->position;
+    const Eigen::Vector3d moved = ee_.position + offset - held->position;
     held->position += moved;
-    const double tilt = std::acos(std::clamp((grip_orientation_ * Eigen::Vector3d::UnitZ())
-                                                 .dot(ee_.orientation * Eigen::Vector3d::UnitZ()), -1.0, 1.0));
-    for (Body* b : load) {
-      if (tilt > kSpillAngle) falling_.push_back({b->name, 0.0});
-      else b->position += moved;
+    for (std::size_t k = 0; k < load.size(); ++k) {
+      Body* b = load[k];
+      if (k >= carried) {  // just scooped up: it now lies on the vessel's inner bottom
+        b->position.z() = held->bottom() + held->wall + b->half.z();
+        b->position.x() += moved.x();
+        b->position.y() += moved.y();
+      } else if (tilt > kSpillAngle) {
+        falling_.push_back({b->name, 0.0});
+      } else {
+        b->position += moved;
+      }
     }
   }
   velocity_ = dt > 0 ? Eigen::Vector3d((ee_.position - before) / dt) : Eigen::Vector3d::Zero();
+}
+
+bool KinematicBackend::scoopable(const Body& content, const Body& vessel, const Eigen::Vector3d& vessel_centre) const {
+  if (content.name == "table" || &content == &vessel) return false;
+  const std::optional<std::string> support = support_of(content.name);
+  const Body* container = support ? body(*support) : nullptr;
+  if (!container || !container->opens_up() || container == &vessel) return false;
+  const Eigen::Vector3d vb = vessel.box(), cb = content.box();
+  return std::abs(content.position.x() - vessel_centre.x()) + cb.x() <= vb.x() - vessel.wall &&
+         std::abs(content.position.y() - vessel_centre.y()) + cb.y() <= vb.y() - vessel.wall &&
+         2 * cb.z() <= 2 * vb.z() - vessel.wall;
+}
+
+void KinematicBackend::saw(Body& body, double force, double stroke) {
+  if (body.cut_resistance <= 0.0 || stroke <= 0.0) return;
+  // The work of the blade (force times stroke) against the resistance of the whole thickness
+  // under it (cut_resistance × thickness) takes it down.
+  const double thickness = 2 * body.half.z();
+  body.cut_depth += force * stroke / (body.cut_resistance * thickness);
+  if (body.cut_depth < thickness) return;
+  body.cut_depth = 0.0;
+  // Through: the blade's wedge pushes the body away from what it touches at the side.
+  for (Body& other : bodies_) {
+    if (&other == &body || other.name == "table" || other.name == held_) continue;
+    if (std::abs(other.top() - body.bottom()) < 2e-3 || std::abs(body.top() - other.bottom()) < 2e-3) continue;
+    if (surface_distance(body, other) > 1e-9) continue;
+    Eigen::Vector3d away = body.position - other.position;
+    away.z() = 0.0;
+    if (away.norm() < 1e-9) continue;
+    body.position += kKerf * away.normalized();
+    drop(body);
+    return;
+  }
 }
 
 std::vector<Body*> KinematicBackend::carried_by(const Body& carrier) {
@@ -302,7 +371,7 @@ std::vector<Body*> KinematicBackend::carried_by(const Body& carrier) {
     if (std::any_of(falling_.begin(), falling_.end(), [&](const auto& f) { return f.first == b.name; })) continue;
     if (!overlaps_xy(b.position, b.box(), carrier.position, carrier.box())) continue;
     const bool on_top = std::abs(b.bottom() - carrier.top()) < 2e-3;
-    const bool inside = carrier.open_top && std::abs(b.bottom() - (carrier.bottom() + carrier.wall)) < 2e-3;
+    const bool inside = carrier.opens_up() && std::abs(b.bottom() - (carrier.bottom() + carrier.wall)) < 2e-3;
     if (on_top || inside) out.push_back(&b);
   }
   return out;
@@ -321,16 +390,17 @@ void KinematicBackend::fall(double dt) {
       it = falling_.erase(it);
       continue;
     }
-    const double surface = surface_below(b->position, b->box(), b->name);
+    // What it carries falls with it.
+    const std::vector<Body*> load = carried_by(*b);
+    const double surface = surface_below(b->position, b->box(), b->name, nullptr, load, b);
     it->second += 9.81 * dt;
     const double next = b->bottom() - it->second * dt;
-    if (surface > -1e8 && next <= surface) {
-      b->position.z() = surface + b->half.z();
-      it = falling_.erase(it);
-    } else {
-      b->position.z() -= it->second * dt;
-      ++it;
-    }
+    const double z_before = b->position.z();
+    const bool landed = surface > -1e8 && next <= surface;
+    b->position.z() = landed ? surface + b->half.z() : b->position.z() - it->second * dt;
+    for (Body* c : load) c->position.z() += b->position.z() - z_before;
+    if (landed) it = falling_.erase(it);
+    else ++it;
   }
 }
 
@@ -411,7 +481,7 @@ std::optional<std::string> KinematicBackend::support_of(const std::string& objec
     if (&other == b) continue;
     if (!overlaps_xy(b->position, b->box(), other.position, other.box())) continue;
     double top = other.top();
-    if (other.open_top && box_distance(b->position, b->box(), other.position, other.box()) <= 0.0 &&
+    if (other.opens_up() && box_distance(b->position, b->box(), other.position, other.box()) <= 0.0 &&
         b->bottom() < other.top())
       top = other.bottom() + other.wall;
     if (std::abs(top - b->bottom()) < 2e-3 && top > best_top) {

@@ -9,7 +9,13 @@
 //   fingers grips it after a short squeeze: the pads report force and the object moves with the
 //   hand. Opening lets it go; it falls freely onto whatever is below. What rests on (or in) a held
 //   object is carried with it, and falls off once the hand tilts it past 45° (a board unloaded,
-//   a bottle poured).
+//   a bottle poured). A held object turns with the hand: a vessel turned upside down covers what
+//   fits under its opening (put over) instead of landing on it.
+// - A held open vessel lowered onto loose content of another container that fits through its
+//   opening scoops it up (load, pipette): the content is then carried in the vessel.
+// - A held knife pressed with force F on a cuttable object and drawn sideways sinks into it by
+//   F·stroke / (cut_resistance · thickness); through, it pushes the object and the one it
+//   touches at the side apart by a kerf (cut away). The kinematic world splits nothing into pieces.
 // - Pressing on top of an object and moving sideways drags it along until it meets another one.
 // - Objects are boxes for geometry (their shape's bounding box, turned by their yaw); vision
 //   reports their positions with seeded Gaussian noise and their surface distances exactly.
@@ -31,7 +37,14 @@ struct Body {
   Eigen::Vector3d half = Eigen::Vector3d::Constant(0.01);  ///< half extents before the yaw
   bool elongated = false;
   bool open_top = false;  ///< a vessel: things can go inside
+  bool inverted = false;  ///< a vessel turned upside down: its opening faces down
   double wall = 0.0;
+  bool blade = false;           ///< a knife
+  double cut_resistance = 0.0;  ///< N/m; 0: not cuttable
+  double cut_depth = 0.0;       ///< how far a blade has sunk into it
+
+  bool opens_up() const { return open_top && !inverted; }
+  bool opens_down() const { return open_top && inverted; }
 
   /// The half extents of the axis-aligned box around the body, its yaw applied.
   Eigen::Vector3d box() const;
@@ -64,6 +77,7 @@ class KinematicBackend : public Backend {
   static constexpr double kStiffness = 1500.0;  ///< N/m, the arm's Cartesian stiffness along z
   static constexpr double kMaxSpeed = 1.5;      ///< m/s, the fastest the hand moves
   static constexpr double kSpillAngle = M_PI / 4;  ///< tilt of a held carrier that lets its load go
+  static constexpr double kKerf = 0.02;            ///< m: how far a cut pushes the two sides apart
 
  private:
   class Arm;
@@ -74,9 +88,15 @@ class KinematicBackend : public Backend {
   friend class Vision;
 
   Body* find(const std::string& name);
-  /// The highest surface under a footprint (x, y, half extents), ignoring some bodies.
+  /// The highest surface under a footprint (x, y, half extents), ignoring some bodies. A probe
+  /// that is a vessel opening downwards passes over what fits under its opening.
   double surface_below(const Eigen::Vector3d& centre, const Eigen::Vector3d& box, const std::string& ignore,
-                       std::string* on = nullptr, const std::vector<Body*>& also_ignore = {}) const;
+                       std::string* on = nullptr, const std::vector<Body*>& also_ignore = {},
+                       const Body* probe = nullptr) const;
+  /// Whether `content` lies in an open container (other than `except`) and fits through `vessel`'s opening.
+  bool scoopable(const Body& content, const Body& vessel, const Eigen::Vector3d& vessel_centre) const;
+  /// A held blade pressing on `body` while moving `stroke` sideways with force `force`.
+  void saw(Body& body, double force, double stroke);
   void drop(Body& body);  ///< lets a body fall onto what is below it
   void move_arm(double dt);
   void move_hand(double dt);

@@ -58,7 +58,8 @@ void expect_success(const Run& r) {
     EXPECT_EQ(a.outcome, "success") << a.action << ": " << a.reason;
     EXPECT_TRUE(a.sec_match) << a.action << " produced\n" << to_string(a.sec_observed) << "instead of\n"
                              << to_string(a.sec_expected);
-    EXPECT_TRUE(a.recoveries.empty()) << a.action;
+    for (const Recovery& rec : a.recoveries)
+      ADD_FAILURE() << a.action << ": a recovery in column " << rec.column << ": " << rec.cause;
   }
 }
 
@@ -155,10 +156,7 @@ TEST(KinematicRun, AFailedActionStopsTheTask) {
 }  // namespace
 }  // namespace lam
 
-// ---- the rest of the library, where the kinematic world can show it. Not here yet, because the
-// mock world lacks what they need: put_over (held objects do not turn over in it), and the actions
-// whose relations change by object physics: cut_away (a part separating), load and pipette (a load
-// taken up).
+// ---- the rest of the library, each with objects the kinematic world can show it on.
 namespace lam {
 namespace {
 
@@ -227,6 +225,49 @@ TEST(KinematicRunLibrary, Screw) {
 TEST(KinematicRunLibrary, Unscrew) {
   expect_success(*run("object b : box at (0.55, 0.15)\nobject l : small_cube at (0.55, 0.15)",
                       "unscrew(main = l, primary = b, secondary = table)"));
+}
+
+TEST(KinematicRunLibrary, PutOver) {
+  // The cup is turned upside down and lowered over the cube, covering it on the table.
+  const auto r = run("object c : yellow_cup at (0.45, -0.2)\nobject s : small_cube at (0.55, 0.15)",
+                     "put_over(main = c, primary = table, secondary = s)");
+  expect_success(*r);
+  EXPECT_TRUE(r->backend.body("c")->inverted);
+  EXPECT_NEAR(r->backend.body("c")->position.x(), 0.55, 0.01);
+  EXPECT_EQ(r->backend.support_of("c"), "table");
+}
+TEST(KinematicRunLibrary, CutAway) {
+  // The knife saws at the end of the cucumber where the banana touches it, until the two are apart.
+  const auto r = run("object k : yellow_knife at (0.45, -0.25)\nobject board : cutting_board at (0.55, 0.1)\n"
+                     "object p : cucumber at (0.45, 0.1)\nobject m : banana at (0.653, 0.1)",
+                     "cut_away(tool = k, main = m, primary = p)");
+  expect_success(*r);
+  EXPECT_GT(r->backend.body("m")->position.x() - r->backend.body("p")->position.x(), 0.22);
+}
+TEST(KinematicRunLibrary, Load) {
+  // The cup scoops the cube out of the bowl and is put back with it.
+  const auto r = run("object c : blue_cup at (0.45, -0.2)\nobject w : white_bowl at (0.55, 0.15)\n"
+                     "object x : small_cube at (0.55, 0.15)",
+                     "load(main = c, load = x, primary = w)");
+  expect_success(*r);
+  EXPECT_EQ(r->backend.support_of("x"), "c");
+}
+TEST(KinematicRunLibrary, Pipette) {
+  const auto r = run("object p : glass_pipette at (0.45, -0.2)\nobject c : yellow_cup at (0.55, 0.15)\n"
+                     "object d : water_sample at (0.55, 0.15)",
+                     "pipette(main = p, load = d, primary = c)");
+  expect_success(*r);
+  EXPECT_EQ(r->backend.support_of("d"), "p");
+}
+
+// Cutting resistance in the kinematic world: the library's force saws through a cucumber's
+// thickness, not through an eggplant's (thesis Table B.9: thin soft fruit cut, thick ones resisted).
+TEST(KinematicRunLibrary, AHardObjectResistsCuttingAway) {
+  const auto r = run("object k : yellow_knife at (0.45, -0.25)\nobject board : cutting_board at (0.55, 0.1)\n"
+                     "object p : eggplant at (0.45, 0.1)\nobject m : banana at (0.653, 0.1)",
+                     "cut_away(tool = k, main = m, primary = p)");
+  ASSERT_FALSE(r->result.success);
+  EXPECT_EQ(r->result.actions[0].outcome, "failure");
 }
 
 }  // namespace

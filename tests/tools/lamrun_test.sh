@@ -67,6 +67,17 @@ for example in examples/benchmarks/*.act; do
   name=$(basename "$example" .act)
   expect "benchmark_$name" 0 ": success in" -- "$lamrun" --backend kinematic --out "$tmp/bench/$name" "$example"
 done
+# Every library action has an example (the benchmarks, or examples/library/) that runs to Success
+# without a recovery and with the SEC it defines.
+for example in examples/library/*.act; do
+  name=$(basename "$example" .act)
+  expect "library_$name" 0 "^1 +$name +success .* 0 +yes$" -- "$lamrun" --backend kinematic --out "$tmp/lib/$name" "$example"
+done
+total=$((total + 1))
+missing=$("$lamrun" list | awk '/^      [a-z_]+ /{print $1}' | while read -r a; do
+  [[ -f examples/benchmarks/$a.act || -f examples/library/$a.act ]] || echo "$a"; done)
+if [[ -n $missing ]]; then echo "FAIL library_examples: no example for" $missing; failures=$((failures + 1));
+else echo "ok   library_examples"; fi
 
 # The examples in the README and the language guide are real, checked files.
 sed -n '/^import "std.act"/,/^task tap_it/p' README.md > "$tmp/readme.act"
