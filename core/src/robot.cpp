@@ -1,5 +1,7 @@
 #include "lam/core/robot.hpp"
 
+#include <filesystem>
+
 namespace lam {
 
 namespace {
@@ -66,6 +68,14 @@ std::vector<std::string> RobotDecl::preshapes() const {
     if (n == "preshape" && v.call()) out.push_back(v.call()->name);
   }
   return out;
+}
+
+std::string RobotDecl::model_path(std::string_view component) const {
+  const Value* v = property(component);
+  const Value* urdf = v && v->call() ? v->call()->arg("urdf") : nullptr;
+  if (!urdf || !urdf->text()) return {};
+  const std::filesystem::path path(urdf->text()->text);
+  return (path.is_absolute() || source_dir.empty() ? path : std::filesystem::path(source_dir) / path).string();
 }
 
 }  // namespace lam

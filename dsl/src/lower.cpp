@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <set>
 
@@ -254,7 +255,7 @@ class Lowerer {
 
   void add_robot(ErrorHandler& h, const ast::Robot& r) {
     if (defined_twice(robots_seen_, h, r.name, "robot")) return;
-    RobotDecl robot{r.name.name, {}};
+    RobotDecl robot{r.name.name, {}, std::filesystem::path(h.file().path()).parent_path().string()};
     for (const ast::Property& prop : r.properties) {
       const ParamSpec* spec = find_spec(robot_property_specs(), prop.name.name);
       if (!spec) {

@@ -1,7 +1,9 @@
 <?xml version="1.0"?>
 <!-- Schunk SDH-2, written from published dimensions (docs/robots.md): palm, three fingers of a proximal
-     (86.5 mm) and a distal (68.5 mm) link, two tactile pads on the inner faces of each finger. Joint sdh_knuckle
-     (q0) turns fingers 1 and 2 about their own axes in opposite directions; sdh_knuckle_f2 mimics it. -->
+     (86.5 mm) and a distal (68.5 mm) link, two tactile pads on the inner faces of each finger (the finger's -y
+     side, towards which positive flexion closes it). Finger 3 (the thumb, at +y) faces the palm centre. Joint
+     sdh_knuckle (q0) turns fingers 1 and 2 about their own axes in opposite directions (sdh_knuckle_f2 mimics
+     it): at q0 = 0 both face the thumb, at 60° all three face the centre, at 90° fingers 1 and 2 face each other. -->
 <robot name="schunk_sdh2">
   <link name="sdh_palm">
     <inertial><origin xyz="0 0 0.045"/><mass value="1.29"/><inertia ixx="0.0025" ixy="0" ixz="0" iyy="0.0025" iyz="0" izz="0.0020"/></inertial>
@@ -9,8 +11,8 @@
   </link>
   <joint name="sdh_knuckle" type="revolute">
     <parent link="sdh_palm"/><child link="sdh_f1_base"/>
-    <origin xyz="0.00000 0.03811 0.090" rpy="0 0 1.57080"/>
-    <axis xyz="0 0 1"/>
+    <origin xyz="-0.03300 -0.01905 0.090" rpy="0 0 3.14159265"/>
+    <axis xyz="0 0 -1"/>
     <limit lower="0" upper="1.570796" velocity="1.0" effort="2.0"/>
   </joint>
   <link name="sdh_f1_base"><inertial><mass value="0.02"/><inertia ixx="1e-6" ixy="0" ixz="0" iyy="1e-6" iyz="0" izz="1e-6"/></inertial></link>
@@ -40,8 +42,8 @@
   <link name="sdh_f1_distal_pad"><collision><geometry><box size="0.016 0.002 0.0548"/></geometry></collision></link>
   <joint name="sdh_knuckle_f2" type="revolute">
     <parent link="sdh_palm"/><child link="sdh_f2_base"/>
-    <origin xyz="0.03300 -0.01905 0.090" rpy="0 0 -0.52360"/>
-    <axis xyz="0 0 1"/>
+    <origin xyz="0.03300 -0.01905 0.090" rpy="0 0 3.14159265"/>
+    <axis xyz="0 0 -1"/>
     <limit lower="-1.570796" upper="0" velocity="1.0" effort="2.0"/>
     <mimic joint="sdh_knuckle" multiplier="-1"/>
   </joint>
@@ -70,7 +72,7 @@
   </link>
   <joint name="sdh_f2_distal_pad_mount" type="fixed"><parent link="sdh_f2_distal"/><child link="sdh_f2_distal_pad"/><origin xyz="0 -0.0105 0.0343"/></joint>
   <link name="sdh_f2_distal_pad"><collision><geometry><box size="0.016 0.002 0.0548"/></geometry></collision></link>
-  <joint name="sdh_f3_mount" type="fixed"><parent link="sdh_palm"/><child link="sdh_f3_base"/><origin xyz="-0.03300 -0.01905 0.090" rpy="0 0 3.66519"/></joint>
+  <joint name="sdh_f3_mount" type="fixed"><parent link="sdh_palm"/><child link="sdh_f3_base"/><origin xyz="0.00000 0.03811 0.090" rpy="0 0 0"/></joint>
   <link name="sdh_f3_base"><inertial><mass value="0.02"/><inertia ixx="1e-6" ixy="0" ixz="0" iyy="1e-6" iyz="0" izz="1e-6"/></inertial></link>
   <joint name="sdh_f3_proximal" type="revolute">
     <parent link="sdh_f3_base"/><child link="sdh_f3_proximal"/>

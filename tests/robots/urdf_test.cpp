@@ -7,6 +7,7 @@
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <urdf_parser/urdf_parser.h>
+#include <Eigen/Geometry>
 
 namespace {
 
@@ -118,6 +119,37 @@ TEST(SchunkSdh2, ThreeFingersOnATriangleWithSevenJointsAndSixPads) {
   EXPECT_NEAR(dist(b, c), 0.066, 1e-4);
   EXPECT_NEAR(dist(c, a), 0.066, 1e-4);
   EXPECT_NEAR(total_mass(*m), 1.95, 0.01);
+}
+
+/// The direction a finger's pads face (its -y axis, towards which flexion closes it), in the palm
+/// frame, with the knuckle at q0 and the fingers straight.
+Eigen::Vector2d pad_direction(const urdf::ModelInterface& m, const char* knuckle, double q0) {
+  const auto j = m.getJoint(knuckle);
+  const auto& r = j->parent_to_joint_origin_transform.rotation;
+  Eigen::Quaterniond rot(r.w, r.x, r.y, r.z);
+  if (j->type == urdf::Joint::REVOLUTE) {
+    const double q = j->mimic ? j->mimic->multiplier * q0 : q0;
+    rot = rot * Eigen::AngleAxisd(q, Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z));
+  }
+  const Eigen::Vector3d d = rot * Eigen::Vector3d(0, -1, 0);
+  return {d.x(), d.y()};
+}
+Eigen::Vector2d base_position(const urdf::ModelInterface& m, const char* knuckle) {
+  const auto& p = m.getJoint(knuckle)->parent_to_joint_origin_transform.position;
+  return {p.x, p.y};
+}
+
+TEST(SchunkSdh2, TheKnuckleTurnsFingersOneAndTwoFromFacingTheThumbToTheCentreToEachOther) {
+  const auto m = load("robots/schunk_sdh2/sdh2.urdf");
+  const char* joints[3] = {"sdh_knuckle", "sdh_knuckle_f2", "sdh_f3_mount"};
+  const Eigen::Vector2d thumb = pad_direction(*m, "sdh_f3_mount", 0.0);
+  EXPECT_NEAR(thumb.dot(-base_position(*m, "sdh_f3_mount").normalized()), 1.0, 1e-6);  // thumb faces the centre
+  for (int f = 0; f < 2; ++f) {
+    EXPECT_NEAR(pad_direction(*m, joints[f], 0.0).dot(-thumb), 1.0, 1e-6) << joints[f];  // q0 = 0: facing the thumb
+    EXPECT_NEAR(pad_direction(*m, joints[f], 60 * kDeg).dot(-base_position(*m, joints[f]).normalized()), 1.0, 1e-6)
+        << joints[f];  // 60°: the centre
+  }
+  EXPECT_NEAR(pad_direction(*m, joints[0], 90 * kDeg).dot(pad_direction(*m, joints[1], 90 * kDeg)), -1.0, 1e-6);
 }
 
 }  // namespace

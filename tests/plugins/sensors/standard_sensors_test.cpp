@@ -29,7 +29,8 @@ class FakeHand : public HandDriver {
 
 RobotDecl robot(double grasp, double contact) {
   return {"r", {{"grasp_threshold", Value{Quantity{grasp, Dimension::force}}},
-                {"contact_threshold", Value{Quantity{contact, Dimension::force}}}}};
+                {"contact_threshold", Value{Quantity{contact, Dimension::force}}}},
+          {}};
 }
 
 TEST(Sensors, GraspedNeedsEveryFingerOverTheThreshold) {

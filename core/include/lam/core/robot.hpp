@@ -18,6 +18,7 @@ std::span<const ParamSpec> robot_property_specs();
 struct RobotDecl {
   std::string name;
   std::vector<std::pair<std::string, Value>> properties;  ///< in the order written
+  std::string source_dir;  ///< the folder of the file that declares it; model paths are relative to it
 
   const Value* property(std::string_view name) const;
   /// A numeric property in SI units, or `fallback` when it is not set.
@@ -26,6 +27,8 @@ struct RobotDecl {
   std::vector<std::string> preshapes() const;
   /// The joint angles of a preshape (radians); empty when the robot has none of that name.
   std::vector<double> preshape(std::string_view name) const;
+  /// A text property naming a file (a URDF), resolved against source_dir; empty when not set.
+  std::string model_path(std::string_view component) const;
 };
 
 }  // namespace lam
