@@ -36,6 +36,7 @@ set(LAM_SHARE_DIR ${CMAKE_INSTALL_FULL_DATADIR}/lam)
 add_subdirectory(core)
 add_subdirectory(dsl)
 add_subdirectory(plugins)
+add_subdirectory(sim)
 add_subdirectory(tools)
 
 # Installation: lamrun, the libraries and headers with a CMake package (find_package(lam)), and

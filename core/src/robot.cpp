@@ -20,6 +20,7 @@ std::span<const ParamSpec> robot_property_specs() {
         spec("arm", K::call, D::none, "the arm driver plugin and its settings: kuka_lwr4(…)"),
         spec("hand", K::call, D::none, "the hand driver plugin and its settings: schunk_sdh2(…)"),
         spec("base", K::vector, D::length, "the arm base in the world frame"),
+        spec("tcp", K::vector, D::length, "the tool centre point (the grasp centre) from the arm's flange, flange frame"),
         spec("preshape", K::call, D::none, "a named hand configuration: power(q = (…) deg); repeatable"),
         spec("grasp_threshold", K::quantity, D::force, "mean tactile force of all fingers for 'grasped'"),
         spec("contact_threshold", K::quantity, D::force, "external force along z for 'contact_z'"),

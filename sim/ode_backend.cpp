@@ -1,0 +1,910 @@
+#include "ode_backend.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <map>
+#include <mutex>
+#include <random>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <ode/ode.h>
+
+#include "arm_controller.hpp"
+#include "robot_model.hpp"
+
+namespace lam::sim {
+
+namespace {
+
+constexpr unsigned kRobotBits = 1, kObjectBits = 2, kTableBits = 4;
+constexpr std::size_t kMaxContacts = 4096;  // contact joints with force feedback per step
+constexpr double kPadFriction = 1.0;        // rubber pads
+constexpr double kRobotFriction = 0.5;
+constexpr double kAttachForce = 0.3;       // N on a finger's pads before it counts as pressing
+constexpr double kReleaseForce = 0.05;     // N on all pads below which the grip has let go
+constexpr double kHoldSpeed = 0.3;         // rad/s a holding hand keeps closing with
+constexpr double kHoldEffort = 0.8;        // Nm a holding finger joint squeezes with
+constexpr double kWristFilter = 0.01;      // s, the force sensor's low-pass time constant
+
+void init_ode() {
+  static std::once_flag once;
+  std::call_once(once, [] { dInitODE2(0); });
+}
+
+Eigen::Vector3d vec(const dReal* v) { return {v[0], v[1], v[2]}; }
+
+void set_rotation(dGeomID g, const Eigen::Matrix3d& r, bool offset) {
+  dMatrix3 m;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) m[i * 4 + j] = r(i, j);
+    m[i * 4 + 3] = 0.0;
+  }
+  if (offset) dGeomSetOffsetRotation(g, m);
+  else dGeomSetRotation(g, m);
+}
+
+void set_body_pose(dBodyID b, const Eigen::Isometry3d& t) {
+  dBodySetPosition(b, t.translation().x(), t.translation().y(), t.translation().z());
+  const Eigen::Quaterniond q(t.linear());
+  const dQuaternion dq = {q.w(), q.x(), q.y(), q.z()};
+  dBodySetQuaternion(b, dq);
+  dBodySetLinearVel(b, 0, 0, 0);
+  dBodySetAngularVel(b, 0, 0, 0);
+}
+
+Eigen::Isometry3d body_pose(dBodyID b) {
+  const dReal* p = dBodyGetPosition(b);
+  const dReal* q = dBodyGetQuaternion(b);
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = vec(p);
+  t.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+  return t;
+}
+
+double number(const Call& c, std::string_view arg) {
+  const Value* v = c.arg(arg);
+  return v && v->quantity() ? v->quantity()->value : 0.0;
+}
+
+Eigen::Vector3d vector_property(const RobotDecl& r, std::string_view name, const Eigen::Vector3d& fallback) {
+  const Value* v = r.property(name);
+  if (!v || !v->vector() || v->vector()->elements.size() != 3) return fallback;
+  const auto& e = v->vector()->elements;
+  return {e[0].value, e[1].value, e[2].value};
+}
+
+}  // namespace
+
+// ---- the world's state
+
+struct OdeBackend::World {
+  struct GeomInfo {
+    enum class Kind { robot, object, table };
+    Kind kind = Kind::robot;
+    int object = -1;   ///< index into objects
+    int pad = -1;      ///< tactile pad index
+    bool hand = false; ///< palm, finger or pad
+    double friction = kRobotFriction;
+  };
+  struct Object {
+    std::string name, cls;
+    dBodyID body = nullptr;  ///< nullptr: static (the table)
+    std::vector<dGeomID> geoms;
+    double friction = 0.5;
+    bool elongated = false;
+    bool vessel = false;
+    double inner_radius = 0.0, wall = 0.0;
+    Eigen::Vector3d half = Eigen::Vector3d::Zero();  ///< half extents of the shape's bounding box, body frame
+    bool removed = false;
+  };
+  struct Group {  ///< links joined by fixed joints: one ODE body
+    dBodyID body = nullptr;
+    int root = 0;
+    Eigen::Vector3d com = Eigen::Vector3d::Zero();  ///< in the root link's frame
+  };
+  struct Contact {
+    dJointFeedback feedback;
+    const GeomInfo* a = nullptr;
+    const GeomInfo* b = nullptr;
+    dBodyID body_a = nullptr, body_b = nullptr;
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();  ///< pushes a away from b
+    /// The force on a's side.
+    Eigen::Vector3d force_on_a() const { return body_a ? vec(feedback.f1) : -vec(feedback.f2); }
+  };
+
+  dWorldID world = nullptr;
+  dSpaceID space = nullptr;
+  dJointGroupID contact_group = nullptr;
+  double time = 0.0;
+  std::uint64_t steps = 0;
+  std::mt19937 rng;
+  double position_noise = 0.0, yaw_noise = 0.0;
+
+  // Robot
+  RobotModel model;
+  std::vector<Group> groups;
+  std::vector<int> link_group;
+  std::vector<dJointID> hinge;  ///< per link; nullptr where the joint is fixed
+  std::vector<int> arm_links, hand_links, mimic_links;
+  std::unique_ptr<ArmController> controller;
+  std::deque<GeomInfo> infos;
+  std::vector<dGeomID> robot_geoms;
+  int palm_group = -1;
+  std::vector<int> pad_fingers;
+  std::vector<double> hand_effort;
+
+  // Objects
+  std::vector<Object> objects;
+  std::map<std::string, int> object_index;
+
+  // Commands
+  motion::Pose desired;
+  Eigen::Vector3d force_cmd = Eigen::Vector3d::Zero();
+  enum class HandMode { position, velocity, hold };
+  HandMode hand_mode = HandMode::position;
+  std::vector<double> hand_target, hand_speed_cmd;
+  double hand_speed = 0.5;
+
+  // Sensing, from the last step
+  std::vector<Contact> contacts;
+  std::vector<double> pad_force;
+  Eigen::Vector3d wrist = Eigen::Vector3d::Zero();
+  std::map<std::pair<int, int>, bool> touching;
+  std::map<int, int> support;
+  std::vector<double> q_arm, qd_arm;
+  motion::Pose tcp;
+  Eigen::Vector3d tcp_velocity = Eigen::Vector3d::Zero();
+
+  // The grasp attachment
+  dJointID attachment = nullptr;
+  dJointFeedback attachment_feedback{};
+  int attached = -1;
+  double slack_time = 0.0, slip_time = 0.0;
+
+  ~World() { destroy(); }
+
+  void destroy() {
+    if (contact_group) dJointGroupDestroy(contact_group);
+    if (space) dSpaceDestroy(space);  // destroys the geoms in it
+    if (world) dWorldDestroy(world);  // and the bodies and joints
+    contact_group = nullptr;
+    space = nullptr;
+    world = nullptr;
+  }
+
+  // ---- building
+
+  void build_robot(const RobotDecl& robot, const Eigen::Isometry3d& base) {
+    const std::string arm_path = robot.model_path("arm"), hand_path = robot.model_path("hand");
+    if (arm_path.empty()) throw std::invalid_argument(fmt::format("robot {}: the arm names no urdf = \"…\" model", robot.name));
+    model = RobotModel::load(arm_path);
+    const std::string flange = model.links.back().name;
+    const std::string arm_root = model.links.front().name;
+    const std::size_t arm_link_count = model.links.size();
+    if (!hand_path.empty()) model.mount(RobotModel::load(hand_path), flange);
+    const std::vector<int>& actuated = model.actuated();
+    for (int l : actuated) (static_cast<std::size_t>(l) < arm_link_count ? arm_links : hand_links).push_back(l);
+    for (std::size_t i = 0; i < model.links.size(); ++i)
+      if (!model.links[i].joint.mimic.empty()) mimic_links.push_back(static_cast<int>(i));
+
+    const Eigen::Vector3d tcp_offset = vector_property(robot, "tcp", Eigen::Vector3d(0, 0, 0.15));
+    ImpedanceGains gains;
+    gains.stiffness = vector_property(robot, "stiffness", gains.stiffness);
+    gains.rotational_stiffness = vector_property(robot, "rotational_stiffness", gains.rotational_stiffness);
+    gains.damping_ratio = robot.number("damping_ratio", gains.damping_ratio);
+    ArmLimits limits;
+    for (int l : arm_links) {
+      limits.effort.push_back(model.links[l].joint.effort);
+      limits.velocity.push_back(model.links[l].joint.velocity);
+      limits.lower.push_back(model.links[l].joint.lower);
+      limits.upper.push_back(model.links[l].joint.upper);
+    }
+    for (int l : hand_links) hand_effort.push_back(model.links[l].joint.effort);
+    controller = std::make_unique<ArmController>(model.chain(arm_root, flange, tcp_offset), gains, limits);
+
+    // The start: the hand pointing down (tool x along −x) 45 cm above the table, the elbow up.
+    const motion::Pose start{base * Eigen::Vector3d(0.40, 0.0, 0.45),
+                             Eigen::Quaterniond(base.linear()) * Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitY()))};
+    const motion::Pose local{base.inverse() * start.position, Eigen::Quaterniond(base.linear().transpose()) * start.orientation};
+    const std::vector<double> q0 = controller->inverse(local, {0, -0.5, 0, 1.7, 0, -0.94, 0});
+    if (q0.empty()) throw std::invalid_argument(fmt::format("robot {}: no arm posture within the joint limits reaches the start pose", robot.name));
+    controller->set_rest(q0);
+
+    // Bodies: one per group of links joined by fixed joints, at its centre of mass, built at q = 0.
+    const std::vector<Eigen::Isometry3d> zero = model.forward(base, {});
+    link_group.assign(model.links.size(), -1);
+    for (std::size_t i = 0; i < model.links.size(); ++i) {
+      const ModelLink& l = model.links[i];
+      if (l.parent >= 0 && l.joint.type == ModelJoint::Type::fixed) {
+        link_group[i] = link_group[l.parent];
+      } else {
+        link_group[i] = static_cast<int>(groups.size());
+        groups.push_back({nullptr, static_cast<int>(i), Eigen::Vector3d::Zero()});
+      }
+    }
+    palm_group = hand_path.empty() ? link_group[model.find(flange)] : link_group[arm_link_count];
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      Group& group = groups[g];
+      const Eigen::Isometry3d root_inv = zero[group.root].inverse();
+      double mass = 0.0;
+      Eigen::Vector3d com = Eigen::Vector3d::Zero();
+      std::vector<std::size_t> members;
+      for (std::size_t i = 0; i < model.links.size(); ++i) {
+        if (link_group[i] != static_cast<int>(g)) continue;
+        members.push_back(i);
+        const ModelLink& l = model.links[i];
+        mass += l.mass;
+        com += l.mass * (root_inv * zero[i] * l.com);
+      }
+      if (g == 0) {
+        group.body = nullptr;  // the base stands fixed on the world
+      } else {
+        if (mass <= 0.0) throw std::invalid_argument(fmt::format("{}: link '{}' moves but has no <inertial>", model.path, model.links[group.root].name));
+        com /= mass;
+        group.com = com;
+        Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+        for (std::size_t i : members) {
+          const ModelLink& l = model.links[i];
+          if (l.mass <= 0.0) continue;
+          const Eigen::Isometry3d t = root_inv * zero[i];
+          const Eigen::Vector3d d = t * l.com - com;
+          inertia += t.linear() * l.inertia * t.linear().transpose() +
+                     l.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+        }
+        group.body = dBodyCreate(world);
+        dMass m;
+        dMassSetParameters(&m, mass, 0, 0, 0, inertia(0, 0), inertia(1, 1), inertia(2, 2), inertia(0, 1), inertia(0, 2), inertia(1, 2));
+        dBodySetMass(group.body, &m);
+        Eigen::Isometry3d pose = zero[group.root];
+        pose.translate(com);
+        set_body_pose(group.body, pose);
+      }
+      // Collision shapes, offset from the body.
+      Eigen::Isometry3d body_frame = zero[group.root];
+      body_frame.translate(group.com);
+      for (std::size_t i : members) {
+        const ModelLink& l = model.links[i];
+        for (const ModelGeometry& c : l.collisions) {
+          dGeomID geom = nullptr;
+          switch (c.shape) {
+            case ModelGeometry::Shape::box: geom = dCreateBox(space, c.size.x(), c.size.y(), c.size.z()); break;
+            case ModelGeometry::Shape::cylinder: geom = dCreateCylinder(space, c.size.x(), c.size.y()); break;
+            case ModelGeometry::Shape::sphere: geom = dCreateSphere(space, c.size.x()); break;
+          }
+          GeomInfo& info = infos.emplace_back();
+          info.kind = GeomInfo::Kind::robot;
+          info.hand = i >= arm_link_count;
+          if (l.name.find("_pad") != std::string::npos) {
+            info.pad = static_cast<int>(pad_fingers.size());
+            info.friction = kPadFriction;
+            // Its finger: the pad's ancestor just below the palm.
+            int finger_root = static_cast<int>(i);
+            while (model.links[finger_root].parent >= 0 && link_group[model.links[finger_root].parent] != palm_group)
+              finger_root = model.links[finger_root].parent;
+            auto it = std::find(finger_roots.begin(), finger_roots.end(), finger_root);
+            if (it == finger_roots.end()) it = finger_roots.insert(finger_roots.end(), finger_root);
+            pad_fingers.push_back(static_cast<int>(it - finger_roots.begin()));
+          }
+          dGeomSetData(geom, &info);
+          dGeomSetCategoryBits(geom, kRobotBits);
+          dGeomSetCollideBits(geom, group.body ? (kObjectBits | kTableBits) : kObjectBits);
+          const Eigen::Isometry3d world_pose = zero[i] * c.origin;
+          if (group.body) {
+            dGeomSetBody(geom, group.body);
+            const Eigen::Isometry3d off = body_frame.inverse() * world_pose;
+            dGeomSetOffsetPosition(geom, off.translation().x(), off.translation().y(), off.translation().z());
+            set_rotation(geom, off.linear(), true);
+          } else {
+            dGeomSetPosition(geom, world_pose.translation().x(), world_pose.translation().y(), world_pose.translation().z());
+            set_rotation(geom, world_pose.linear(), false);
+          }
+          robot_geoms.push_back(geom);
+        }
+      }
+    }
+    // Hinges, at q = 0: the child is body 1, so the angle and torque are the child's about the axis.
+    hinge.assign(model.links.size(), nullptr);
+    for (std::size_t i = 0; i < model.links.size(); ++i) {
+      const ModelLink& l = model.links[i];
+      if (l.parent < 0 || l.joint.type != ModelJoint::Type::revolute) continue;
+      dJointID j = dJointCreateHinge(world, nullptr);
+      dJointAttach(j, groups[link_group[i]].body, groups[link_group[l.parent]].body);
+      const Eigen::Vector3d anchor = zero[i].translation(), axis = zero[i].linear() * l.joint.axis;
+      dJointSetHingeAnchor(j, anchor.x(), anchor.y(), anchor.z());
+      dJointSetHingeAxis(j, axis.x(), axis.y(), axis.z());
+      dJointSetHingeParam(j, dParamLoStop, std::max(l.joint.lower, -M_PI + 1e-3));
+      dJointSetHingeParam(j, dParamHiStop, std::min(l.joint.upper, M_PI - 1e-3));
+      hinge[i] = j;
+    }
+    // Then into the start posture.
+    std::vector<double> q = q0;
+    q.resize(model.actuated().size(), 0.0);
+    const std::vector<Eigen::Isometry3d> start_pose = model.forward(base, q);
+    for (Group& g : groups) {
+      if (!g.body) continue;
+      Eigen::Isometry3d pose = start_pose[g.root];
+      pose.translate(g.com);
+      set_body_pose(g.body, pose);
+    }
+    for (std::size_t k = 0; k < arm_links.size(); ++k) {
+      const double read = dJointGetHingeAngle(hinge[arm_links[k]]);
+      if (std::abs(read - q0[k]) > 1e-6)
+        throw std::logic_error(fmt::format("joint {}: the simulation reads {} rad for {} rad", model.links[arm_links[k]].joint.name, read, q0[k]));
+    }
+    hand_target.assign(hand_links.size(), 0.0);
+    hand_speed_cmd.assign(hand_links.size(), 0.0);
+    pad_force.assign(pad_fingers.size(), 0.0);
+    read_arm();
+    desired = tcp;
+  }
+  std::vector<int> finger_roots;  ///< the first link of each finger
+
+  int add_object(const SceneObject& o, const ClassLibrary& classes, const Eigen::Vector3d& at, bool rest) {
+    Object ob;
+    ob.name = o.name;
+    ob.cls = o.cls;
+    const Value* shape = object_property(o, classes, "shape");
+    if (!shape || !shape->call()) throw std::invalid_argument(fmt::format("object {}: its class {} has no shape", o.name, o.cls));
+    const Value* f = object_property(o, classes, "friction");
+    ob.friction = f && f->quantity() ? f->quantity()->value : 0.5;
+    const Value* m = object_property(o, classes, "mass");
+    const double mass = m && m->quantity() ? m->quantity()->value : 0.1;
+    const bool is_table = o.name == "table";
+    const int index = static_cast<int>(objects.size());
+    GeomInfo& info = infos.emplace_back();
+    info.kind = is_table ? GeomInfo::Kind::table : GeomInfo::Kind::object;
+    info.object = index;
+    info.friction = ob.friction;
+    const Call& s = *shape->call();
+    dMass dm;
+    dMassSetZero(&dm);
+    auto add = [&](dGeomID g, const Eigen::Vector3d& offset = Eigen::Vector3d::Zero(),
+                   const Eigen::Matrix3d& rot = Eigen::Matrix3d::Identity()) {
+      dGeomSetData(g, &info);
+      dGeomSetCategoryBits(g, is_table ? kTableBits : kObjectBits);
+      dGeomSetCollideBits(g, is_table ? (kRobotBits | kObjectBits) : (kRobotBits | kObjectBits | kTableBits));
+      ob.geoms.push_back(g);
+      pending_offsets_.push_back({offset, rot});
+    };
+    pending_offsets_.clear();
+    if (s.name == "box") {
+      const auto& e = s.arg("size")->vector()->elements;
+      ob.half = {e[0].value / 2, e[1].value / 2, e[2].value / 2};
+      ob.elongated = e[0].value > 2.5 * e[1].value;
+      add(dCreateBox(space, e[0].value, e[1].value, e[2].value));
+      dMassSetBoxTotal(&dm, mass, e[0].value, e[1].value, e[2].value);
+    } else if (s.name == "sphere") {
+      const double r = number(s, "radius");
+      ob.half = Eigen::Vector3d::Constant(r);
+      add(dCreateSphere(space, r));
+      dMassSetSphereTotal(&dm, mass, r);
+    } else if (s.name == "cylinder") {
+      const double r = number(s, "radius"), l = number(s, "length");
+      ob.half = {r, r, l / 2};
+      add(dCreateCylinder(space, r, l));
+      dMassSetCylinderTotal(&dm, mass, 3, r, l);
+    } else if (s.name == "capsule") {
+      // Lying along x (DESIGN §7.1); ODE's capsule runs along z.
+      const double r = number(s, "radius"), l = number(s, "length");
+      ob.half = {l / 2 + r, r, r};
+      ob.elongated = true;
+      add(dCreateCapsule(space, r, l), Eigen::Vector3d::Zero(), Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix());
+      dMassSetCapsuleTotal(&dm, mass, 1, r, l);
+    } else if (s.name == "vessel") {
+      // A bottom and a ring of sixteen wall boxes.
+      const double r = number(s, "radius"), h = number(s, "height"), w = number(s, "wall");
+      ob.half = {r, r, h / 2};
+      ob.vessel = true;
+      ob.inner_radius = r - w;
+      ob.wall = w;
+      add(dCreateCylinder(space, r, w), Eigen::Vector3d(0, 0, -h / 2 + w / 2));
+      constexpr int kWalls = 16;
+      const double chord = 2 * r * std::tan(M_PI / kWalls) + 1e-4;
+      for (int k = 0; k < kWalls; ++k) {
+        const double a = 2 * M_PI * k / kWalls;
+        add(dCreateBox(space, w, chord, h), Eigen::Vector3d((r - w / 2) * std::cos(a), (r - w / 2) * std::sin(a), 0),
+            Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix());
+      }
+      dMassSetCylinderTotal(&dm, mass, 3, r, h);
+    } else {
+      throw std::invalid_argument(fmt::format("object {}: the simulation has no shape '{}'", o.name, s.name));
+    }
+    Eigen::Vector3d position = at;
+    if (rest) position.z() = rest_height(ob, at) + ob.half.z() + 5e-4;
+    const double yaw = o.yaw.value_or(0.0);
+    const Eigen::Matrix3d r = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    if (!is_table) {
+      ob.body = dBodyCreate(world);
+      dBodySetMass(ob.body, &dm);
+      dBodySetAngularDamping(ob.body, 0.002);
+      Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+      pose.translation() = position;
+      pose.linear() = r;
+      set_body_pose(ob.body, pose);
+    }
+    for (std::size_t k = 0; k < ob.geoms.size(); ++k) {
+      const auto& [offset, rot] = pending_offsets_[k];
+      dGeomID g = ob.geoms[k];
+      if (ob.body) {
+        dGeomSetBody(g, ob.body);
+        dGeomSetOffsetPosition(g, offset.x(), offset.y(), offset.z());
+        set_rotation(g, rot, true);
+      } else {
+        const Eigen::Vector3d p = position + r * offset;
+        dGeomSetPosition(g, p.x(), p.y(), p.z());
+        set_rotation(g, r * rot, false);
+      }
+    }
+    objects.push_back(std::move(ob));
+    object_index[o.name] = index;
+    return index;
+  }
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Matrix3d>> pending_offsets_;
+
+  /// The height an object set down at (x, y) rests at: the highest top below its footprint, or a
+  /// vessel's inner bottom when it fits through the opening.
+  double rest_height(const Object& ob, const Eigen::Vector3d& at) const {
+    double surface = -1e9;
+    for (const Object& other : objects) {
+      if (other.removed) continue;
+      const auto [lo, hi] = aabb(other);
+      if (at.x() + ob.half.x() <= lo.x() || at.x() - ob.half.x() >= hi.x() || at.y() + ob.half.y() <= lo.y() ||
+          at.y() - ob.half.y() >= hi.y())
+        continue;
+      double top = hi.z();
+      if (other.vessel) {
+        const Eigen::Vector3d c = (lo + hi) / 2;
+        if (std::hypot(at.x() - c.x(), at.y() - c.y()) + std::hypot(ob.half.x(), ob.half.y()) <= other.inner_radius)
+          top = lo.z() + other.wall;
+      }
+      surface = std::max(surface, top);
+    }
+    return surface > -1e8 ? surface : 0.0;
+  }
+
+  std::pair<Eigen::Vector3d, Eigen::Vector3d> aabb(const Object& ob) const {
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = Eigen::Vector3d::Constant(-1e9);
+    for (dGeomID g : ob.geoms) {
+      dReal box[6];
+      dGeomGetAABB(g, box);
+      lo = lo.cwiseMin(Eigen::Vector3d(box[0], box[2], box[4]));
+      hi = hi.cwiseMax(Eigen::Vector3d(box[1], box[3], box[5]));
+    }
+    return {lo, hi};
+  }
+
+  // ---- stepping
+
+  void read_arm() {
+    q_arm.resize(arm_links.size());
+    qd_arm.resize(arm_links.size());
+    for (std::size_t k = 0; k < arm_links.size(); ++k) {
+      q_arm[k] = dJointGetHingeAngle(hinge[arm_links[k]]);
+      qd_arm[k] = dJointGetHingeAngleRate(hinge[arm_links[k]]);
+    }
+    tcp = controller->tcp(q_arm);
+    tcp_velocity = controller->tcp_velocity(q_arm, qd_arm);
+  }
+
+  std::vector<double> hand_positions() const {
+    std::vector<double> q;
+    for (int l : hand_links) q.push_back(dJointGetHingeAngle(hinge[l]));
+    return q;
+  }
+
+  void drive_hand() {
+    const std::vector<double> q = hand_positions();
+    std::vector<double> vel(hand_links.size(), 0.0);
+    for (std::size_t k = 0; k < hand_links.size(); ++k) {
+      double fmax = hand_effort[k];
+      switch (hand_mode) {
+        case HandMode::position: vel[k] = std::clamp(10.0 * (hand_target[k] - q[k]), -hand_speed, hand_speed); break;
+        case HandMode::velocity: vel[k] = hand_speed_cmd[k]; break;
+        case HandMode::hold:  // a holding hand keeps squeezing what it closed on
+          vel[k] = k == 0 ? 10.0 * (hand_target[0] - q[0]) : kHoldSpeed;
+          if (k > 0) fmax = std::min(fmax, kHoldEffort);
+          break;
+      }
+      dJointSetHingeParam(hinge[hand_links[k]], dParamVel, vel[k]);
+      dJointSetHingeParam(hinge[hand_links[k]], dParamFMax, fmax);
+    }
+    for (int l : mimic_links) {
+      const ModelJoint& j = model.links[l].joint;
+      const int leader = model.find_joint_link(j.mimic);
+      const double q_leader = dJointGetHingeAngle(hinge[leader]);
+      const double q_self = dJointGetHingeAngle(hinge[l]);
+      double v_leader = 0.0;
+      for (std::size_t k = 0; k < hand_links.size(); ++k)
+        if (hand_links[k] == leader) v_leader = vel[k];
+      dJointSetHingeParam(hinge[l], dParamVel, j.multiplier * v_leader + 20.0 * (j.multiplier * q_leader - q_self));
+      dJointSetHingeParam(hinge[l], dParamFMax, j.effort);
+    }
+  }
+
+  static void near_callback(void* data, dGeomID a, dGeomID b) { static_cast<World*>(data)->collide(a, b); }
+
+  void collide(dGeomID ga, dGeomID gb) {
+    dBodyID ba = dGeomGetBody(ga), bb = dGeomGetBody(gb);
+    if (!ba && !bb) return;
+    if (ba && bb && dAreConnectedExcluding(ba, bb, dJointTypeContact)) {
+      // Bodies joined by a hinge (or the grasp attachment) do not collide, except a held object
+      // with the fingers that press it.
+      const auto* ia = static_cast<const GeomInfo*>(dGeomGetData(ga));
+      const auto* ib = static_cast<const GeomInfo*>(dGeomGetData(gb));
+      const bool grip = (ia->kind == GeomInfo::Kind::object && ib->hand) || (ib->kind == GeomInfo::Kind::object && ia->hand);
+      if (!grip) return;
+    }
+    dContact c[8];
+    const int n = dCollide(ga, gb, 8, &c[0].geom, sizeof(dContact));
+    if (n == 0) return;
+    const auto* ia = static_cast<const GeomInfo*>(dGeomGetData(ga));
+    const auto* ib = static_cast<const GeomInfo*>(dGeomGetData(gb));
+    const bool soft = ia->pad >= 0 || ib->pad >= 0;
+    for (int k = 0; k < n; ++k) {
+      c[k].surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+      c[k].surface.mu = std::sqrt(ia->friction * ib->friction);
+      c[k].surface.soft_erp = 0.2;
+      c[k].surface.soft_cfm = soft ? 1e-3 : 1e-5;
+      dJointID j = dJointCreateContact(world, contact_group, &c[k]);
+      dJointAttach(j, ba, bb);
+      if (contacts.size() < kMaxContacts) {
+        Contact& rec = contacts.emplace_back();
+        rec.a = ia;
+        rec.b = ib;
+        rec.body_a = ba;
+        rec.body_b = bb;
+        rec.normal = vec(c[k].geom.normal);  // ODE: the normal pushes geom 1 (a) away from geom 2
+        dJointSetFeedback(j, &rec.feedback);
+      }
+    }
+  }
+
+  void step_once() {
+    read_arm();
+    const std::vector<double> tau = controller->torques(q_arm, qd_arm, desired, force_cmd);
+    for (std::size_t k = 0; k < arm_links.size(); ++k) dJointAddHingeTorque(hinge[arm_links[k]], tau[k]);
+    drive_hand();
+    contacts.clear();
+    dSpaceCollide(space, this, &near_callback);
+    dWorldQuickStep(world, kStep);
+    sense();
+    update_attachment();
+    dJointGroupEmpty(contact_group);
+    time += kStep;
+    ++steps;
+  }
+
+  void sense() {
+    std::fill(pad_force.begin(), pad_force.end(), 0.0);
+    touching.clear();
+    support.clear();
+    std::map<int, double> support_force;
+    Eigen::Vector3d external = Eigen::Vector3d::Zero();
+    for (const Contact& c : contacts) {
+      const Eigen::Vector3d fa = c.force_on_a();
+      // Tactile pads: the normal force on them.
+      if (c.a->pad >= 0) pad_force[c.a->pad] += std::abs(fa.dot(c.normal));
+      if (c.b->pad >= 0) pad_force[c.b->pad] += std::abs(fa.dot(c.normal));
+      // The wrist sensor: forces from the world on the hand, and on the held object from
+      // anything but the hand (the grip itself is internal).
+      const bool a_held = c.a->object >= 0 && c.a->object == attached, b_held = c.b->object >= 0 && c.b->object == attached;
+      auto outside = [&](const GeomInfo* g, bool held) { return g->kind != GeomInfo::Kind::robot && !held; };
+      if (c.a->hand && outside(c.b, b_held)) external += fa;
+      if (c.b->hand && outside(c.a, a_held)) external -= fa;
+      if (a_held && !c.b->hand && c.b->kind != GeomInfo::Kind::robot) external += fa;
+      if (b_held && !c.a->hand && c.a->kind != GeomInfo::Kind::robot) external -= fa;
+      // Touching and support between objects (the table included).
+      if (c.a->object >= 0 && c.b->object >= 0 && c.a->object != c.b->object) {
+        touching[{std::min(c.a->object, c.b->object), std::max(c.a->object, c.b->object)}] = true;
+        const double up = fa.dot(c.normal);
+        if (c.normal.z() > 0.7) support_force[c.a->object * 100000 + c.b->object] += up;   // b holds a up
+        if (c.normal.z() < -0.7) support_force[c.b->object * 100000 + c.a->object] += up;  // a holds b up
+      }
+    }
+    for (const auto& [key, f] : support_force) {
+      const int upper = key / 100000, lower = key % 100000;
+      auto it = support.find(upper);
+      if (it == support.end() || f > support_force[upper * 100000 + it->second]) support[upper] = lower;
+    }
+    const double alpha = kStep / (kWristFilter + kStep);
+    wrist += alpha * (external - wrist);
+  }
+
+  void update_attachment() {
+    if (attached >= 0) {
+      double pressed = 0.0;
+      for (const Contact& c : contacts) {
+        if ((c.a->pad >= 0 && c.b->object == attached) || (c.b->pad >= 0 && c.a->object == attached))
+          pressed += std::abs(c.force_on_a().dot(c.normal));
+      }
+      // The fingers opened: let go. The load beyond what friction at the pads holds: it slips.
+      slack_time = pressed < kReleaseForce ? slack_time + kStep : 0.0;
+      const double mu = std::sqrt(kPadFriction * objects[attached].friction);
+      const double load = vec(attachment_feedback.f2).norm();
+      slip_time = load > mu * pressed ? slip_time + kStep : 0.0;
+      if (slack_time > 0.03 || slip_time > 0.05) detach();
+      return;
+    }
+    // Pads of two fingers pressing one object from opposing sides make the grip.
+    std::map<int, std::vector<std::pair<double, Eigen::Vector3d>>> per_object;  // object → per finger (force, direction)
+    const int fingers = pad_fingers.empty() ? 0 : *std::max_element(pad_fingers.begin(), pad_fingers.end()) + 1;
+    for (const Contact& c : contacts) {
+      const GeomInfo* pad = c.a->pad >= 0 ? c.a : (c.b->pad >= 0 ? c.b : nullptr);
+      const GeomInfo* other = pad == c.a ? c.b : c.a;
+      if (!pad || other->kind != GeomInfo::Kind::object) continue;
+      auto& f = per_object[other->object];
+      f.resize(fingers, {0.0, Eigen::Vector3d::Zero()});
+      const Eigen::Vector3d fa = c.force_on_a();
+      const Eigen::Vector3d on_pad = pad == c.a ? fa : Eigen::Vector3d(-fa);
+      auto& [force, dir] = f[pad_fingers[pad->pad]];
+      force += std::abs(on_pad.dot(c.normal));
+      dir += on_pad;
+    }
+    for (const auto& [object, f] : per_object) {
+      if (!objects[object].body) continue;
+      bool opposing = false;
+      for (int i = 0; i < fingers; ++i) {
+        for (int j = i + 1; j < fingers; ++j) {
+          if (f[i].first < kAttachForce || f[j].first < kAttachForce) continue;
+          if (f[i].second.normalized().dot(f[j].second.normalized()) < -0.2) opposing = true;
+        }
+      }
+      if (!opposing) continue;
+      attachment = dJointCreateFixed(world, nullptr);
+      dJointAttach(attachment, groups[palm_group].body, objects[object].body);
+      dJointSetFixed(attachment);
+      dJointSetFeedback(attachment, &attachment_feedback);
+      attached = object;
+      slack_time = slip_time = 0.0;
+      break;
+    }
+  }
+
+  void detach() {
+    if (attachment) dJointDestroy(attachment);
+    attachment = nullptr;
+    attached = -1;
+  }
+
+  const Object* find(const std::string& name) const {
+    auto it = object_index.find(name);
+    return it == object_index.end() || objects[it->second].removed ? nullptr : &objects[it->second];
+  }
+
+  // ---- drivers
+
+  class Arm : public ArmDriver {
+   public:
+    explicit Arm(World& w) : w_(w) {}
+    motion::Pose pose() const override { return w_.tcp; }
+    Eigen::Vector3d velocity() const override { return w_.tcp_velocity; }
+    void command_pose(const motion::Pose& desired) override { w_.desired = desired; }
+    void command_force(const Eigen::Vector3d& force) override { w_.force_cmd = force; }
+    Eigen::Vector3d external_force() const override { return w_.wrist; }
+
+   private:
+    World& w_;
+  };
+
+  class Hand : public HandDriver {
+   public:
+    explicit Hand(World& w) : w_(w) {}
+    std::vector<double> positions() const override { return w_.hand_positions(); }
+    void command_positions(const std::vector<double>& q, double speed) override {
+      w_.hand_target = q;
+      w_.hand_target.resize(w_.hand_links.size(), 0.0);
+      w_.hand_speed = speed;
+      w_.hand_mode = HandMode::position;
+    }
+    void command_velocities(const std::vector<double>& qdot) override {
+      const bool stop = std::all_of(qdot.begin(), qdot.end(), [](double v) { return v == 0.0; });
+      const bool was_closing = w_.hand_mode == HandMode::velocity && w_.hand_speed_cmd.size() > 1 && w_.hand_speed_cmd[1] > 0.0;
+      if (stop && (was_closing || w_.hand_mode == HandMode::hold)) {
+        // A hand that closed on something keeps its grip (as the SDH-2 keeps its motor current).
+        w_.hand_mode = HandMode::hold;
+        w_.hand_target = w_.hand_positions();
+        return;
+      }
+      w_.hand_speed_cmd = qdot;
+      w_.hand_speed_cmd.resize(w_.hand_links.size(), 0.0);
+      w_.hand_mode = HandMode::velocity;
+      w_.hand_target = w_.hand_positions();
+    }
+    std::vector<double> tactile() const override { return w_.pad_force; }
+    std::vector<int> pad_fingers() const override { return w_.pad_fingers; }
+
+   private:
+    World& w_;
+  };
+
+  class Vision : public Perception {
+   public:
+    explicit Vision(World& w) : w_(w) {}
+    std::vector<PerceivedObject> perceive() override {
+      std::vector<PerceivedObject> out;
+      std::normal_distribution<double> noise(0.0, 1.0);
+      for (const Object& o : w_.objects) {
+        if (o.removed) continue;
+        const auto [lo, hi] = w_.aabb(o);
+        PerceivedObject p;
+        p.name = o.name;
+        p.position = o.body ? vec(dBodyGetPosition(o.body)) : Eigen::Vector3d((lo + hi) / 2);
+        p.top = hi.z();
+        p.extent = (hi - lo) / 2;
+        if (o.body && w_.position_noise > 0)
+          p.position += w_.position_noise * Eigen::Vector3d(noise(w_.rng), noise(w_.rng), noise(w_.rng));
+        if (o.elongated && o.body) {
+          // The yaw of the major axis (thesis 2.1.2.1).
+          const Eigen::Vector3d major = body_pose(o.body).linear() * Eigen::Vector3d::UnitX();
+          p.yaw = std::atan2(major.y(), major.x()) + (w_.yaw_noise > 0 ? w_.yaw_noise * noise(w_.rng) : 0.0);
+        }
+        out.push_back(std::move(p));
+      }
+      return out;
+    }
+    double surface_distance(const std::string& a, const std::string& b) const override {
+      const Object* x = w_.find(a);
+      const Object* y = w_.find(b);
+      if (!x || !y) return 1e9;
+      const int i = static_cast<int>(x - w_.objects.data()), j = static_cast<int>(y - w_.objects.data());
+      if (w_.touching.count({std::min(i, j), std::max(i, j)})) return 0.0;
+      const auto [la, ha] = w_.aabb(*x);
+      const auto [lb, hb] = w_.aabb(*y);
+      const Eigen::Vector3d gap = (la - hb).cwiseMax(lb - ha).cwiseMax(0.0);
+      return gap.norm();
+    }
+
+   private:
+    World& w_;
+  };
+
+  std::unique_ptr<Arm> arm_driver;
+  std::unique_ptr<Hand> hand_driver;
+  std::unique_ptr<Vision> vision;
+};
+
+// ---- the backend
+
+OdeBackend::OdeBackend() = default;
+OdeBackend::~OdeBackend() = default;
+
+void OdeBackend::load(const WorldSpec& spec) {
+  if (!spec.scene || !spec.classes || !spec.robot) throw std::invalid_argument("the world needs a scene, classes and a robot");
+  init_ode();
+  world_ = std::make_unique<World>();
+  World& w = *world_;
+  w.world = dWorldCreate();
+  dWorldSetGravity(w.world, 0, 0, -9.81);
+  dWorldSetERP(w.world, 0.2);
+  dWorldSetCFM(w.world, 1e-6);
+  dWorldSetQuickStepNumIterations(w.world, 20);
+  dWorldSetContactSurfaceLayer(w.world, 5e-4);
+  dWorldSetContactMaxCorrectingVel(w.world, 1.0);
+  w.space = dSimpleSpaceCreate(nullptr);  // pairs in insertion order: runs are reproducible
+  w.contact_group = dJointGroupCreate(0);
+  w.contacts.reserve(kMaxContacts);
+  w.rng.seed(spec.seed);
+  const Scene& scene = *spec.scene;
+  if (auto it = scene.properties.find("noise"); it != scene.properties.end() && it->second.quantity())
+    w.position_noise = it->second.quantity()->value;
+  if (auto it = scene.properties.find("yaw_noise"); it != scene.properties.end() && it->second.quantity())
+    w.yaw_noise = it->second.quantity()->value;
+
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  const std::vector<double>& at = scene.robot_at;
+  if (at.size() >= 2) base.translation() = Eigen::Vector3d(at[0], at[1], at.size() > 2 ? at[2] : 0.0);
+  else base.translation() = vector_property(*spec.robot, "base", Eigen::Vector3d::Zero());
+  w.build_robot(*spec.robot, base);
+
+  // The table first, then the objects in the order written, each resting on what is below it.
+  std::vector<const SceneObject*> order;
+  for (const SceneObject& o : scene.objects) {
+    if (o.name == "table") order.insert(order.begin(), &o);
+    else order.push_back(&o);
+  }
+  for (const SceneObject* o : order) {
+    const bool rest = o->at.size() == 2;
+    const Eigen::Vector3d p(o->at.size() > 0 ? o->at[0] : 0.0, o->at.size() > 1 ? o->at[1] : 0.0, o->at.size() > 2 ? o->at[2] : 0.0);
+    w.add_object(*o, *spec.classes, p, rest);
+  }
+  w.arm_driver = std::make_unique<World::Arm>(w);
+  w.hand_driver = std::make_unique<World::Hand>(w);
+  w.vision = std::make_unique<World::Vision>(w);
+  // Let the objects settle onto their supports before the clock starts.
+  for (int k = 0; k < 200; ++k) w.step_once();
+  w.time = 0.0;
+  w.steps = 0;
+}
+
+void OdeBackend::step(double dt) {
+  if (!world_) throw std::logic_error("the ODE world is not loaded");
+  // Fixed 1 ms physics steps; a longer control tick runs several.
+  const int n = std::max(1, static_cast<int>(std::lround(dt / kStep)));
+  for (int k = 0; k < n; ++k) world_->step_once();
+}
+
+double OdeBackend::time() const { return world_ ? world_->time : 0.0; }
+ArmDriver& OdeBackend::arm() { return *world_->arm_driver; }
+HandDriver& OdeBackend::hand() { return *world_->hand_driver; }
+Perception& OdeBackend::perception() { return *world_->vision; }
+
+std::vector<std::string> OdeBackend::objects() const {
+  std::vector<std::string> out;
+  for (const World::Object& o : world_->objects)
+    if (!o.removed) out.push_back(o.name);
+  return out;
+}
+
+std::optional<std::string> OdeBackend::support_of(const std::string& object) const {
+  const World::Object* o = world_->find(object);
+  if (!o) return std::nullopt;
+  auto it = world_->support.find(static_cast<int>(o - world_->objects.data()));
+  if (it == world_->support.end()) return std::nullopt;
+  return world_->objects[it->second].name;
+}
+
+void OdeBackend::apply_fault(const Call& op) {
+  World& w = *world_;
+  if (op.name == "snatch") {
+    // The held object is taken out of the hand and set on the table below (thesis Figure 4.4).
+    if (w.attached < 0) return;
+    World::Object& o = w.objects[w.attached];
+    w.detach();
+    Eigen::Isometry3d pose = body_pose(o.body);
+    pose.translation().z() = w.rest_height(o, pose.translation()) + o.half.z() + 5e-4;
+    pose.translation() += Eigen::Vector3d(0.0, 0.15, 0.0);  // out from between the fingers
+    pose.translation().z() = w.rest_height(o, pose.translation()) + o.half.z() + 5e-4;
+    pose.linear() = Eigen::Matrix3d::Identity();
+    set_body_pose(o.body, pose);
+    return;
+  }
+  const std::string name = op.args.empty() || !op.args[0].value.symbol() ? std::string() : op.args[0].value.symbol()->name;
+  auto it = w.object_index.find(name);
+  if (it == w.object_index.end() || w.objects[it->second].removed)
+    throw std::invalid_argument(fmt::format("{}: there is no object '{}'", op.name, name));
+  World::Object& o = w.objects[it->second];
+  if (!o.body) throw std::invalid_argument(fmt::format("{}: '{}' is fixed in the world", op.name, name));
+  if (w.attached == it->second) w.detach();
+  if (op.name == "remove") {
+    for (dGeomID g : o.geoms) dGeomDestroy(g);
+    dBodyDestroy(o.body);
+    o.geoms.clear();
+    o.body = nullptr;
+    o.removed = true;
+    return;
+  }
+  const Value* by = op.arg("by");
+  const Value* to = op.arg("to");
+  const auto& e = (by ? by : to)->vector()->elements;
+  const Eigen::Vector3d v(e[0].value, e[1].value, e.size() > 2 ? e[2].value : 0.0);
+  Eigen::Isometry3d pose = body_pose(o.body);
+  if (by) pose.translation() += v;
+  else pose.translation() = Eigen::Vector3d(v.x(), v.y(), e.size() > 2 ? v.z() : pose.translation().z());
+  if (e.size() == 2 || (by && v.z() == 0.0)) {
+    // Set down on whatever is at the new place (lifting it out of the way of the old one).
+    const Eigen::Vector3d at = pose.translation();
+    dGeomID first = o.geoms.front();
+    (void)first;
+    pose.translation().z() = 10.0;
+    set_body_pose(o.body, pose);
+    pose.translation().z() = w.rest_height(o, at) + o.half.z() + 5e-4;
+  }
+  set_body_pose(o.body, pose);
+}
+
+std::optional<motion::Pose> OdeBackend::object_pose(const std::string& name) const {
+  const World::Object* o = world_ ? world_->find(name) : nullptr;
+  if (!o || !o->body) return std::nullopt;
+  const Eigen::Isometry3d t = body_pose(o->body);
+  return motion::Pose{t.translation(), Eigen::Quaterniond(t.linear())};
+}
+
+std::vector<double> OdeBackend::arm_joints() const { return world_->q_arm; }
+std::string OdeBackend::attached() const { return world_->attached >= 0 ? world_->objects[world_->attached].name : std::string(); }
+std::uint64_t OdeBackend::steps() const { return world_->steps; }
+std::size_t OdeBackend::contacts() const { return world_->contacts.size(); }
+
+}  // namespace lam::sim
+

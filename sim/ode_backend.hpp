@@ -1,0 +1,51 @@
+#pragma once
+// The ODE simulation (`--backend ode`, the default; DESIGN §6, docs/simulation.md): the robot
+// from its URDF models (bodies at their links' inertial frames, hinges built at q = 0), the arm
+// torque-controlled by the Cartesian impedance law with gravity compensation, the hand's joints
+// driven by force-limited velocity motors, six tactile pads and a wrist force sensor from contact
+// forces, objects from their classes on a static table, contacts with dContactApprox1 (Coulomb
+// friction), a fixed 1 ms step. Grasps hold by an attachment made only when pads of two fingers
+// press the object from opposing sides, and broken when they stop pressing or the load exceeds
+// what friction at the pads could hold. Vision reports poses with seeded Gaussian noise.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lam/core/backend.hpp"
+
+namespace lam::sim {
+
+class OdeBackend : public Backend {
+ public:
+  OdeBackend();
+  ~OdeBackend() override;
+
+  void load(const WorldSpec& spec) override;
+  void step(double dt) override;
+  double time() const override;
+  ArmDriver& arm() override;
+  HandDriver& hand() override;
+  Perception& perception() override;
+  std::vector<std::string> objects() const override;
+  std::optional<std::string> support_of(const std::string& object) const override;
+  void apply_fault(const Call& operation) override;
+
+  // For tests and benchmarks: the true state.
+  static constexpr double kStep = 0.001;  ///< s, the fixed physics step
+  std::optional<motion::Pose> object_pose(const std::string& name) const;
+  std::vector<double> arm_joints() const;
+  /// The object held by an attachment, or empty.
+  std::string attached() const;
+  std::uint64_t steps() const;
+  /// Contacts in the last step.
+  std::size_t contacts() const;
+
+ private:
+  struct World;
+  std::unique_ptr<World> world_;
+};
+
+}  // namespace lam::sim

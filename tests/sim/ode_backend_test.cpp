@@ -1,0 +1,82 @@
+// The ODE simulation (issue: the simulation of the LWR IV with the SDH-2): the arm reaches and
+// holds poses under impedance control, the sensors feel contact and grasps, objects behave, and
+// runs are reproducible.
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "lam/dsl/load.hpp"
+#include "ode_backend.hpp"
+
+namespace lam {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+struct World {
+  dsl::LoadResult program;
+  sim::OdeBackend backend;
+};
+
+/// A world made of std.act and a scene with these items.
+std::unique_ptr<World> world(const std::string& scene_items, unsigned seed = 1) {
+  auto w = std::make_unique<World>();
+  dsl::LoadOptions options;
+  options.act_path = {std::string(LAM_SOURCE_DIR) + "/actions", std::string(LAM_SOURCE_DIR) + "/robots"};
+  w->program = dsl::load_source("import \"std.act\"\nscene s {\n  robot lwr_sdh\n" + scene_items + "\n}\n", "world.act", options);
+  std::string text;
+  for (const auto& d : w->program.diagnostics) text += dsl::format(d);
+  if (!w->program.ok()) throw std::runtime_error(text);
+  const dsl::Program& p = w->program.program;
+  w->backend.load({&p.scenes.at("s"), &p.classes, &p.robots.at("lwr_sdh"), seed});
+  return w;
+}
+
+void run(sim::OdeBackend& b, double seconds) {
+  const int n = static_cast<int>(std::lround(seconds / sim::OdeBackend::kStep));
+  for (int k = 0; k < n; ++k) b.step(sim::OdeBackend::kStep);
+}
+
+double angle_between(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) { return a.angularDistance(b); }
+
+TEST(OdeArm, HoldsItsPoseUnderGravityForTenSeconds) {
+  auto w = world("");
+  const motion::Pose start = w->backend.arm().pose();
+  run(w->backend, 10.0);
+  const motion::Pose now = w->backend.arm().pose();
+  EXPECT_LT((now.position - start.position).norm(), 0.005);
+  EXPECT_LT(angle_between(now.orientation, start.orientation), 2 * kDeg);
+}
+
+/// Moves the set point from the current pose to `goal` along a minimum-jerk path, then waits.
+void move_to(sim::OdeBackend& b, const motion::Pose& goal, double duration, double settle) {
+  const motion::Pose from = b.arm().pose();
+  const int n = static_cast<int>(duration / sim::OdeBackend::kStep);
+  for (int k = 1; k <= n; ++k) {
+    const double s = static_cast<double>(k) / n;
+    const double u = s * s * s * (10 - 15 * s + 6 * s * s);
+    b.arm().command_pose({from.position + u * (goal.position - from.position), from.orientation.slerp(u, goal.orientation)});
+    b.step(sim::OdeBackend::kStep);
+  }
+  run(b, settle);
+}
+
+TEST(OdeArm, ReachesTwentyRandomGoalsWithinFiveMillimetresAndTwoDegrees) {
+  auto w = world("");
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> x(0.35, 0.65), y(-0.3, 0.3), z(0.10, 0.45), yaw(-0.8, 0.8), tilt(-0.35, 0.35);
+  for (int i = 0; i < 20; ++i) {
+    const motion::Pose goal{{x(rng), y(rng), z(rng)},
+                            Eigen::Quaterniond(Eigen::AngleAxisd(yaw(rng), Eigen::Vector3d::UnitZ()) *
+                                               Eigen::AngleAxisd(tilt(rng), Eigen::Vector3d::UnitX()) *
+                                               Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitY()))};
+    move_to(w->backend, goal, 2.0, 1.5);
+    const motion::Pose now = w->backend.arm().pose();
+    EXPECT_LT((now.position - goal.position).norm(), 0.005) << "goal " << i << ": " << goal.position.transpose();
+    EXPECT_LT(angle_between(now.orientation, goal.orientation), 2 * kDeg) << "goal " << i;
+  }
+}
+
+}  // namespace
+}  // namespace lam
