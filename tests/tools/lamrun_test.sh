@@ -44,7 +44,8 @@ expect version          0 "^lamrun [0-9]+\.[0-9]+\.[0-9]+" -- "$lamrun" --versio
 expect usage_error      2 "not expected|Extra|unknown|Could not|The following" -- "$lamrun" --no-such-option
 expect no_arguments     2 "Usage" -- "$lamrun"
 expect run_invalid_file 2 "unknown role 'mian'" -- "$lamrun" "$tmp/bad.act"
-expect run_no_ode_yet   2 "no plugin provides the backend 'ode'; found: kinematic" -- "$lamrun" examples/chained.act
+expect run_no_backend   2 "no plugin provides the backend 'mujoco'; found: kinematic, ode" -- "$lamrun" --backend mujoco examples/chained.act
+expect run_default_ode  0 "poke: success in" -- "$lamrun" --out "$tmp/ode_poke" examples/benchmarks/poke.act
 expect run_kinematic    0 "chained: success in" -- "$lamrun" --backend kinematic --out "$tmp/run" examples/chained.act
 expect run_report       0 '"outcome": "success"' -- cat "$tmp/run/report.json"
 expect run_trace        0 "^t,action,column,primitive,ee_x,ee_y,ee_z,ee_qw,ee_qx,ee_qy,ee_qz,goal_x,goal_y,goal_z,hand_q0" -- head -1 "$tmp/run/trace.csv"
