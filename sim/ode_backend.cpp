@@ -644,11 +644,14 @@ struct OdeBackend::World {
     }
     for (const auto& [object, f] : per_object) {
       if (!objects[object].body) continue;
+      // Opposing across the palm: the pushes' components square to the palm axis point apart.
+      const Eigen::Vector3d palm_axis = tcp.orientation * Eigen::Vector3d::UnitZ();
+      auto across = [&](const Eigen::Vector3d& v) { return Eigen::Vector3d(v - v.dot(palm_axis) * palm_axis).normalized(); };
       bool opposing = false;
       for (int i = 0; i < fingers; ++i) {
         for (int j = i + 1; j < fingers; ++j) {
           if (f[i].first < kAttachForce || f[j].first < kAttachForce) continue;
-          if (f[i].second.normalized().dot(f[j].second.normalized()) < -0.2) opposing = true;
+          if (across(f[i].second).dot(across(f[j].second)) < -0.3) opposing = true;
         }
       }
       if (!opposing) continue;

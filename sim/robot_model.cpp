@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -9,6 +10,7 @@
 #include <kdl/frames.hpp>
 #include <kdl/rigidbodyinertia.hpp>
 #include <kdl/rotationalinertia.hpp>
+#include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
 namespace lam::sim {
@@ -47,6 +49,22 @@ RobotModel RobotModel::load(const std::string& path) {
   if (!m) throw std::invalid_argument(fmt::format("{}: not a valid URDF model (urdfdom could not read it)", path));
   const urdf::LinkConstSharedPtr root = m->getRoot();
   if (!root) throw std::invalid_argument(fmt::format("{}: the model has no root link", path));
+
+  // urdfdom keeps children in no particular order; the model's own order of <joint> elements is
+  // the order of a hand's joints in its preshapes.
+  std::map<std::string, int> joint_order;
+  {
+    tinyxml2::XMLDocument doc;
+    doc.Parse(text.str().c_str());
+    int k = 0;
+    if (const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot"))
+      for (const tinyxml2::XMLElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint"))
+        if (const char* name = j->Attribute("name")) joint_order[name] = k++;
+  }
+  auto order_of = [&](const urdf::LinkSharedPtr& l) {
+    auto it = l->parent_joint ? joint_order.find(l->parent_joint->name) : joint_order.end();
+    return it == joint_order.end() ? 1 << 30 : it->second;
+  };
 
   RobotModel out;
   out.path = path;
@@ -120,7 +138,9 @@ RobotModel RobotModel::load(const std::string& path) {
     }
     const int index = static_cast<int>(out.links.size());
     out.links.push_back(std::move(l));
-    for (auto child = link->child_links.rbegin(); child != link->child_links.rend(); ++child) todo.push_back({*child, index});
+    std::vector<urdf::LinkSharedPtr> children = link->child_links;
+    std::stable_sort(children.begin(), children.end(), [&](const auto& a, const auto& b) { return order_of(a) < order_of(b); });
+    for (auto child = children.rbegin(); child != children.rend(); ++child) todo.push_back({*child, index});
   }
   out.index();
   for (const ModelLink& l : out.links) {

@@ -6,7 +6,7 @@
      it): at q0 = 0 both face the thumb, at 60° all three face the centre, at 90° fingers 1 and 2 face each other. -->
 <robot name="schunk_sdh2">
   <link name="sdh_palm">
-    <inertial><origin xyz="0 0 0.045"/><mass value="1.29"/><inertia ixx="0.0025" ixy="0" ixz="0" iyy="0.0025" iyz="0" izz="0.0020"/></inertial>
+    <inertial><origin xyz="0 0 0.045"/><mass value="1.20"/><inertia ixx="0.0025" ixy="0" ixz="0" iyy="0.0025" iyz="0" izz="0.0020"/></inertial>
     <collision><origin xyz="0 0 0.045"/><geometry><cylinder radius="0.048" length="0.090"/></geometry></collision>
   </link>
   <joint name="sdh_knuckle" type="revolute">
@@ -15,7 +15,7 @@
     <axis xyz="0 0 -1"/>
     <limit lower="0" upper="1.570796" velocity="1.0" effort="2.0"/>
   </joint>
-  <link name="sdh_f1_base"><inertial><mass value="0.02"/><inertia ixx="1e-6" ixy="0" ixz="0" iyy="1e-6" iyz="0" izz="1e-6"/></inertial></link>
+  <link name="sdh_f1_base"><inertial><mass value="0.05"/><inertia ixx="2e-5" ixy="0" ixz="0" iyy="2e-5" iyz="0" izz="2e-5"/></inertial></link>
   <joint name="sdh_f1_proximal" type="revolute">
     <parent link="sdh_f1_base"/><child link="sdh_f1_proximal"/>
     <origin xyz="0 0 0.0000"/>
@@ -47,7 +47,7 @@
     <limit lower="-1.570796" upper="0" velocity="1.0" effort="2.0"/>
     <mimic joint="sdh_knuckle" multiplier="-1"/>
   </joint>
-  <link name="sdh_f2_base"><inertial><mass value="0.02"/><inertia ixx="1e-6" ixy="0" ixz="0" iyy="1e-6" iyz="0" izz="1e-6"/></inertial></link>
+  <link name="sdh_f2_base"><inertial><mass value="0.05"/><inertia ixx="2e-5" ixy="0" ixz="0" iyy="2e-5" iyz="0" izz="2e-5"/></inertial></link>
   <joint name="sdh_f2_proximal" type="revolute">
     <parent link="sdh_f2_base"/><child link="sdh_f2_proximal"/>
     <origin xyz="0 0 0.0000"/>
@@ -73,7 +73,7 @@
   <joint name="sdh_f2_distal_pad_mount" type="fixed"><parent link="sdh_f2_distal"/><child link="sdh_f2_distal_pad"/><origin xyz="0 -0.0105 0.0343"/></joint>
   <link name="sdh_f2_distal_pad"><collision><geometry><box size="0.016 0.002 0.0548"/></geometry></collision></link>
   <joint name="sdh_f3_mount" type="fixed"><parent link="sdh_palm"/><child link="sdh_f3_base"/><origin xyz="0.00000 0.03811 0.090" rpy="0 0 0"/></joint>
-  <link name="sdh_f3_base"><inertial><mass value="0.02"/><inertia ixx="1e-6" ixy="0" ixz="0" iyy="1e-6" iyz="0" izz="1e-6"/></inertial></link>
+  <link name="sdh_f3_base"><inertial><mass value="0.05"/><inertia ixx="2e-5" ixy="0" ixz="0" iyy="2e-5" iyz="0" izz="2e-5"/></inertial></link>
   <joint name="sdh_f3_proximal" type="revolute">
     <parent link="sdh_f3_base"/><child link="sdh_f3_proximal"/>
     <origin xyz="0 0 0.0000"/>

@@ -6,6 +6,8 @@
 
 #include <random>
 
+#include <fmt/format.h>
+
 #include "lam/dsl/load.hpp"
 #include "ode_backend.hpp"
 
@@ -76,6 +78,49 @@ TEST(OdeArm, ReachesTwentyRandomGoalsWithinFiveMillimetresAndTwoDegrees) {
     EXPECT_LT((now.position - goal.position).norm(), 0.005) << "goal " << i << ": " << goal.position.transpose();
     EXPECT_LT(angle_between(now.orientation, goal.orientation), 2 * kDeg) << "goal " << i;
   }
+}
+
+/// Preshapes the hand, brings the grasp centre onto the object from above, closes the hand by
+/// velocity until it holds (or 5 s pass), and lifts by `lift`.
+struct GraspResult {
+  bool grasped = false;
+  double lifted = 0.0;  ///< how far the object rose
+  std::vector<double> tactile;
+};
+GraspResult grasp_and_lift(World& w, const std::string& object, const std::string& preshape, double lift, double hold) {
+  sim::OdeBackend& b = w.backend;
+  const std::vector<double> q = w.program.program.robots.at("lwr_sdh").preshape(preshape);
+  b.hand().command_positions(q, 1.0);
+  run(b, 1.5);
+  const motion::Pose start = *b.object_pose(object);
+  motion::Pose above = b.arm().pose();
+  above.position = start.position + Eigen::Vector3d(0, 0, 0.10);
+  move_to(b, above, 2.0, 0.5);
+  motion::Pose at = above;
+  at.position = start.position;
+  move_to(b, at, 2.0, 0.5);
+  std::vector<double> close(7, 0.5);
+  close[0] = 0.0;
+  b.hand().command_velocities(close);
+  for (int k = 0; k < 5000 && b.attached().empty(); ++k) b.step(sim::OdeBackend::kStep);
+  b.hand().command_velocities(std::vector<double>(7, 0.0));
+  GraspResult r;
+  r.grasped = b.attached() == object;
+  r.tactile = b.hand().tactile();
+  motion::Pose up = at;
+  up.position.z() += lift;
+  move_to(b, up, 2.0, hold);
+  r.lifted = b.object_pose(object)->position.z() - start.position.z();
+  return r;
+}
+
+TEST(OdeHand, GraspsAnAppleAndLiftsIt) {
+  auto w = world("object a : red_apple at (0.5, 0.0)");
+  const GraspResult r = grasp_and_lift(*w, "a", "power", 0.2, 1.0);
+  std::string pads;
+  for (double f : r.tactile) pads += fmt::format(" {:.2f}", f);
+  EXPECT_TRUE(r.grasped) << "pads:" << pads;
+  EXPECT_NEAR(r.lifted, 0.2, 0.01) << "pads:" << pads;
 }
 
 }  // namespace
