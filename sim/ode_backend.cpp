@@ -24,7 +24,7 @@ constexpr double kPadFriction = 1.0;        // rubber pads
 constexpr double kRobotFriction = 0.5;
 constexpr double kAttachForce = 0.3;       // N on a finger's pads before it counts as pressing
 constexpr double kReleaseForce = 0.05;     // N on all pads below which the grip has let go
-constexpr double kHoldSpeed = 0.3;         // rad/s a holding hand keeps closing with
+constexpr double kHoldSqueeze = 0.15;      // rad past where a holding finger stopped that it keeps pushing to
 constexpr double kHoldEffort = 0.8;        // Nm a holding finger joint squeezes with
 constexpr double kWristFilter = 0.01;      // s, the force sensor's low-pass time constant
 
@@ -318,21 +318,28 @@ struct OdeBackend::World {
       dJointSetHingeParam(j, dParamHiStop, std::min(l.joint.upper, M_PI - 1e-3));
       hinge[i] = j;
     }
-    // Then into the start posture.
+    // Then into the start posture: the arm at q0, the hand straight. A posture with every hand
+    // joint turned first checks that the simulation reads each joint as the model defines it.
+    auto pose_all = [&](const std::vector<double>& q) {
+      const std::vector<Eigen::Isometry3d> t = model.forward(base, q);
+      for (Group& g : groups) {
+        if (!g.body) continue;
+        Eigen::Isometry3d pose = t[g.root];
+        pose.translate(g.com);
+        set_body_pose(g.body, pose);
+      }
+      for (std::size_t i = 0; i < model.links.size(); ++i) {
+        if (!hinge[i]) continue;
+        const double read = dJointGetHingeAngle(hinge[i]), expected = model.joint_value(static_cast<int>(i), q);
+        if (std::abs(read - expected) > 1e-6)
+          throw std::logic_error(fmt::format("joint {}: the simulation reads {} rad for {} rad", model.links[i].joint.name, read, expected));
+      }
+    };
     std::vector<double> q = q0;
-    q.resize(model.actuated().size(), 0.0);
-    const std::vector<Eigen::Isometry3d> start_pose = model.forward(base, q);
-    for (Group& g : groups) {
-      if (!g.body) continue;
-      Eigen::Isometry3d pose = start_pose[g.root];
-      pose.translate(g.com);
-      set_body_pose(g.body, pose);
-    }
-    for (std::size_t k = 0; k < arm_links.size(); ++k) {
-      const double read = dJointGetHingeAngle(hinge[arm_links[k]]);
-      if (std::abs(read - q0[k]) > 1e-6)
-        throw std::logic_error(fmt::format("joint {}: the simulation reads {} rad for {} rad", model.links[arm_links[k]].joint.name, read, q0[k]));
-    }
+    q.resize(model.actuated().size(), 0.2);
+    pose_all(q);
+    std::fill(q.begin() + static_cast<long>(q0.size()), q.end(), 0.0);
+    pose_all(q);
     hand_target.assign(hand_links.size(), 0.0);
     hand_speed_cmd.assign(hand_links.size(), 0.0);
     pad_force.assign(pad_fingers.size(), 0.0);
@@ -502,8 +509,8 @@ struct OdeBackend::World {
       switch (hand_mode) {
         case HandMode::position: vel[k] = std::clamp(10.0 * (hand_target[k] - q[k]), -hand_speed, hand_speed); break;
         case HandMode::velocity: vel[k] = hand_speed_cmd[k]; break;
-        case HandMode::hold:  // a holding hand keeps squeezing what it closed on
-          vel[k] = k == 0 ? 10.0 * (hand_target[0] - q[0]) : kHoldSpeed;
+        case HandMode::hold:  // a holding hand keeps squeezing what it closed on, where it closed
+          vel[k] = std::clamp(10.0 * (hand_target[k] + (k == 0 ? 0.0 : kHoldSqueeze) - q[k]), -1.0, 1.0);
           if (k > 0) fmax = std::min(fmax, kHoldEffort);
           break;
       }
@@ -614,16 +621,19 @@ struct OdeBackend::World {
 
   void update_attachment() {
     if (attached >= 0) {
+      // What the hand does to the object: the attachment's force plus the fingers' contact forces.
+      // The squeeze cancels in it; the weight, the inertia and any push from outside do not.
       double pressed = 0.0;
+      Eigen::Vector3d carried = vec(attachment_feedback.f2);
       for (const Contact& c : contacts) {
-        if ((c.a->pad >= 0 && c.b->object == attached) || (c.b->pad >= 0 && c.a->object == attached))
-          pressed += std::abs(c.force_on_a().dot(c.normal));
+        const bool a_is = c.a->object == attached, b_is = c.b->object == attached;
+        if ((a_is && c.b->hand) || (b_is && c.a->hand)) carried += a_is ? c.force_on_a() : Eigen::Vector3d(-c.force_on_a());
+        if ((c.a->pad >= 0 && b_is) || (c.b->pad >= 0 && a_is)) pressed += std::abs(c.force_on_a().dot(c.normal));
       }
-      // The fingers opened: let go. The load beyond what friction at the pads holds: it slips.
+      // The fingers opened: let go. More load than friction at the pads holds: it slips.
       slack_time = pressed < kReleaseForce ? slack_time + kStep : 0.0;
       const double mu = std::sqrt(kPadFriction * objects[attached].friction);
-      const double load = vec(attachment_feedback.f2).norm();
-      slip_time = load > mu * pressed ? slip_time + kStep : 0.0;
+      slip_time = carried.norm() > mu * pressed ? slip_time + kStep : 0.0;
       if (slack_time > 0.03 || slip_time > 0.05) detach();
       return;
     }

@@ -61,6 +61,7 @@ class ArmMove : public Primitive {
     const bool initial = symbol(call, "pose", "current") == "initial";
     Eigen::Vector3d point = kSafePosition;
     double top = point.z();
+    std::optional<double> yaw;  // an elongated target's major axis
     if (target == "goal") {
       const auto g = ctx.goal();
       if (!g) {
@@ -79,6 +80,7 @@ class ArmMove : public Primitive {
       }
       point = o->position;
       top = o->top;
+      yaw = o->yaw;
     }
     if (symbol(call, "from", "center") == "top") point.z() = top;
     if (const std::string over = symbol(call, "over"); !over.empty()) {
@@ -102,6 +104,14 @@ class ArmMove : public Primitive {
     }
     motion::Pose goal = ctx.arm().pose();
     goal.position = point + offset;
+    if (yaw) {
+      // Turn the hand about the vertical so that its y axis lies along an elongated target (thesis
+      // 2.1.2.1): the fingers then close across it. The hand is symmetric under a half turn, so the
+      // smaller turn will do.
+      const Eigen::Vector3d y = goal.orientation * Eigen::Vector3d::UnitY();
+      const double turn = std::remainder(*yaw - std::atan2(y.y(), y.x()), M_PI);
+      goal.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ())) * goal.orientation;
+    }
     if (goal.position.head<2>().norm() > kReach) {
       error_ = fmt::format("the goal ({:.2f}, {:.2f}, {:.2f}) m is out of reach: {:.2f} m from the base, the arm "
                            "reaches {:.2f} m",

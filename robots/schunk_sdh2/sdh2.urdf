@@ -26,8 +26,8 @@
     <inertial><origin xyz="0 0 0.0432"/><mass value="0.12"/><inertia ixx="0.0000778" ixy="0" ixz="0" iyy="0.0000778" iyz="0" izz="0.0000060"/></inertial>
     <collision><origin xyz="0 0 0.0432"/><geometry><box size="0.02 0.02 0.0865"/></geometry></collision>
   </link>
-  <joint name="sdh_f1_proximal_pad_mount" type="fixed"><parent link="sdh_f1_proximal"/><child link="sdh_f1_proximal_pad"/><origin xyz="0 -0.0105 0.0432"/></joint>
-  <link name="sdh_f1_proximal_pad"><collision><geometry><box size="0.016 0.002 0.0692"/></geometry></collision></link>
+  <joint name="sdh_f1_proximal_pad_mount" type="fixed"><parent link="sdh_f1_proximal"/><child link="sdh_f1_proximal_pad"/><origin xyz="0 -0.0110 0.0432"/></joint>
+  <link name="sdh_f1_proximal_pad"><collision><geometry><box size="0.018 0.003 0.0865"/></geometry></collision></link>
   <joint name="sdh_f1_distal" type="revolute">
     <parent link="sdh_f1_proximal"/><child link="sdh_f1_distal"/>
     <origin xyz="0 0 0.0865"/>
@@ -38,8 +38,8 @@
     <inertial><origin xyz="0 0 0.0343"/><mass value="0.08"/><inertia ixx="0.0000333" ixy="0" ixz="0" iyy="0.0000333" iyz="0" izz="0.0000040"/></inertial>
     <collision><origin xyz="0 0 0.0343"/><geometry><box size="0.02 0.02 0.0685"/></geometry></collision>
   </link>
-  <joint name="sdh_f1_distal_pad_mount" type="fixed"><parent link="sdh_f1_distal"/><child link="sdh_f1_distal_pad"/><origin xyz="0 -0.0105 0.0343"/></joint>
-  <link name="sdh_f1_distal_pad"><collision><geometry><box size="0.016 0.002 0.0548"/></geometry></collision></link>
+  <joint name="sdh_f1_distal_pad_mount" type="fixed"><parent link="sdh_f1_distal"/><child link="sdh_f1_distal_pad"/><origin xyz="0 -0.0110 0.0343"/></joint>
+  <link name="sdh_f1_distal_pad"><collision><geometry><box size="0.018 0.003 0.0685"/></geometry></collision></link>
   <joint name="sdh_knuckle_f2" type="revolute">
     <parent link="sdh_palm"/><child link="sdh_f2_base"/>
     <origin xyz="0.03300 -0.01905 0.090" rpy="0 0 3.14159265"/>
@@ -58,8 +58,8 @@
     <inertial><origin xyz="0 0 0.0432"/><mass value="0.12"/><inertia ixx="0.0000778" ixy="0" ixz="0" iyy="0.0000778" iyz="0" izz="0.0000060"/></inertial>
     <collision><origin xyz="0 0 0.0432"/><geometry><box size="0.02 0.02 0.0865"/></geometry></collision>
   </link>
-  <joint name="sdh_f2_proximal_pad_mount" type="fixed"><parent link="sdh_f2_proximal"/><child link="sdh_f2_proximal_pad"/><origin xyz="0 -0.0105 0.0432"/></joint>
-  <link name="sdh_f2_proximal_pad"><collision><geometry><box size="0.016 0.002 0.0692"/></geometry></collision></link>
+  <joint name="sdh_f2_proximal_pad_mount" type="fixed"><parent link="sdh_f2_proximal"/><child link="sdh_f2_proximal_pad"/><origin xyz="0 -0.0110 0.0432"/></joint>
+  <link name="sdh_f2_proximal_pad"><collision><geometry><box size="0.018 0.003 0.0865"/></geometry></collision></link>
   <joint name="sdh_f2_distal" type="revolute">
     <parent link="sdh_f2_proximal"/><child link="sdh_f2_distal"/>
     <origin xyz="0 0 0.0865"/>
@@ -70,8 +70,8 @@
     <inertial><origin xyz="0 0 0.0343"/><mass value="0.08"/><inertia ixx="0.0000333" ixy="0" ixz="0" iyy="0.0000333" iyz="0" izz="0.0000040"/></inertial>
     <collision><origin xyz="0 0 0.0343"/><geometry><box size="0.02 0.02 0.0685"/></geometry></collision>
   </link>
-  <joint name="sdh_f2_distal_pad_mount" type="fixed"><parent link="sdh_f2_distal"/><child link="sdh_f2_distal_pad"/><origin xyz="0 -0.0105 0.0343"/></joint>
-  <link name="sdh_f2_distal_pad"><collision><geometry><box size="0.016 0.002 0.0548"/></geometry></collision></link>
+  <joint name="sdh_f2_distal_pad_mount" type="fixed"><parent link="sdh_f2_distal"/><child link="sdh_f2_distal_pad"/><origin xyz="0 -0.0110 0.0343"/></joint>
+  <link name="sdh_f2_distal_pad"><collision><geometry><box size="0.018 0.003 0.0685"/></geometry></collision></link>
   <joint name="sdh_f3_mount" type="fixed"><parent link="sdh_palm"/><child link="sdh_f3_base"/><origin xyz="0.00000 0.03811 0.090" rpy="0 0 0"/></joint>
   <link name="sdh_f3_base"><inertial><mass value="0.05"/><inertia ixx="2e-5" ixy="0" ixz="0" iyy="2e-5" iyz="0" izz="2e-5"/></inertial></link>
   <joint name="sdh_f3_proximal" type="revolute">
@@ -84,8 +84,8 @@
     <inertial><origin xyz="0 0 0.0432"/><mass value="0.12"/><inertia ixx="0.0000778" ixy="0" ixz="0" iyy="0.0000778" iyz="0" izz="0.0000060"/></inertial>
     <collision><origin xyz="0 0 0.0432"/><geometry><box size="0.02 0.02 0.0865"/></geometry></collision>
   </link>
-  <joint name="sdh_f3_proximal_pad_mount" type="fixed"><parent link="sdh_f3_proximal"/><child link="sdh_f3_proximal_pad"/><origin xyz="0 -0.0105 0.0432"/></joint>
-  <link name="sdh_f3_proximal_pad"><collision><geometry><box size="0.016 0.002 0.0692"/></geometry></collision></link>
+  <joint name="sdh_f3_proximal_pad_mount" type="fixed"><parent link="sdh_f3_proximal"/><child link="sdh_f3_proximal_pad"/><origin xyz="0 -0.0110 0.0432"/></joint>
+  <link name="sdh_f3_proximal_pad"><collision><geometry><box size="0.018 0.003 0.0865"/></geometry></collision></link>
   <joint name="sdh_f3_distal" type="revolute">
     <parent link="sdh_f3_proximal"/><child link="sdh_f3_distal"/>
     <origin xyz="0 0 0.0865"/>
@@ -96,6 +96,6 @@
     <inertial><origin xyz="0 0 0.0343"/><mass value="0.08"/><inertia ixx="0.0000333" ixy="0" ixz="0" iyy="0.0000333" iyz="0" izz="0.0000040"/></inertial>
     <collision><origin xyz="0 0 0.0343"/><geometry><box size="0.02 0.02 0.0685"/></geometry></collision>
   </link>
-  <joint name="sdh_f3_distal_pad_mount" type="fixed"><parent link="sdh_f3_distal"/><child link="sdh_f3_distal_pad"/><origin xyz="0 -0.0105 0.0343"/></joint>
-  <link name="sdh_f3_distal_pad"><collision><geometry><box size="0.016 0.002 0.0548"/></geometry></collision></link>
+  <joint name="sdh_f3_distal_pad_mount" type="fixed"><parent link="sdh_f3_distal"/><child link="sdh_f3_distal_pad"/><origin xyz="0 -0.0110 0.0343"/></joint>
+  <link name="sdh_f3_distal_pad"><collision><geometry><box size="0.018 0.003 0.0685"/></geometry></collision></link>
 </robot>

@@ -85,6 +85,8 @@ TEST(OdeArm, ReachesTwentyRandomGoalsWithinFiveMillimetresAndTwoDegrees) {
 struct GraspResult {
   bool grasped = false;
   double lifted = 0.0;  ///< how far the object rose
+  double slipped = 0.0; ///< how far it moved in the hand while held
+  bool held_at_end = false;
   std::vector<double> tactile;
 };
 GraspResult grasp_and_lift(World& w, const std::string& object, const std::string& preshape, double lift, double hold) {
@@ -109,8 +111,12 @@ GraspResult grasp_and_lift(World& w, const std::string& object, const std::strin
   r.tactile = b.hand().tactile();
   motion::Pose up = at;
   up.position.z() += lift;
-  move_to(b, up, 2.0, hold);
+  move_to(b, up, 2.0, 0.5);
   r.lifted = b.object_pose(object)->position.z() - start.position.z();
+  const Eigen::Vector3d in_hand = b.object_pose(object)->position - b.arm().pose().position;
+  run(b, hold);
+  r.slipped = (b.object_pose(object)->position - b.arm().pose().position - in_hand).norm();
+  r.held_at_end = b.attached() == object;
   return r;
 }
 
@@ -122,6 +128,37 @@ TEST(OdeHand, GraspsAnAppleAndLiftsIt) {
   EXPECT_TRUE(r.grasped) << "pads:" << pads;
   EXPECT_NEAR(r.lifted, 0.2, 0.01) << "pads:" << pads;
 }
+
+// Every graspable kind of object of the library is lifted 20 cm with its class's grasp and held
+// for 10 s without slipping. Elongated ones lie along the hand's y axis, as arm_move turns it.
+// Not yet: knives and spoons lying flat on the table (1.2 cm thick): the fingertips meet the
+// table before the pads meet the tool (docs/simulation.md).
+struct Graspable {
+  const char* cls;
+  const char* grasp;
+};
+class OdeGrasp : public ::testing::TestWithParam<Graspable> {};
+
+TEST_P(OdeGrasp, LiftsTwentyCentimetresAndHoldsTenSeconds) {
+  const Graspable g = GetParam();
+  auto w = world(fmt::format("object o : {} at (0.5, 0.0) yaw 90 deg", g.cls));
+  const GraspResult r = grasp_and_lift(*w, "o", g.grasp, 0.2, 10.0);
+  std::string pads;
+  for (double f : r.tactile) pads += fmt::format(" {:.2f}", f);
+  EXPECT_TRUE(r.grasped) << "pads:" << pads;
+  EXPECT_GT(r.lifted, 0.18) << "pads:" << pads;
+  EXPECT_LT(r.slipped, 0.01);
+  EXPECT_TRUE(r.held_at_end);
+}
+
+INSTANTIATE_TEST_SUITE_P(Library, OdeGrasp,
+                         ::testing::Values(Graspable{"red_apple", "power"}, Graspable{"green_apple", "power"},
+                                           Graspable{"orange", "power"}, Graspable{"cucumber", "precision"},
+                                           Graspable{"zucchini", "precision"}, Graspable{"banana", "precision"},
+                                           Graspable{"carrot", "precision"}, Graspable{"eggplant", "precision"},
+                                           Graspable{"yellow_cup", "power"}, Graspable{"blue_cup", "power"},
+                                           Graspable{"small_cube", "power"}, Graspable{"glass_bottle", "power"}),
+                         [](const auto& info) { return std::string(info.param.cls); });
 
 }  // namespace
 }  // namespace lam
