@@ -27,6 +27,7 @@ constexpr double kReleaseForce = 0.05;     // N on all pads below which the grip
 constexpr double kHoldSqueeze = 0.15;      // rad past where a holding finger stopped that it keeps pushing to
 constexpr double kHoldEffort = 0.8;        // Nm a holding finger joint squeezes with
 constexpr double kWristFilter = 0.01;      // s, the force sensor's low-pass time constant
+constexpr double kRollingFriction = 0.01;  // m: rolling torque per newton of normal force
 
 void init_ode() {
   static std::once_flag once;
@@ -552,6 +553,12 @@ struct OdeBackend::World {
     for (int k = 0; k < n; ++k) {
       c[k].surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
       c[k].surface.mu = std::sqrt(ia->friction * ib->friction);
+      if (ia->kind != GeomInfo::Kind::robot && ib->kind != GeomInfo::Kind::robot) {
+        // Fruit is not a perfect ball: a little rolling and spinning resistance between objects.
+        c[k].surface.mode |= dContactRolling;
+        c[k].surface.rho = c[k].surface.rho2 = kRollingFriction;
+        c[k].surface.rhoN = kRollingFriction;
+      }
       c[k].surface.soft_erp = 0.2;
       c[k].surface.soft_cfm = soft ? 1e-3 : 1e-5;
       dJointID j = dJointCreateContact(world, contact_group, &c[k]);

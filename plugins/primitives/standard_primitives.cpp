@@ -105,11 +105,10 @@ class ArmMove : public Primitive {
     motion::Pose goal = ctx.arm().pose();
     goal.position = point + offset;
     if (yaw) {
-      // Turn the hand about the vertical so that its y axis lies along an elongated target (thesis
-      // 2.1.2.1): the fingers then close across it. The hand is symmetric under a half turn, so the
-      // smaller turn will do.
-      const Eigen::Vector3d y = goal.orientation * Eigen::Vector3d::UnitY();
-      const double turn = std::remainder(*yaw - std::atan2(y.y(), y.x()), M_PI);
+      // Turn the hand about the vertical so that its x axis lies along an elongated target (thesis
+      // 2.1.2.1): the fingers then close across it. A half turn either way will do.
+      const Eigen::Vector3d x = goal.orientation * Eigen::Vector3d::UnitX();
+      const double turn = std::remainder(*yaw - std::atan2(x.y(), x.x()), M_PI);
       goal.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ())) * goal.orientation;
     }
     if (goal.position.head<2>().norm() > kReach) {

@@ -130,7 +130,7 @@ TEST(OdeHand, GraspsAnAppleAndLiftsIt) {
 }
 
 // Every graspable kind of object of the library is lifted 20 cm with its class's grasp and held
-// for 10 s without slipping. Elongated ones lie along the hand's y axis, as arm_move turns it.
+// for 10 s without slipping. Elongated ones lie along the hand's x axis, as arm_move turns it.
 // Not yet: knives and spoons lying flat on the table (1.2 cm thick): the fingertips meet the
 // table before the pads meet the tool (docs/simulation.md).
 struct Graspable {
@@ -141,7 +141,7 @@ class OdeGrasp : public ::testing::TestWithParam<Graspable> {};
 
 TEST_P(OdeGrasp, LiftsTwentyCentimetresAndHoldsTenSeconds) {
   const Graspable g = GetParam();
-  auto w = world(fmt::format("object o : {} at (0.5, 0.0) yaw 90 deg", g.cls));
+  auto w = world(fmt::format("object o : {} at (0.5, 0.0)", g.cls));
   const GraspResult r = grasp_and_lift(*w, "o", g.grasp, 0.2, 10.0);
   std::string pads;
   for (double f : r.tactile) pads += fmt::format(" {:.2f}", f);
