@@ -25,8 +25,8 @@ constexpr double kRobotFriction = 0.5;
 constexpr double kAttachForce = 0.3;       // N on a finger's pads before it counts as pressing
 constexpr double kReleaseForce = 0.05;     // N on all pads below which the grip has let go
 constexpr double kHoldSqueeze = 0.15;      // rad past where a holding finger stopped that it keeps pushing to
-constexpr double kHoldEffort = 0.8;        // Nm a holding finger joint squeezes with
 constexpr double kWristFilter = 0.01;      // s, the force sensor's low-pass time constant
+constexpr double kTactileFilter = 0.01;    // s, the pads' low-pass time constant
 constexpr double kRollingFriction = 0.01;  // m: rolling torque per newton of normal force
 
 void init_ode() {
@@ -512,7 +512,6 @@ struct OdeBackend::World {
         case HandMode::velocity: vel[k] = hand_speed_cmd[k]; break;
         case HandMode::hold:  // a holding hand keeps squeezing what it closed on, where it closed
           vel[k] = std::clamp(10.0 * (hand_target[k] + (k == 0 ? 0.0 : kHoldSqueeze) - q[k]), -1.0, 1.0);
-          if (k > 0) fmax = std::min(fmax, kHoldEffort);
           break;
       }
       dJointSetHingeParam(hinge[hand_links[k]], dParamVel, vel[k]);
@@ -591,7 +590,7 @@ struct OdeBackend::World {
   }
 
   void sense() {
-    std::fill(pad_force.begin(), pad_force.end(), 0.0);
+    std::vector<double> pads(pad_force.size(), 0.0);
     touching.clear();
     support.clear();
     std::map<int, double> support_force;
@@ -599,8 +598,8 @@ struct OdeBackend::World {
     for (const Contact& c : contacts) {
       const Eigen::Vector3d fa = c.force_on_a();
       // Tactile pads: the normal force on them.
-      if (c.a->pad >= 0) pad_force[c.a->pad] += std::abs(fa.dot(c.normal));
-      if (c.b->pad >= 0) pad_force[c.b->pad] += std::abs(fa.dot(c.normal));
+      if (c.a->pad >= 0) pads[c.a->pad] += std::abs(fa.dot(c.normal));
+      if (c.b->pad >= 0) pads[c.b->pad] += std::abs(fa.dot(c.normal));
       // The wrist sensor: forces from the world on the hand, and on the held object from
       // anything but the hand (the grip itself is internal).
       const bool a_held = c.a->object >= 0 && c.a->object == attached, b_held = c.b->object >= 0 && c.b->object == attached;
@@ -624,6 +623,8 @@ struct OdeBackend::World {
     }
     const double alpha = kStep / (kWristFilter + kStep);
     wrist += alpha * (external - wrist);
+    const double beta = kStep / (kTactileFilter + kStep);
+    for (std::size_t i = 0; i < pads.size(); ++i) pad_force[i] += beta * (pads[i] - pad_force[i]);
   }
 
   void update_attachment() {
