@@ -807,6 +807,7 @@ void OdeBackend::load(const WorldSpec& spec) {
   w.contact_group = dJointGroupCreate(0);
   w.contacts.reserve(kMaxContacts);
   w.rng.seed(spec.seed);
+  dRandSetSeed(spec.seed);  // QuickStep shuffles its constraints with ODE's global generator
   const Scene& scene = *spec.scene;
   if (auto it = scene.properties.find("noise"); it != scene.properties.end() && it->second.quantity())
     w.position_noise = it->second.quantity()->value;

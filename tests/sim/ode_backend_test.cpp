@@ -10,6 +10,7 @@
 
 #include "lam/dsl/load.hpp"
 #include "ode_backend.hpp"
+#include "standard_sensors.hpp"
 
 namespace lam {
 namespace {
@@ -127,6 +128,70 @@ TEST(OdeHand, GraspsAnAppleAndLiftsIt) {
   for (double f : r.tactile) pads += fmt::format(" {:.2f}", f);
   EXPECT_TRUE(r.grasped) << "pads:" << pads;
   EXPECT_NEAR(r.lifted, 0.2, 0.01) << "pads:" << pads;
+}
+
+std::unique_ptr<Sensor> sensor(const World& w, const std::string& name) {
+  auto s = sensors::make(name);
+  s->configure(w.program.program.robots.at("lwr_sdh"));
+  return s;
+}
+
+TEST(OdeSensors, ContactZRisesWhenTheHandTouchesTheTable) {
+  auto w = world("");
+  sim::OdeBackend& b = w->backend;
+  const auto contact_z = sensor(*w, "contact_z");
+  run(b, 1.0);
+  EXPECT_FALSE(contact_z->read(b.arm(), b.hand()));
+  motion::Pose down = b.arm().pose();
+  down.position = {0.45, 0.0, 0.0};  // the straight fingers reach 3.5 cm past the grasp centre
+  move_to(b, down, 3.0, 1.0);
+  EXPECT_GT(b.arm().external_force().z(), 3.0);
+  EXPECT_TRUE(contact_z->read(b.arm(), b.hand()));
+}
+
+TEST(OdeSensors, GraspedRisesWhenTheHandClosesOnAnApple) {
+  auto w = world("object a : red_apple at (0.5, 0.0)");
+  const auto grasped = sensor(*w, "grasped");
+  EXPECT_FALSE(grasped->read(w->backend.arm(), w->backend.hand()));
+  const GraspResult r = grasp_and_lift(*w, "a", "power", 0.05, 0.5);
+  EXPECT_TRUE(r.grasped);
+  EXPECT_TRUE(grasped->read(w->backend.arm(), w->backend.hand()));
+}
+
+TEST(OdeObjects, ACupSetDownStaysUpright) {
+  auto w = world("object c : blue_cup at (0.5, 0.0)");
+  sim::OdeBackend& b = w->backend;
+  grasp_and_lift(*w, "c", "power", 0.10, 0.5);
+  motion::Pose down = b.arm().pose();
+  down.position += Eigen::Vector3d(0.0, 0.15, -0.095);
+  move_to(b, down, 3.0, 0.5);
+  std::vector<double> open(7, -0.5);
+  open[0] = 0.0;
+  b.hand().command_velocities(open);
+  run(b, 1.5);
+  motion::Pose up = b.arm().pose();
+  up.position.z() += 0.15;
+  move_to(b, up, 2.0, 2.0);
+  const motion::Pose cup = *b.object_pose("c");
+  EXPECT_TRUE(b.attached().empty());
+  EXPECT_LT(std::acos((cup.orientation * Eigen::Vector3d::UnitZ()).z()), 5 * kDeg);
+  EXPECT_NEAR(cup.position.y(), 0.15, 0.02);
+  EXPECT_EQ(b.support_of("c"), "table");
+}
+
+TEST(OdeWorld, TheSameSceneAndSeedGiveTheSameMotion) {
+  auto run_once = [](unsigned seed) {
+    auto w = world("object a : red_apple at (0.5, 0.0)\n  noise = 2 mm", seed);
+    grasp_and_lift(*w, "a", "power", 0.1, 0.2);
+    Eigen::Vector3d seen = Eigen::Vector3d::Zero();
+    for (const PerceivedObject& o : w->backend.perception().perceive())
+      if (o.name == "a") seen = o.position;
+    return std::make_pair(w->backend.object_pose("a")->position, seen);
+  };
+  const auto a = run_once(5), b = run_once(5), c = run_once(6);
+  EXPECT_EQ(a.first, b.first);    // bit for bit
+  EXPECT_EQ(a.second, b.second);  // the noise too
+  EXPECT_NE(a.second, c.second);
 }
 
 // Every graspable kind of object of the library is lifted 20 cm with its class's grasp and held

@@ -46,6 +46,15 @@ expect no_arguments     2 "Usage" -- "$lamrun"
 expect run_invalid_file 2 "unknown role 'mian'" -- "$lamrun" "$tmp/bad.act"
 expect run_no_backend   2 "no plugin provides the backend 'mujoco'; found: kinematic, ode" -- "$lamrun" --backend mujoco examples/chained.act
 expect run_default_ode  0 "poke: success in" -- "$lamrun" --out "$tmp/ode_poke" examples/benchmarks/poke.act
+expect run_ode_again    0 "poke: success in" -- "$lamrun" --out "$tmp/ode_poke2" examples/benchmarks/poke.act
+expect same_seed_same_trace 0 "" -- cmp "$tmp/ode_poke/trace.csv" "$tmp/ode_poke2/trace.csv"
+printf 'import "std.act"\nscene far { robot lwr_sdh\n  object a : red_apple at (1.2, 0.3) }\ntask reach in far { poke(main = a) }\n' > "$tmp/far.act"
+expect run_out_of_reach 1 "is out of reach: 1.24 m from the base" -- "$lamrun" --out "$tmp/far" "$tmp/far.act"
+# Thesis Table 2.6's actions without a tool on the simulation (push_together does not succeed yet:
+# the hand rolls the apple instead of pushing it; docs/simulation.md).
+for name in pick_and_place push_with_grasp push_by_holding poke put_on_top take_down push_apart; do
+  expect "ode_$name" 0 ": success in" -- "$lamrun" --out "$tmp/ode/$name" "examples/benchmarks/$name.act"
+done
 expect run_kinematic    0 "chained: success in" -- "$lamrun" --backend kinematic --out "$tmp/run" examples/chained.act
 expect run_report       0 '"outcome": "success"' -- cat "$tmp/run/report.json"
 expect run_trace        0 "^t,action,column,primitive,ee_x,ee_y,ee_z,ee_qw,ee_qx,ee_qy,ee_qz,goal_x,goal_y,goal_z,hand_q0" -- head -1 "$tmp/run/trace.csv"
