@@ -6,3 +6,7 @@ target_compile_definitions(dsl_bench PRIVATE LAM_SOURCE_DIR="${PROJECT_SOURCE_DI
 
 add_executable(motion_bench motion_bench.cpp)
 target_link_libraries(motion_bench PRIVATE lam::core benchmark::benchmark lam_warnings)
+
+add_executable(sim_bench sim_bench.cpp)
+target_link_libraries(sim_bench PRIVATE lam_ode lam::dsl lam::core benchmark::benchmark lam_warnings)
+target_compile_definitions(sim_bench PRIVATE LAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

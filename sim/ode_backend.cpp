@@ -20,6 +20,7 @@ namespace {
 
 constexpr unsigned kRobotBits = 1, kObjectBits = 2, kTableBits = 4;
 constexpr std::size_t kMaxContacts = 4096;  // contact joints with force feedback per step
+constexpr int kContactsPerPair = 4;         // enough for a face resting on a face
 constexpr double kPadFriction = 1.0;        // rubber pads
 constexpr double kRobotFriction = 0.5;
 constexpr double kAttachForce = 0.3;       // N on a finger's pads before it counts as pressing
@@ -401,7 +402,8 @@ struct OdeBackend::World {
       add(dCreateCapsule(space, r, l), Eigen::Vector3d::Zero(), Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix());
       dMassSetCapsuleTotal(&dm, mass, 1, r, l);
     } else if (s.name == "vessel") {
-      // A bottom and a ring of sixteen wall boxes.
+      // A bottom and a ring of sixteen wall boxes standing on it (so that only the bottom meets
+      // what the vessel stands on: fewer contacts).
       const double r = number(s, "radius"), h = number(s, "height"), w = number(s, "wall");
       ob.half = {r, r, h / 2};
       ob.vessel = true;
@@ -412,7 +414,7 @@ struct OdeBackend::World {
       const double chord = 2 * r * std::tan(M_PI / kWalls) + 1e-4;
       for (int k = 0; k < kWalls; ++k) {
         const double a = 2 * M_PI * k / kWalls;
-        add(dCreateBox(space, w, chord, h), Eigen::Vector3d((r - w / 2) * std::cos(a), (r - w / 2) * std::sin(a), 0),
+        add(dCreateBox(space, w, chord, h - w), Eigen::Vector3d((r - w / 2) * std::cos(a), (r - w / 2) * std::sin(a), w / 2),
             Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix());
       }
       dMassSetCylinderTotal(&dm, mass, 3, r, h);
@@ -543,8 +545,8 @@ struct OdeBackend::World {
       const bool grip = (ia->kind == GeomInfo::Kind::object && ib->hand) || (ib->kind == GeomInfo::Kind::object && ia->hand);
       if (!grip) return;
     }
-    dContact c[8];
-    const int n = dCollide(ga, gb, 8, &c[0].geom, sizeof(dContact));
+    dContact c[kContactsPerPair];
+    const int n = dCollide(ga, gb, kContactsPerPair, &c[0].geom, sizeof(dContact));
     if (n == 0) return;
     const auto* ia = static_cast<const GeomInfo*>(dGeomGetData(ga));
     const auto* ib = static_cast<const GeomInfo*>(dGeomGetData(gb));
