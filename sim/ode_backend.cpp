@@ -647,7 +647,12 @@ struct OdeBackend::World {
       if (slack_time > 0.03 || slip_time > 0.05) detach();
       return;
     }
-    // Pads of two fingers pressing one object from opposing sides make the grip.
+    // Pads of two fingers pressing one object from opposing sides make the grip, when the hand
+    // closes to grasp (a preshape moving the fingers to positions never grips, as on a real hand
+    // whose preshape is made in free space).
+    const bool grasping = (hand_mode == HandMode::velocity && hand_speed_cmd.size() > 1 && hand_speed_cmd[1] > 0.0) ||
+                          hand_mode == HandMode::hold;
+    if (!grasping) return;
     std::map<int, std::vector<std::pair<double, Eigen::Vector3d>>> per_object;  // object → per finger (force, direction)
     const int fingers = pad_fingers.empty() ? 0 : *std::max_element(pad_fingers.begin(), pad_fingers.end()) + 1;
     for (const Contact& c : contacts) {

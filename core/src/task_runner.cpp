@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "lam/core/motion/cartesian_dmp.hpp"
 #include "lam/core/rules.hpp"
 #include "lam/core/sec_extraction.hpp"
 
@@ -162,6 +163,23 @@ class ActionWorld : public ExecutionWorld, public PrimitiveContext {
   double time() const { return backend_.time(); }
   void set_column(int c) { column_ = c; }
   void sample() { record(backend_.perception().perceive()); }
+
+  /// The hand rises straight up by `height` over `duration` (thesis 2.1.1: "then it retracts and
+  /// the action ends"): between two actions of a task, so that the next one does not start among
+  /// the objects the last one left, nor preshape the hand around what it just let go.
+  void retract(double height, double duration) {
+    primitive_name_ = "(retract)";
+    const motion::Pose from = backend_.arm().pose();
+    motion::Pose to = from;
+    to.position.z() += height;
+    motion::CartesianDmp dmp(from, to, duration, {});
+    const int ticks = static_cast<int>(std::lround(duration / settings_.dt));
+    for (int k = 0; k < ticks; ++k) {
+      if (settings_.stop && settings_.stop->load()) return;
+      backend_.arm().command_pose(dmp.step(settings_.dt));
+      advance(settings_.dt);
+    }
+  }
 
  private:
   struct Row {
@@ -335,6 +353,9 @@ std::map<Role, std::string> bind(const ActionDef& action, const Invocation& inv,
 
 }  // namespace
 
+constexpr double kRetractHeight = 0.15;   // m
+constexpr double kRetractDuration = 1.5;  // s
+
 TaskResult run_task(const RunInputs& in, Backend& backend, const PrimitiveFactory& primitives,
                     const SensorSet& sensors, const RunSettings& settings, Trace* trace) {
   if (!sensors.grasped || !sensors.contact_z) throw std::invalid_argument("the run needs the grasped and contact_z sensors");
@@ -413,6 +434,7 @@ TaskResult run_task(const RunInputs& in, Backend& backend, const PrimitiveFactor
     r.sec_match = compare_sec(action->sec, r.sec_observed).equal;
     if (engine.state() == EngineState::Success) {
       r.outcome = "success";
+      if (i + 1 < count) world.retract(kRetractHeight, kRetractDuration);
       continue;
     }
     r.outcome = "failure";

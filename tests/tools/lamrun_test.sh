@@ -55,6 +55,7 @@ expect run_out_of_reach 1 "is out of reach: 1.24 m from the base" -- "$lamrun" -
 for name in pick_and_place push_with_grasp push_by_holding poke put_on_top take_down push_apart; do
   expect "ode_$name" 0 ": success in" -- "$lamrun" --out "$tmp/ode/$name" "examples/benchmarks/$name.act"
 done
+expect ode_chained      0 "chained: success in" -- "$lamrun" --out "$tmp/ode/chained" examples/chained.act
 expect run_kinematic    0 "chained: success in" -- "$lamrun" --backend kinematic --out "$tmp/run" examples/chained.act
 expect run_report       0 '"outcome": "success"' -- cat "$tmp/run/report.json"
 expect run_trace        0 "^t,action,column,primitive,ee_x,ee_y,ee_z,ee_qw,ee_qx,ee_qy,ee_qz,goal_x,goal_y,goal_z,hand_q0" -- head -1 "$tmp/run/trace.csv"
