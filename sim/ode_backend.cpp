@@ -458,7 +458,7 @@ struct OdeBackend::World {
   double rest_height(const Object& ob, const Eigen::Vector3d& at) const {
     double surface = -1e9;
     for (const Object& other : objects) {
-      if (other.removed) continue;
+      if (other.removed || &other == &ob) continue;
       const auto [lo, hi] = aabb(other);
       if (at.x() + ob.half.x() <= lo.x() || at.x() - ob.half.x() >= hi.x() || at.y() + ob.half.y() <= lo.y() ||
           at.y() - ob.half.y() >= hi.y())
@@ -472,6 +472,23 @@ struct OdeBackend::World {
       surface = std::max(surface, top);
     }
     return surface > -1e8 ? surface : 0.0;
+  }
+
+  /// Whether an object set down at (x, y) would stand on the table alone, clear of the others.
+  bool free_on_table(const Object& ob, const Eigen::Vector3d& at, int self) const {
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+      const Object& other = objects[i];
+      if (other.removed || static_cast<int>(i) == self) continue;
+      const auto [lo, hi] = aabb(other);
+      const bool over = at.x() + ob.half.x() > lo.x() - 0.02 && at.x() - ob.half.x() < hi.x() + 0.02 &&
+                        at.y() + ob.half.y() > lo.y() - 0.02 && at.y() - ob.half.y() < hi.y() + 0.02;
+      if (other.body == nullptr) {  // the table: it must be under the object
+        if (at.x() < lo.x() || at.x() > hi.x() || at.y() < lo.y() || at.y() > hi.y()) return false;
+      } else if (over) {
+        return false;
+      }
+    }
+    return true;
   }
 
   std::pair<Eigen::Vector3d, Eigen::Vector3d> aabb(const Object& ob) const {
@@ -877,15 +894,23 @@ std::optional<std::string> OdeBackend::support_of(const std::string& object) con
 void OdeBackend::apply_fault(const Call& op) {
   World& w = *world_;
   if (op.name == "snatch") {
-    // The held object is taken out of the hand and set on the table below (thesis Figure 4.4).
+    // The held object is taken out of the hand and set on the table nearby, out of the fingers'
+    // reach and where nothing else stands (thesis Figure 4.4).
     if (w.attached < 0) return;
-    World::Object& o = w.objects[w.attached];
+    const int index = w.attached;
+    World::Object& o = w.objects[index];
     w.detach();
     Eigen::Isometry3d pose = body_pose(o.body);
-    pose.translation().z() = w.rest_height(o, pose.translation()) + o.half.z() + 5e-4;
-    pose.translation() += Eigen::Vector3d(0.0, 0.15, 0.0);  // out from between the fingers
-    pose.translation().z() = w.rest_height(o, pose.translation()) + o.half.z() + 5e-4;
     pose.linear() = Eigen::Matrix3d::Identity();
+    const Eigen::Vector3d from = pose.translation();
+    for (int k = 0; k < 16; ++k) {  // out of the fingers' reach: 12 cm away or more
+      const double a = M_PI / 4 * k, r = 0.12 + 0.06 * (k / 8);
+      const Eigen::Vector3d at = from + r * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+      if (w.free_on_table(o, at, index)) {
+        pose.translation() = Eigen::Vector3d(at.x(), at.y(), w.rest_height(o, at) + o.half.z() + 5e-4);
+        break;
+      }
+    }
     set_body_pose(o.body, pose);
     return;
   }

@@ -60,6 +60,7 @@ class ActionWorld : public ExecutionWorld, public PrimitiveContext {
     }
     snapshot_ = backend_.perception().perceive();
     initial_ = snapshot_;
+    latest_ = snapshot_;
     relations_ = vision_relations();
   }
 
@@ -158,6 +159,13 @@ class ActionWorld : public ExecutionWorld, public PrimitiveContext {
     return grasp && grasp->symbol() ? grasp->symbol()->name : "power";
   }
   bool grasped() const override { return sensors_.grasped->read(backend_.arm(), backend_.hand()); }
+  std::optional<Held> held() const override {
+    auto it = objects_.find(action_.handled());
+    if (!grasped() || it == objects_.end()) return std::nullopt;
+    const PerceivedObject* o = find(latest_, it->second);
+    if (!o) return std::nullopt;
+    return Held{action_.handled(), *o};
+  }
 
   const std::string& primitive_name() const { return primitive_name_; }
   double time() const { return backend_.time(); }
@@ -265,7 +273,8 @@ class ActionWorld : public ExecutionWorld, public PrimitiveContext {
 
   void advance(double dt) {
     backend_.step(dt);
-    const std::vector<PerceivedObject> now = backend_.perception().perceive();  // one picture a tick
+    latest_ = backend_.perception().perceive();  // one picture a tick
+    const std::vector<PerceivedObject>& now = latest_;
     update_relations(now);
     if (backend_.time() + 1e-9 >= next_sample_) {
       record(now);
@@ -321,7 +330,7 @@ class ActionWorld : public ExecutionWorld, public PrimitiveContext {
   std::vector<Row> rows_;
   std::vector<std::vector<int>> pair_rules_;  // per row: the rules of every row of its object pair
   std::vector<Rel> relations_;
-  std::vector<PerceivedObject> snapshot_, initial_;
+  std::vector<PerceivedObject> snapshot_, initial_, latest_;  // as aimed at, at the start, this tick
   std::map<std::string, std::shared_ptr<Primitive>> cache_;
   std::shared_ptr<Primitive> running_;
   std::string primitive_name_;

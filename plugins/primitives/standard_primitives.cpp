@@ -59,6 +59,11 @@ class ArmMove : public Primitive {
     error_.clear();
     const std::string target = symbol(call, "target");
     const bool initial = symbol(call, "pose", "current") == "initial";
+    // With an object in the hand, the target says where that object goes (its centre; its
+    // bottom on a `from = top` surface), wherever in the hand it sits.
+    const std::optional<PrimitiveContext::Held> in_hand = ctx.held();
+    const PerceivedObject* held =
+        in_hand && (role_from_name(target) != in_hand->role || initial) ? &in_hand->now : nullptr;
     Eigen::Vector3d point = kSafePosition;
     double top = point.z();
     std::optional<double> yaw;  // an elongated target's major axis
@@ -82,7 +87,7 @@ class ArmMove : public Primitive {
       top = o->top;
       yaw = o->yaw;
     }
-    if (symbol(call, "from", "center") == "top") point.z() = top;
+    if (symbol(call, "from", "center") == "top") point.z() = top + (held ? held->top - held->position.z() : 0.0);
     if (const std::string over = symbol(call, "over"); !over.empty()) {
       const PerceivedObject* o = ctx.object(*role_from_name(over), false);
       if (o) point = {o->position.x(), o->position.y(), top};
@@ -104,6 +109,7 @@ class ArmMove : public Primitive {
     }
     motion::Pose goal = ctx.arm().pose();
     goal.position = point + offset;
+    if (held && target != "free") goal.position += ctx.arm().pose().position - held->position;
     if (yaw) {
       // Turn the hand about the vertical so that its x axis lies along an elongated target (thesis
       // 2.1.2.1): the fingers then close across it. A half turn either way will do.

@@ -42,6 +42,14 @@ class PrimitiveContext {
   virtual std::string default_preshape() const = 0;
   /// The mean tactile force of every finger over the robot's threshold (thesis 2.1.2.2).
   virtual bool grasped() const = 0;
+  /// The role of the object in the hand — the action's handled object (main, or the tool) while
+  /// the hand holds it — and where it sits: its centre as perceived in the latest picture (not
+  /// the one primitives aim by: it moves with the hand). Nothing while the hand holds nothing.
+  struct Held {
+    Role role;
+    PerceivedObject now;
+  };
+  virtual std::optional<Held> held() const { return std::nullopt; }
 };
 
 class BOOST_SYMBOL_VISIBLE Primitive : public Component {
