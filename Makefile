@@ -21,9 +21,10 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 
+# The main job until the salad (issue 6) lands: the chained scenario of thesis Figure 2.22 in the
+# ODE simulation, leaving its report and trace in lam-out/.
 run: build
-	$(LAMRUN) list
-	$(LAMRUN) show put_on_top
+	$(LAMRUN) examples/chained.act
 
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)
