@@ -73,3 +73,7 @@ target_link_libraries(robot_tests PRIVATE ${urdfdom_LIBRARIES} ${orocos_kdl_LIBR
 lam_test_program(sim_tests sim/ode_backend_test.cpp)
 target_link_libraries(sim_tests PRIVATE lam_ode lam_primitives lam_sensors)
 target_compile_definitions(sim_tests PRIVATE LAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+find_package(tinyxml2 REQUIRED)
+lam_test_program(plot_tests tools/plots_test.cpp)
+target_link_libraries(plot_tests PRIVATE lamrun_plots tinyxml2::tinyxml2)

@@ -61,6 +61,8 @@ expect ode_apple_moved    0 "^1 +put_on_top +success +[0-9.]+s +[1-9]" -- "$lamr
 expect ode_apple_snatched 0 "^1 +put_on_top +success +[0-9.]+s +[1-9]" -- "$lamrun" --out "$tmp/ode/snatched" examples/faults/apple_snatched.act
 expect run_kinematic    0 "chained: success in" -- "$lamrun" --backend kinematic --out "$tmp/run" examples/chained.act
 expect run_report       0 '"outcome": "success"' -- cat "$tmp/run/report.json"
+expect run_plots        0 'id="sec_3_1"' -- cat "$tmp/run/timeline.svg"
+expect run_trajectory   0 'id="trajectory"' -- cat "$tmp/run/trajectory.svg"
 expect run_trace        0 "^t,action,column,primitive,ee_x,ee_y,ee_z,ee_qw,ee_qx,ee_qy,ee_qz,goal_x,goal_y,goal_z,hand_q0" -- head -1 "$tmp/run/trace.csv"
 expect run_json         0 '^\{"action":1,"actions":3' -- "$lamrun" --backend kinematic --json --out "$tmp/run2" examples/chained.act
 printf 'import "std.act"\nscene s { }\ntask a in s { }\ntask b in s { }\n' > "$tmp/two.act"

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "plots.hpp"
 #include "lam/core/did_you_mean.hpp"
 #include "lam/core/plugin_registry.hpp"
 #include "lam/core/task_runner.hpp"
@@ -181,6 +182,7 @@ int run(const std::filesystem::path& file, const std::string& task_name, const C
   std::ofstream(out / "report.json") << report_json(result, file.string(), seed, run_options.backend, wall).dump(2) << "\n";
   std::ofstream csv(out / "trace.csv");
   trace.write_csv(csv);
+  if (!trace.samples().empty()) plots::write(trace, result, out);
 
   if (!options.quiet) {
     std::cout << fmt::format("\n{:<3} {:<18} {:<9} {:>9} {:>8}  {}\n", "#", "action", "outcome", "duration", "retries",
