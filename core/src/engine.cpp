@@ -22,6 +22,7 @@ std::string_view engine_state_name(EngineState state) {
 ActionExecutor::ActionExecutor(const ActionDef& action, ExecutionWorld& world, EngineConfig config)
     : action_(action), world_(world), config_(config) {
   for (const SecRow& r : action_.sec.rows()) observed_.pairs.push_back(r.pair);
+  column_entered_.assign(action_.sec.columns(), std::string::npos);
 }
 
 const PrimitiveCall* ActionExecutor::current_primitive() const {
@@ -100,6 +101,7 @@ void ActionExecutor::tick(double dt) {
       [[fallthrough]];
     case EngineState::CheckInitialRelations: {
       const std::vector<Rel> u = world_.relations();
+      if (!column_entered_.empty()) column_entered_[0] = observed_.samples.size();
       observe(u);
       if (!matches_column(u, 0)) {
         fail("the scene does not match the first column: " + mismatch(u, 0));
@@ -112,6 +114,9 @@ void ActionExecutor::tick(double dt) {
     case EngineState::GoToNextColumn:
       ++column_;
       primitive_ = 0;
+      // The sample that matched this column is the last one observed.
+      if (column_ < column_entered_.size() && column_entered_[column_] == std::string::npos)
+        column_entered_[column_] = observed_.samples.empty() ? 0 : observed_.samples.size() - 1;
       state_ = column_ + 1 >= action_.sec.columns() ? EngineState::Success : EngineState::SelectPrimitive;
       world_.enter_column(static_cast<int>(column_) + 1);
       return;
@@ -162,19 +167,26 @@ void ActionExecutor::tick(double dt) {
       // new relations match (columns repeat, e.g. a tool held before and after its use); failing
       // that, a later column (the scene moved on by itself).
       const std::vector<Rel> u = world_.relations();
-      observe(u);
       std::vector<std::size_t> order;
       for (std::size_t c = column_ + 1; c-- > 0;) order.push_back(c);
       for (std::size_t c = column_ + 1; c < action_.sec.columns(); ++c) order.push_back(c);
       for (std::size_t c : order) {
         if (!matches_column(u, c)) continue;
         recoveries_.push_back({error_column_, pending_cause_, static_cast<int>(c) + 1});
+        // Resume the record where this column was first reached (columns after it are to come).
+        if (column_entered_[c] != std::string::npos) {
+          observed_.samples.resize(column_entered_[c]);
+          for (std::size_t later = c; later < column_entered_.size(); ++later) column_entered_[later] = std::string::npos;
+        }
+        column_entered_[c] = observed_.samples.size();
+        observe(u);
         column_ = c;
         primitive_ = 0;
         state_ = c + 1 == action_.sec.columns() ? EngineState::Success : EngineState::SelectPrimitive;
         world_.enter_column(static_cast<int>(c) + 1);
         return;
       }
+      observe(u);
       fail(fmt::format("{}; after the recovery the relations match no column ({})", pending_cause_,
                        mismatch(u, column_)));
       return;

@@ -130,6 +130,8 @@ TEST(KinematicRun, AnObjectTakenFromTheHandIsRecovered) {
   EXPECT_EQ(a.recoveries[0].resumed_at, 1);
   EXPECT_THAT(a.recoveries[0].cause, HasSubstr("relation 'manipulator, main' changed to N in column 3"));
   EXPECT_EQ(r->backend.support_of("a"), "b");
+  // The SEC extracted is that of the pass that succeeded: the failed one is in the recoveries.
+  EXPECT_TRUE(a.sec_match) << to_string(a.sec_observed);
 }
 
 TEST(KinematicRun, AnImpossibleActionFailsAfterTheRetryBoundWithItsReason) {

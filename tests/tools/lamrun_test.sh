@@ -57,8 +57,8 @@ for name in pick_and_place push_with_grasp push_by_holding poke put_on_top take_
 done
 expect ode_chained      0 "chained: success in" -- "$lamrun" --out "$tmp/ode/chained" examples/chained.act
 # Thesis Figures 4.1 and 4.4 in the simulation: success after a recovery.
-expect ode_apple_moved    0 "^1 +put_on_top +success +[0-9.]+s +[1-9]" -- "$lamrun" --out "$tmp/ode/moved" examples/faults/apple_moved.act
-expect ode_apple_snatched 0 "^1 +put_on_top +success +[0-9.]+s +[1-9]" -- "$lamrun" --out "$tmp/ode/snatched" examples/faults/apple_snatched.act
+expect ode_apple_moved    0 "^1 +put_on_top +success +[0-9.]+s +[1-9] +yes$" -- "$lamrun" --out "$tmp/ode/moved" examples/faults/apple_moved.act
+expect ode_apple_snatched 0 "^1 +put_on_top +success +[0-9.]+s +[1-9] +yes$" -- "$lamrun" --out "$tmp/ode/snatched" examples/faults/apple_snatched.act
 expect run_kinematic    0 "chained: success in" -- "$lamrun" --backend kinematic --out "$tmp/run" examples/chained.act
 expect run_report       0 '"outcome": "success"' -- cat "$tmp/run/report.json"
 expect run_plots        0 'id="sec_3_1"' -- cat "$tmp/run/timeline.svg"

@@ -88,6 +88,7 @@ class ActionExecutor {
   const std::vector<Recovery>& recoveries() const { return recoveries_; }
   const std::string& failure_reason() const { return failure_; }
   /// Every tick's relations, for extracting the SEC the run produced.
+  /// The relations as monitored, one sample a tick, of the pass that succeeded (or the last one).
   const RelationSeries& observed() const { return observed_; }
 
  private:
@@ -110,6 +111,10 @@ class ActionExecutor {
   std::vector<Recovery> recoveries_;
   std::string failure_;
   RelationSeries observed_;
+  /// Per column, where in observed_ the action first reached it (npos: not yet): a recovery that
+  /// resumes at a column drops what was observed since, so the extracted SEC is that of the pass
+  /// that succeeded.
+  std::vector<std::size_t> column_entered_;
 };
 
 }  // namespace lam
