@@ -139,17 +139,26 @@ int run(const std::filesystem::path& file, const std::string& task_name, const C
   const bool tty = ::isatty(STDOUT_FILENO) != 0;
   RunSettings settings;
   settings.stop = &g_stop;
+  const auto progress_start = std::chrono::steady_clock::now();
   if (!options.quiet) {
     settings.on_progress = [&](const Progress& p) {
+      // The real-time factor so far, and an estimate of the wall time left: the simulated time
+      // per column done so far, over the columns still to go (a rough guess, honest about it).
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - progress_start).count();
+      const double rtf = wall > 0.05 ? p.sim_time / wall : 0.0;
+      const double done = (p.action - 1) + (p.columns > 0 ? static_cast<double>(p.column - 1) / p.columns : 0.0);
+      const double eta = done > 0.2 && rtf > 0 ? p.sim_time / done * (p.actions - done) / rtf : -1.0;
       if (run_options.json) {
-        std::cout << nlohmann::json{{"action", p.action}, {"actions", p.actions}, {"id", p.action_id},
-                                    {"column", p.column}, {"columns", p.columns}, {"primitive", p.primitive},
-                                    {"sim_time", p.sim_time}}
-                         .dump()
-                  << std::endl;
+        nlohmann::json j{{"action", p.action}, {"actions", p.actions}, {"id", p.action_id}, {"column", p.column},
+                         {"columns", p.columns}, {"primitive", p.primitive}, {"sim_time", p.sim_time},
+                         {"real_time_factor", rtf}};
+        if (eta >= 0) j["eta_s"] = eta;
+        std::cout << j.dump() << std::endl;
       } else {
-        const std::string line = fmt::format("[{}/{}] {:<18} column {}/{}  {:<20} t = {:7.2f} s", p.action, p.actions,
-                                             p.action_id, p.column, p.columns, p.primitive, p.sim_time);
+        const std::string line =
+            fmt::format("[{}/{}] {:<18} column {}/{}  {:<20} t = {:7.2f} s  {:4.0f}x  ETA {}", p.action, p.actions,
+                        p.action_id, p.column, p.columns, p.primitive, p.sim_time, rtf,
+                        eta >= 0 ? fmt::format("{:.0f} s", std::ceil(eta)) : std::string("?"));
         std::cout << (tty ? "\r\033[K" + line : line + "\n") << std::flush;
       }
     };
