@@ -206,14 +206,6 @@ struct OdeBackend::World {
     for (int l : hand_links) hand_effort.push_back(model.links[l].joint.effort);
     controller = std::make_unique<ArmController>(model.chain(arm_root, flange, tcp_offset), gains, limits);
 
-    // The start: the hand pointing down (tool x along −x) 45 cm above the table, the elbow up.
-    const motion::Pose start{base * Eigen::Vector3d(0.40, 0.0, 0.45),
-                             Eigen::Quaterniond(base.linear()) * Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitY()))};
-    const motion::Pose local{base.inverse() * start.position, Eigen::Quaterniond(base.linear().transpose()) * start.orientation};
-    const std::vector<double> q0 = controller->inverse(local, {0, -0.5, 0, 1.7, 0, -0.94, 0});
-    if (q0.empty()) throw std::invalid_argument(fmt::format("robot {}: no arm posture within the joint limits reaches the start pose", robot.name));
-    controller->set_rest(q0);
-
     // Bodies: one per group of links joined by fixed joints, at its centre of mass, built at q = 0.
     const std::vector<Eigen::Isometry3d> zero = model.forward(base, {});
     link_group.assign(model.links.size(), -1);
@@ -320,6 +312,14 @@ struct OdeBackend::World {
       dJointSetHingeParam(j, dParamHiStop, std::min(l.joint.upper, M_PI - 1e-3));
       hinge[i] = j;
     }
+    // The start: the hand pointing down (tool x along −x) 45 cm above the table, the elbow up.
+    const motion::Pose start{base * Eigen::Vector3d(0.40, 0.0, 0.45),
+                             Eigen::Quaterniond(base.linear()) * Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitY()))};
+    const motion::Pose local{base.inverse() * start.position, Eigen::Quaterniond(base.linear().transpose()) * start.orientation};
+    const std::vector<double> q0 = controller->inverse(local, {0, -0.5, 0, 1.7, 0, -0.94, 0});
+    if (q0.empty()) throw std::invalid_argument(fmt::format("robot {}: no arm posture within the joint limits reaches the start pose", robot.name));
+    controller->set_rest(q0);
+
     // Then into the start posture: the arm at q0, the hand straight. A posture with every hand
     // joint turned first checks that the simulation reads each joint as the model defines it.
     auto pose_all = [&](const std::vector<double>& q) {

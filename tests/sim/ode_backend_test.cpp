@@ -2,7 +2,11 @@
 // holds poses under impedance control, the sensors feel contact and grasps, objects behave, and
 // runs are reproducible.
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include <random>
 
@@ -224,6 +228,70 @@ INSTANTIATE_TEST_SUITE_P(Library, OdeGrasp,
                                            Graspable{"yellow_cup", "power"}, Graspable{"blue_cup", "power"},
                                            Graspable{"small_cube", "power"}, Graspable{"glass_bottle", "power"}),
                          [](const auto& info) { return std::string(info.param.cls); });
+
+}  // namespace
+}  // namespace lam
+
+#include "robot_model.hpp"
+
+namespace lam {
+namespace {
+
+// Broken robot models are refused with the path and the element at fault, never a crash.
+std::string model_error(const std::string& urdf) {
+  const std::string path = ::testing::TempDir() + "/broken.urdf";
+  std::ofstream(path) << urdf;
+  try {
+    sim::RobotModel::load(path);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(RobotModel, BrokenModelsAreRefusedWithThePathAndTheElement) {
+  EXPECT_THAT(model_error("<robot name=\"r\"><link name=\"a\"/>"), ::testing::HasSubstr("broken.urdf: not a valid URDF model"));
+  EXPECT_THAT(model_error("<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/>"
+                          "<joint name=\"j\" type=\"prismatic\"><parent link=\"a\"/><child link=\"b\"/>"
+                          "<limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint></robot>"),
+              ::testing::HasSubstr("joint 'j': only revolute and fixed joints are simulated"));
+  EXPECT_THAT(model_error("<robot name=\"r\"><link name=\"a\"><collision><geometry><mesh filename=\"x.stl\"/></geometry>"
+                          "</collision></link></robot>"),
+              ::testing::HasSubstr("link 'a': a <collision> must be a box, cylinder or sphere"));
+  EXPECT_THAT(model_error("<robot name=\"r\"><link name=\"a\"><inertial><mass value=\"0\"/>"
+                          "<inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial></link></robot>"),
+              ::testing::HasSubstr("link 'a': <mass> must be positive"));
+  try {
+    sim::RobotModel::load("/nonexistent/arm.urdf");
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("/nonexistent/arm.urdf: cannot read the robot model"));
+  }
+}
+
+TEST(RobotModel, AMovingLinkWithoutMassIsRefusedWhenTheWorldIsBuilt) {
+  // The SDH-2's pads have no mass of their own but ride on their finger; a finger without one
+  // cannot be simulated.
+  const std::string dir = ::testing::TempDir() + "/massless";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/arm.urdf") << "<robot name=\"r\"><link name=\"base\"/><link name=\"l1\"/>"
+                                      "<joint name=\"j1\" type=\"revolute\"><parent link=\"base\"/><child link=\"l1\"/>"
+                                      "<axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint></robot>";
+  dsl::LoadOptions options;
+  options.act_path = {std::string(LAM_SOURCE_DIR) + "/actions", std::string(LAM_SOURCE_DIR) + "/robots"};
+  const auto program = dsl::load_source("import \"std.act\"\nrobot tiny { arm = one_link(urdf = \"" + dir +
+                                            "/arm.urdf\") }\nscene s { robot tiny }\n",
+                                        "tiny.act", options);
+  ASSERT_TRUE(program.ok());
+  sim::OdeBackend b;
+  const dsl::Program& p = program.program;
+  try {
+    b.load({&p.scenes.at("s"), &p.classes, &p.robots.at("tiny"), 1});
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("link 'l1' moves but has no <inertial>"));
+  }
+}
 
 }  // namespace
 }  // namespace lam
