@@ -60,6 +60,7 @@ expect ode_chained      0 "chained: success in" -- "$lamrun" --out "$tmp/ode/cha
 expect ode_apple_moved    0 "^1 +put_on_top +success +[0-9.]+s +[1-9] +yes$" -- "$lamrun" --out "$tmp/ode/moved" examples/faults/apple_moved.act
 expect ode_apple_snatched 0 "^1 +put_on_top +success +[0-9.]+s +[1-9] +yes$" -- "$lamrun" --out "$tmp/ode/snatched" examples/faults/apple_snatched.act
 expect run_kinematic    0 "chained: success in" -- "$lamrun" --backend kinematic --out "$tmp/run" examples/chained.act
+expect salad_kinematic  0 "salad: success in" -- "$lamrun" --backend kinematic --out "$tmp/salad" examples/salad.act
 expect run_report       0 '"outcome": "success"' -- cat "$tmp/run/report.json"
 expect run_plots        0 'id="sec_3_1"' -- cat "$tmp/run/timeline.svg"
 expect run_trajectory   0 'id="trajectory"' -- cat "$tmp/run/trajectory.svg"
