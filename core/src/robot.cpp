@@ -63,6 +63,31 @@ std::vector<double> RobotDecl::preshape(std::string_view name) const {
   return {};
 }
 
+namespace {
+const Call* preshape_call(const RobotDecl& r, std::string_view name) {
+  for (const auto& [n, v] : r.properties) {
+    if (n == "preshape" && v.call() && v.call()->name == name) return v.call();
+  }
+  return nullptr;
+}
+}  // namespace
+
+std::vector<double> RobotDecl::preshape_closing(std::string_view name) const {
+  const Call* c = preshape_call(*this, name);
+  const Value* close = c ? c->arg("close") : nullptr;
+  std::vector<double> out;
+  if (close && close->vector())
+    for (const Quantity& x : close->vector()->elements) out.push_back(x.value);
+  return out;
+}
+
+std::optional<double> RobotDecl::preshape_height(std::string_view name) const {
+  const Call* c = preshape_call(*this, name);
+  const Value* h = c ? c->arg("height") : nullptr;
+  if (!h || !h->quantity()) return std::nullopt;
+  return h->quantity()->value;
+}
+
 std::vector<std::string> RobotDecl::preshapes() const {
   std::vector<std::string> out;
   for (const auto& [n, v] : properties) {

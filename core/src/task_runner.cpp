@@ -159,6 +159,9 @@ class ActionWorld : public ExecutionWorld, public PrimitiveContext {
     return grasp && grasp->symbol() ? grasp->symbol()->name : "power";
   }
   bool grasped() const override { return sensors_.grasped->read(backend_.arm(), backend_.hand()); }
+  const RobotDecl* robot() const override { return in_.robot; }
+  std::string preshape_in_use() const override { return preshape_in_use_; }
+  void use_preshape(const std::string& name) override { preshape_in_use_ = name; }
   std::optional<Held> held() const override {
     auto it = objects_.find(action_.handled());
     if (!grasped() || it == objects_.end()) return std::nullopt;
@@ -330,6 +333,7 @@ class ActionWorld : public ExecutionWorld, public PrimitiveContext {
   std::vector<Row> rows_;
   std::vector<std::vector<int>> pair_rules_;  // per row: the rules of every row of its object pair
   std::vector<Rel> relations_;
+  std::string preshape_in_use_;
   std::vector<PerceivedObject> snapshot_, initial_, latest_;  // as aimed at, at the start, this tick
   std::map<std::string, std::shared_ptr<Primitive>> cache_;
   std::shared_ptr<Primitive> running_;

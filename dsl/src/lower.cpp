@@ -282,12 +282,24 @@ class Lowerer {
     p_.robots.emplace(robot.name, std::move(robot));
   }
 
+  /// NAME(q = (joint angles)[, close = (relative joint speeds)][, height = length]).
   bool preshape_ok(ErrorHandler& h, const ast::Property& prop, const Call& c) {
+    auto all = [](const Value* v, Dimension d) {
+      return v && v->vector() && std::all_of(v->vector()->elements.begin(), v->vector()->elements.end(),
+                                             [d](const Quantity& x) { return dimension_fits(d, x.dimension); });
+    };
     const Value* q = c.arg("q");
-    const bool ok = c.args.size() == 1 && q && q->vector() &&
-                    std::all_of(q->vector()->elements.begin(), q->vector()->elements.end(),
-                                [](const Quantity& x) { return dimension_fits(Dimension::angle, x.dimension); });
-    if (!ok) h.error(h.where(prop.value), fmt::format("preshape '{}' needs exactly q = (joint angles)", c.name));
+    const Value* close = c.arg("close");
+    const Value* height = c.arg("height");
+    bool ok = all(q, Dimension::angle);
+    for (const Argument& a : c.args) ok = ok && (a.name == "q" || a.name == "close" || a.name == "height");
+    if (close) ok = ok && all(close, Dimension::none) && close->vector()->elements.size() == q->vector()->elements.size();
+    if (height) ok = ok && height->quantity() && dimension_fits(Dimension::length, height->quantity()->dimension);
+    if (!ok)
+      h.error(h.where(prop.value),
+              fmt::format("preshape '{}' needs q = (joint angles), and may have close = (a relative speed per joint) "
+                          "and height = (a length)",
+                          c.name));
     return ok;
   }
 

@@ -10,7 +10,8 @@ namespace lam::kinematic {
 
 namespace {
 
-constexpr double kGraspReach = 0.015;    // m: an object this close to the palm is between the fingers
+constexpr double kGraspReach = 0.015;    // m: an object this close to the fingers is between them
+constexpr double kFingerReach = 0.04;    // m: how far below the palm the fingers close
 constexpr double kSqueeze = 0.15;        // rad of closing on an object before the pads feel it
 constexpr double kLetGo = 0.10;          // rad of opening before the object is free
 constexpr double kPadForce = 1.5;        // N on each pad of a gripping hand
@@ -423,12 +424,14 @@ void KinematicBackend::move_hand(double dt) {
     q_[j] = next;
   }
   if (held_.empty()) {
-    // Closing on an object between the fingers grips it after a short squeeze.
+    // Closing on an object between the fingers grips it after a short squeeze. The fingers
+    // reach kFingerReach below the palm.
     const Body* candidate = nullptr;
     double best = kGraspReach;
+    const Eigen::Vector3d fingers = ee_.position - Eigen::Vector3d(0, 0, kFingerReach / 2);
     for (const Body& b : bodies_) {
       if (b.name == "table") continue;
-      const double d = box_distance(ee_.position, Eigen::Vector3d::Zero(), b.position, b.box());
+      const double d = box_distance(fingers, Eigen::Vector3d(0, 0, kFingerReach / 2), b.position, b.box());
       if (d <= best) {
         best = d;
         candidate = &b;

@@ -107,6 +107,14 @@ class ArmMove : public Primitive {
       const Eigen::Vector3d side(-dir.y(), dir.x(), 0.0);
       offset = dir * offset.x() + side * offset.y() + Eigen::Vector3d::UnitZ() * offset.z();
     }
+    // Taking a flat object from above with a preshape that says how high: the grasp centre stays
+    // that far above the object's bottom, so that the fingertips clear what it lies on.
+    if (!held && !in_hand && target != "free" && target != "goal" && !initial && ctx.robot()) {
+      const auto role = role_from_name(target);
+      const PerceivedObject* o = role ? ctx.object(*role, false) : nullptr;
+      if (const auto height = ctx.robot()->preshape_height(ctx.preshape_in_use()); o && height)
+        point.z() = std::max(point.z(), o->position.z() - (o->top - o->position.z()) + *height);
+    }
     motion::Pose goal = ctx.arm().pose();
     goal.position = point + offset;
     if (held && target != "free") goal.position += ctx.arm().pose().position - held->position;
@@ -217,7 +225,10 @@ class HandPreshape : public Primitive {
     const std::string shape = symbol(call, "shape", ctx.default_preshape());
     q_ = ctx.preshape(shape);
     error_ = q_.empty() ? fmt::format("the robot has no preshape '{}'", shape) : std::string();
-    if (error_.empty()) ctx.hand().command_positions(q_, 1.0);
+    if (error_.empty()) {
+      ctx.hand().command_positions(q_, 1.0);
+      ctx.use_preshape(shape);
+    }
     t_ = 0.0;
   }
   PrimitiveStatus tick(PrimitiveContext& ctx, double dt) override {
@@ -244,6 +255,12 @@ class HandMove : public Primitive {
     const double speed = number(call, "speed", 0.5) * (close_ ? 1.0 : -1.0);
     std::vector<double> qdot(ctx.hand().positions().size(), speed);
     if (!qdot.empty()) qdot[0] = 0.0;  // joint 0 turns fingers about the palm; it keeps the preshape
+    // A preshape may say how its joints close (the SDH-2's pinch closes the proximal joints and
+    // opens the distal ones, so the fingertips meet level): then the joints move that way.
+    if (const RobotDecl* robot = ctx.robot()) {
+      const std::vector<double> closing = robot->preshape_closing(ctx.preshape_in_use());
+      for (std::size_t j = 0; j < qdot.size() && j < closing.size(); ++j) qdot[j] = speed * closing[j];
+    }
     ctx.hand().command_velocities(qdot);
     start_ = ctx.hand().positions();
     t_ = 0.0;

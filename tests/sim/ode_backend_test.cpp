@@ -105,9 +105,18 @@ GraspResult grasp_and_lift(World& w, const std::string& object, const std::strin
   move_to(b, above, 2.0, 0.5);
   motion::Pose at = above;
   at.position = start.position;
+  // As arm_move does: a preshape with a height keeps the grasp centre that far above the bottom.
+  if (const auto height = w.program.program.robots.at("lwr_sdh").preshape_height(preshape)) {
+    double bottom = start.position.z();
+    for (const PerceivedObject& o : b.perception().perceive())
+      if (o.name == object) bottom = o.position.z() - (o.top - o.position.z());
+    at.position.z() = std::max(at.position.z(), bottom + *height);
+  }
   move_to(b, at, 2.0, 0.5);
   std::vector<double> close(7, 0.5);
   close[0] = 0.0;
+  const std::vector<double> closing = w.program.program.robots.at("lwr_sdh").preshape_closing(preshape);
+  for (std::size_t j = 0; j < closing.size(); ++j) close[j] = 0.5 * closing[j];
   b.hand().command_velocities(close);
   for (int k = 0; k < 5000 && b.attached().empty(); ++k) b.step(sim::OdeBackend::kStep);
   b.hand().command_velocities(std::vector<double>(7, 0.0));
@@ -200,8 +209,7 @@ TEST(OdeWorld, TheSameSceneAndSeedGiveTheSameMotion) {
 
 // Every graspable kind of object of the library is lifted 20 cm with its class's grasp and held
 // for 10 s without slipping. Elongated ones lie along the hand's x axis, as arm_move turns it.
-// Not yet: knives and spoons lying flat on the table (1.2 cm thick): the fingertips meet the
-// table before the pads meet the tool (docs/simulation.md).
+// Knives and spoons lying flat too: the precision pinch's fingertips move level above the table.
 struct Graspable {
   const char* cls;
   const char* grasp;
@@ -226,7 +234,9 @@ INSTANTIATE_TEST_SUITE_P(Library, OdeGrasp,
                                            Graspable{"zucchini", "precision"}, Graspable{"banana", "precision"},
                                            Graspable{"carrot", "precision"}, Graspable{"eggplant", "precision"},
                                            Graspable{"yellow_cup", "power"}, Graspable{"blue_cup", "power"},
-                                           Graspable{"small_cube", "power"}, Graspable{"glass_bottle", "power"}),
+                                           Graspable{"small_cube", "power"}, Graspable{"glass_bottle", "power"},
+                                           Graspable{"yellow_knife", "precision"}, Graspable{"red_knife", "precision"},
+                                           Graspable{"orange_spoon", "precision"}, Graspable{"black_spoon", "precision"}),
                          [](const auto& info) { return std::string(info.param.cls); });
 
 }  // namespace

@@ -49,10 +49,13 @@ expect run_default_ode  0 "poke: success in" -- "$lamrun" --out "$tmp/ode_poke" 
 expect run_ode_again    0 "poke: success in" -- "$lamrun" --out "$tmp/ode_poke2" examples/benchmarks/poke.act
 expect same_seed_same_trace 0 "" -- cmp "$tmp/ode_poke/trace.csv" "$tmp/ode_poke2/trace.csv"
 printf 'import "std.act"\nscene far { robot lwr_sdh\n  object a : red_apple at (1.2, 0.3) }\ntask reach in far { poke(main = a) }\n' > "$tmp/far.act"
+printf 'robot r {\n  preshape = pinch(q = (0, 10) deg, close = (1, 2, 3))\n}\n' > "$tmp/preshape.act"
+expect check_preshape   1 "preshape.act:2:14: error: preshape 'pinch' needs q = \\(joint angles\\), and may have close" -- "$lamrun" check "$tmp/preshape.act"
 expect run_out_of_reach 1 "is out of reach: 1.24 m from the base" -- "$lamrun" --out "$tmp/far" "$tmp/far.act"
-# Thesis Table 2.6's actions without a tool on the simulation (push_together does not succeed yet:
-# the hand rolls the apple instead of pushing it; docs/simulation.md).
-for name in pick_and_place push_with_grasp push_by_holding poke put_on_top take_down push_apart; do
+# Thesis Table 2.6's actions on the simulation (push_together does not succeed yet: the hand rolls
+# the apple instead of pushing it; cut and stir succeed by their SECs, nothing is cut yet:
+# docs/simulation.md).
+for name in pick_and_place push_with_grasp push_by_holding poke put_on_top take_down push_apart cut stir; do
   expect "ode_$name" 0 ": success in" -- "$lamrun" --out "$tmp/ode/$name" "examples/benchmarks/$name.act"
 done
 expect ode_chained      0 "chained: success in" -- "$lamrun" --out "$tmp/ode/chained" examples/chained.act

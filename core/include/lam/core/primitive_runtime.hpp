@@ -9,6 +9,7 @@
 #include "lam/core/drivers.hpp"
 #include "lam/core/perception.hpp"
 #include "lam/core/primitive.hpp"
+#include "lam/core/robot.hpp"
 #include "lam/core/role.hpp"
 
 namespace lam {
@@ -50,6 +51,11 @@ class PrimitiveContext {
     PerceivedObject now;
   };
   virtual std::optional<Held> held() const { return std::nullopt; }
+  /// The robot the action runs on (its preshapes and how they close), or nullptr.
+  virtual const RobotDecl* robot() const { return nullptr; }
+  /// The preshape the hand was last put in by hand_preshape, in this action; empty if none.
+  virtual std::string preshape_in_use() const { return {}; }
+  virtual void use_preshape(const std::string& name) { (void)name; }
 };
 
 class BOOST_SYMBOL_VISIBLE Primitive : public Component {

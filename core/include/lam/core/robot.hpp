@@ -3,6 +3,7 @@
 // the preshapes, the detection thresholds D_ij of thesis Table 2.3 and the controller gains.
 
 #include <span>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -27,6 +28,12 @@ struct RobotDecl {
   std::vector<std::string> preshapes() const;
   /// The joint angles of a preshape (radians); empty when the robot has none of that name.
   std::vector<double> preshape(std::string_view name) const;
+  /// How the joints move when the hand grasps from that preshape: a relative speed per joint
+  /// (`close = (…)`); empty when the preshape does not say (then every finger joint closes alike).
+  std::vector<double> preshape_closing(std::string_view name) const;
+  /// The height above an object's bottom at which the grasp centre takes it from above
+  /// (`height = …`): for flat objects, so that the fingertips clear what the object lies on.
+  std::optional<double> preshape_height(std::string_view name) const;
   /// A text property naming a file (a URDF), resolved against source_dir; empty when not set.
   std::string model_path(std::string_view component) const;
 };
