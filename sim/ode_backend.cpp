@@ -29,6 +29,8 @@ constexpr double kHoldSqueeze = 0.15;      // rad past where a holding finger st
 constexpr double kWristFilter = 0.01;      // s, the force sensor's low-pass time constant
 constexpr double kTactileFilter = 0.01;    // s, the pads' low-pass time constant
 constexpr double kRollingFriction = 0.01;  // m: rolling torque per newton of normal force
+constexpr double kSawFilter = 0.05;        // s, the low-pass on the blade's force and stroke speed
+constexpr double kMaxSawSpeed = 0.2;       // m/s
 
 void init_ode() {
   static std::once_flag once;
@@ -100,6 +102,16 @@ struct OdeBackend::World {
     double inner_radius = 0.0, wall = 0.0;
     Eigen::Vector3d half = Eigen::Vector3d::Zero();  ///< half extents of the shape's bounding box, body frame
     bool removed = false;
+    SceneObject spec;             ///< as the scene declared it (a cut piece: with its own shape and mass)
+    bool blade = false;           ///< a knife
+    double cut_resistance = 0.0;  ///< N/m; 0: not cuttable
+    double cut_depth = 0.0;       ///< how far a blade has sunk into it, m
+    bool just_cut = false;        ///< cut and still under the blade: no new cut until it leaves
+    double saw_force = 0.0;       ///< the blade's normal force on it, low-pass filtered, N
+    Eigen::Vector3d saw_velocity = Eigen::Vector3d::Zero();  ///< the blade's speed over it, filtered
+    std::string root;             ///< the scene object it was cut from (itself if never cut)
+    double mass = 0.0;
+    double capsule_radius = 0.0, capsule_length = 0.0;  ///< for capsules, which can be cut in two
   };
   struct Group {  ///< links joined by fixed joints: one ODE body
     dBodyID body = nullptr;
@@ -112,6 +124,7 @@ struct OdeBackend::World {
     const GeomInfo* b = nullptr;
     dBodyID body_a = nullptr, body_b = nullptr;
     Eigen::Vector3d normal = Eigen::Vector3d::Zero();  ///< pushes a away from b
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();
     /// The force on a's side.
     Eigen::Vector3d force_on_a() const { return body_a ? vec(feedback.f1) : -vec(feedback.f2); }
   };
@@ -360,6 +373,11 @@ struct OdeBackend::World {
     ob.friction = f && f->quantity() ? f->quantity()->value : 0.5;
     const Value* m = object_property(o, classes, "mass");
     const double mass = m && m->quantity() ? m->quantity()->value : 0.1;
+    ob.spec = o;
+    ob.root = o.name;
+    ob.mass = mass;
+    ob.blade = classes.is_a(o.cls, "knife");
+    if (const Value* r = object_property(o, classes, "cut_resistance"); r && r->quantity()) ob.cut_resistance = r->quantity()->value;
     const bool is_table = o.name == "table";
     const int index = static_cast<int>(objects.size());
     GeomInfo& info = infos.emplace_back();
@@ -399,6 +417,8 @@ struct OdeBackend::World {
       const double r = number(s, "radius"), l = number(s, "length");
       ob.half = {l / 2 + r, r, r};
       ob.elongated = true;
+      ob.capsule_radius = r;
+      ob.capsule_length = l;
       add(dCreateCapsule(space, r, l), Eigen::Vector3d::Zero(), Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix());
       dMassSetCapsuleTotal(&dm, mass, 1, r, l);
     } else if (s.name == "vessel") {
@@ -588,6 +608,7 @@ struct OdeBackend::World {
         rec.body_a = ba;
         rec.body_b = bb;
         rec.normal = vec(c[k].geom.normal);  // ODE: the normal pushes geom 1 (a) away from geom 2
+        rec.position = vec(c[k].geom.pos);
         dJointSetFeedback(j, &rec.feedback);
       }
     }
@@ -602,6 +623,7 @@ struct OdeBackend::World {
     dSpaceCollide(space, this, &near_callback);
     dWorldQuickStep(world, kStep);
     sense();
+    cut();
     update_attachment();
     dJointGroupEmpty(contact_group);
     time += kStep;
@@ -706,6 +728,100 @@ struct OdeBackend::World {
       break;
     }
   }
+
+  // ---- cutting (thesis 2.4.2, Table B.9)
+
+  /// A held knife pressed on a cuttable object and drawn across it sinks in by
+  /// F·|v_t|·dt / (cut_resistance · thickness) a step (F the blade's normal force, v_t the
+  /// blade's speed over the object's surface); once through, the object is in two.
+  void cut() {
+    if (attached < 0 || !objects[attached].blade) return;
+    std::map<int, std::pair<double, Eigen::Vector3d>> pressed;  // object → (force, force-weighted point)
+    for (const Contact& c : contacts) {
+      const GeomInfo* blade = c.a->object == attached ? c.a : c.b->object == attached ? c.b : nullptr;
+      const GeomInfo* other = blade == c.a ? c.b : c.a;
+      if (!blade || other->object < 0 || other->object == attached) continue;
+      if (objects[other->object].cut_resistance <= 0.0) continue;
+      const double f = std::abs(c.force_on_a().dot(c.normal));
+      auto& [force, point] = pressed[other->object];
+      force += f;
+      point += f * c.position;
+    }
+    for (Object& o : objects) {
+      if (pressed.count(static_cast<int>(&o - objects.data()))) continue;
+      o.just_cut = false;  // the blade left it
+      o.saw_force = 0.0;
+      o.saw_velocity.setZero();
+    }
+    for (auto& [index, fp] : pressed) {
+      Object& o = objects[index];
+      if (fp.first <= 0.0 || !o.body || o.just_cut) continue;
+      const Eigen::Vector3d at = fp.second / fp.first;
+      dVector3 vb, vo;
+      dBodyGetPointVel(objects[attached].body, at.x(), at.y(), at.z(), vb);
+      dBodyGetPointVel(o.body, at.x(), at.y(), at.z(), vo);
+      Eigen::Vector3d v = vec(vb) - vec(vo);
+      v.z() = 0.0;
+      // A blade does not saw faster than a hand draws it (and a glitch of the solver does not saw).
+      if (!v.allFinite()) continue;
+      if (v.norm() > kMaxSawSpeed) v *= kMaxSawSpeed / v.norm();
+      // Filtered, so that the solver's contact jitter does not saw: the stroke does.
+      const double a = kStep / (kSawFilter + kStep);
+      o.saw_force += a * (fp.first - o.saw_force);
+      o.saw_velocity += a * (v - o.saw_velocity);
+      const double thickness = 2 * o.half.z();
+      o.cut_depth += o.saw_force * o.saw_velocity.norm() * kStep / (o.cut_resistance * thickness);
+      if (o.cut_depth >= thickness) split(index, at);
+    }
+  }
+
+  /// Cuts a capsule in two across its axis at `at`: the larger piece keeps the name, the other is
+  /// NAME.1 (NAME.2, … as cutting goes on).
+  void split(int index, const Eigen::Vector3d& at) {
+    Object& o = objects[index];
+    if (o.capsule_radius <= 0.0) return;  // only elongated fruit splits in this simulation
+    const Eigen::Isometry3d pose = body_pose(o.body);
+    const double r = o.capsule_radius, half = o.capsule_length / 2 + r;
+    const double s = std::clamp((pose.inverse() * at).x(), -half + 0.01, half - 0.01);
+    dVector3 v, w;
+    std::copy_n(dBodyGetLinearVel(o.body), 3, v);
+    std::copy_n(dBodyGetAngularVel(o.body), 3, w);
+    struct Piece {
+      double from, to;
+    };
+    Piece a{-half, s}, b{s, half};
+    if (a.to - a.from < b.to - b.from) std::swap(a, b);  // a: the larger, keeps the name
+    const SceneObject spec = o.spec;
+    const std::string root = o.root;
+    const double mass = o.mass, length = 2 * half;
+    for (dGeomID g : o.geoms) dGeomDestroy(g);
+    dBodyDestroy(o.body);
+    o.geoms.clear();
+    o.body = nullptr;
+    o.removed = true;
+    int& count = pieces[root];
+    const Piece both[2] = {a, b};
+    for (int n = 0; n < 2; ++n) {
+      const Piece& p = both[n];
+      SceneObject piece = spec;
+      if (n == 1) piece.name = fmt::format("{}.{}", root, ++count);
+      const double extent = p.to - p.from;
+      Call shape{"capsule", {{"radius", Value{Quantity{r, Dimension::length}}},
+                             {"length", Value{Quantity{std::max(0.0, extent - 2 * r - 0.002), Dimension::length}}}}};
+      piece.overrides["shape"] = Value{CallBox(std::move(shape))};
+      piece.overrides["mass"] = Value{Quantity{mass * extent / length, Dimension::mass}};
+      const int k = add_object(piece, *classes, Eigen::Vector3d::Zero(), false);
+      objects[k].root = root;
+      objects[k].just_cut = true;
+      Eigen::Isometry3d t = pose;
+      t.translate(Eigen::Vector3d((p.from + p.to) / 2 + (p.to <= s + 1e-9 ? -0.001 : 0.001), 0, 0));  // a kerf
+      set_body_pose(objects[k].body, t);
+      dBodySetLinearVel(objects[k].body, v[0], v[1], v[2]);
+      dBodySetAngularVel(objects[k].body, w[0], w[1], w[2]);
+    }
+  }
+  std::map<std::string, int> pieces;  ///< pieces cut off each object so far
+  const ClassLibrary* classes = nullptr;
 
   void detach() {
     if (attachment) dJointDestroy(attachment);
@@ -842,6 +958,7 @@ void OdeBackend::load(const WorldSpec& spec) {
   const std::vector<double>& at = scene.robot_at;
   if (at.size() >= 2) base.translation() = Eigen::Vector3d(at[0], at[1], at.size() > 2 ? at[2] : 0.0);
   else base.translation() = vector_property(*spec.robot, "base", Eigen::Vector3d::Zero());
+  w.classes = spec.classes;
   w.build_robot(*spec.robot, base);
 
   // The table first, then the objects in the order written, each resting on what is below it.

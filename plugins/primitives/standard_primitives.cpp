@@ -120,9 +120,11 @@ class ArmMove : public Primitive {
     if (held && target != "free") goal.position += ctx.arm().pose().position - held->position;
     if (yaw) {
       // Turn the hand about the vertical so that its x axis lies along an elongated target (thesis
-      // 2.1.2.1): the fingers then close across it. A half turn either way will do.
+      // 2.1.2.1): the fingers then close across it; with something in the hand (a knife), across
+      // the target, to cut it. A half turn either way will do.
       const Eigen::Vector3d x = goal.orientation * Eigen::Vector3d::UnitX();
-      const double turn = std::remainder(*yaw - std::atan2(x.y(), x.x()), M_PI);
+      const double along = *yaw + (in_hand ? M_PI / 2 : 0.0);
+      const double turn = std::remainder(along - std::atan2(x.y(), x.x()), M_PI);
       goal.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ())) * goal.orientation;
     }
     if (goal.position.head<2>().norm() > kReach) {

@@ -207,6 +207,43 @@ TEST(OdeWorld, TheSameSceneAndSeedGiveTheSameMotion) {
   EXPECT_NE(a.second, c.second);
 }
 
+// Cutting (thesis 2.4.2, Table B.9): a knife pressed down on a fruit and drawn back and forth
+// sinks in by force × stroke against cut_resistance × thickness; through, the fruit is two bodies
+// (the larger keeps the name). At the same force and strokes a cucumber is cut, an eggplant not.
+std::vector<std::string> saw(const std::string& fruit) {
+  auto w = world("object knife1 : yellow_knife at (0.45, -0.25)\nobject f : " + fruit + " at (0.5, 0.1)");
+  sim::OdeBackend& b = w->backend;
+  const GraspResult knife = grasp_and_lift(*w, "knife1", "precision", 0.15, 0.2);
+  EXPECT_TRUE(knife.grasped);
+  // Across the fruit (it lies along x; the knife along the hand's x), pressing 2 cm into its top.
+  motion::Pose p = b.arm().pose();
+  p.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ())) * p.orientation;
+  const Eigen::Vector3d in_hand = b.object_pose("knife1")->position - b.arm().pose().position;
+  double top = 0.0;
+  for (const PerceivedObject& o : b.perception().perceive())
+    if (o.name == "f") top = o.top;
+  p.position = Eigen::Vector3d(0.5, 0.1, top + 0.006 - 0.02) - in_hand;
+  motion::Pose above = p;
+  above.position.z() += 0.05;
+  move_to(b, above, 2.0, 0.5);
+  move_to(b, p, 1.5, 0.5);
+  for (int k = 0; k < 10000; ++k) {  // 10 s of strokes of ±2 cm along the knife at 1 Hz
+    motion::Pose q = p;
+    q.position.y() += 0.02 * std::sin(2 * M_PI * k * sim::OdeBackend::kStep);
+    b.arm().command_pose(q);
+    b.step(sim::OdeBackend::kStep);
+  }
+  return b.objects();
+}
+
+TEST(OdeCutting, AKnifeSawsACucumberInTwoAndLeavesAnEggplantWhole) {
+  const std::vector<std::string> cucumber = saw("cucumber");
+  EXPECT_NE(std::find(cucumber.begin(), cucumber.end(), "f.1"), cucumber.end());
+  EXPECT_NE(std::find(cucumber.begin(), cucumber.end(), "f"), cucumber.end());
+  const std::vector<std::string> eggplant = saw("eggplant");
+  EXPECT_EQ(std::find(eggplant.begin(), eggplant.end(), "f.1"), eggplant.end());
+}
+
 // Every graspable kind of object of the library is lifted 20 cm with its class's grasp and held
 // for 10 s without slipping. Elongated ones lie along the hand's x axis, as arm_move turns it.
 // Knives and spoons lying flat too: the precision pinch's fingertips move level above the table.
