@@ -133,7 +133,6 @@ struct OdeBackend::World {
   dSpaceID space = nullptr;
   dJointGroupID contact_group = nullptr;
   double time = 0.0;
-  std::uint64_t steps = 0;
   std::mt19937 rng;
   double position_noise = 0.0, yaw_noise = 0.0;
 
@@ -627,7 +626,6 @@ struct OdeBackend::World {
     update_attachment();
     dJointGroupEmpty(contact_group);
     time += kStep;
-    ++steps;
   }
 
   void sense() {
@@ -978,7 +976,6 @@ void OdeBackend::load(const WorldSpec& spec) {
   // Let the objects settle onto their supports before the clock starts.
   for (int k = 0; k < 200; ++k) w.step_once();
   w.time = 0.0;
-  w.steps = 0;
 }
 
 void OdeBackend::step(double dt) {
@@ -1072,9 +1069,7 @@ std::optional<motion::Pose> OdeBackend::object_pose(const std::string& name) con
   return motion::Pose{t.translation(), Eigen::Quaterniond(t.linear())};
 }
 
-std::vector<double> OdeBackend::arm_joints() const { return world_->q_arm; }
 std::string OdeBackend::attached() const { return world_->attached >= 0 ? world_->objects[world_->attached].name : std::string(); }
-std::uint64_t OdeBackend::steps() const { return world_->steps; }
 std::size_t OdeBackend::contacts() const { return world_->contacts.size(); }
 
 }  // namespace lam::sim

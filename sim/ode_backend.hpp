@@ -8,7 +8,6 @@
 // press the object from opposing sides, and broken when they stop pressing or the load exceeds
 // what friction at the pads could hold. Vision reports poses with seeded Gaussian noise.
 
-#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -36,10 +35,8 @@ class OdeBackend : public Backend {
   // For tests and benchmarks: the true state.
   static constexpr double kStep = 0.001;  ///< s, the fixed physics step
   std::optional<motion::Pose> object_pose(const std::string& name) const;
-  std::vector<double> arm_joints() const;
   /// The object held by an attachment, or empty.
   std::string attached() const;
-  std::uint64_t steps() const;
   /// Contacts in the last step.
   std::size_t contacts() const;
 
