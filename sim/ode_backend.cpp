@@ -632,7 +632,7 @@ struct OdeBackend::World {
     std::vector<double> pads(pad_force.size(), 0.0);
     touching.clear();
     support.clear();
-    std::map<int, double> support_force;
+    std::map<std::pair<int, int>, double> support_force;  // (upper, lower) → the force holding upper up
     Eigen::Vector3d external = Eigen::Vector3d::Zero();
     for (const Contact& c : contacts) {
       const Eigen::Vector3d fa = c.force_on_a();
@@ -651,14 +651,14 @@ struct OdeBackend::World {
       if (c.a->object >= 0 && c.b->object >= 0 && c.a->object != c.b->object) {
         touching[{std::min(c.a->object, c.b->object), std::max(c.a->object, c.b->object)}] = true;
         const double up = fa.dot(c.normal);
-        if (c.normal.z() > 0.7) support_force[c.a->object * 100000 + c.b->object] += up;   // b holds a up
-        if (c.normal.z() < -0.7) support_force[c.b->object * 100000 + c.a->object] += up;  // a holds b up
+        if (c.normal.z() > 0.7) support_force[{c.a->object, c.b->object}] += up;   // b holds a up
+        if (c.normal.z() < -0.7) support_force[{c.b->object, c.a->object}] += up;  // a holds b up
       }
     }
-    for (const auto& [key, f] : support_force) {
-      const int upper = key / 100000, lower = key % 100000;
+    for (const auto& [pair, f] : support_force) {
+      const auto [upper, lower] = pair;
       auto it = support.find(upper);
-      if (it == support.end() || f > support_force[upper * 100000 + it->second]) support[upper] = lower;
+      if (it == support.end() || f > support_force[{upper, it->second}]) support[upper] = lower;
     }
     const double alpha = kStep / (kWristFilter + kStep);
     wrist += alpha * (external - wrist);
@@ -1053,8 +1053,6 @@ void OdeBackend::apply_fault(const Call& op) {
   if (e.size() == 2 || (by && v.z() == 0.0)) {
     // Set down on whatever is at the new place (lifting it out of the way of the old one).
     const Eigen::Vector3d at = pose.translation();
-    dGeomID first = o.geoms.front();
-    (void)first;
     pose.translation().z() = 10.0;
     set_body_pose(o.body, pose);
     pose.translation().z() = w.rest_height(o, at) + o.half.z() + 5e-4;

@@ -248,7 +248,6 @@ void KinematicBackend::move_arm(double dt) {
   const Eigen::Quaterniond turn = commanded_.orientation * grip_orientation_.inverse();
   const double tilt = std::acos(std::clamp((turn * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0));
   const Eigen::Vector3d offset = held ? held_offset_ : Eigen::Vector3d::Zero();
-  const Eigen::Vector3d offset_before = offset;
   if (held && held->open_top) held->inverted = tilt > M_PI / 2;
   // What stops the hand from below: the palm itself, or the bottom of what it holds.
   Eigen::Vector3d lowest_box(1e-6, 1e-6, 0.0);  // the palm: a point
@@ -258,7 +257,7 @@ void KinematicBackend::move_arm(double dt) {
     lowest_centre = target + offset;
   }
   Eigen::Vector3d probe = lowest_centre;
-  probe.z() = std::max(lowest_centre.z(), before.z() + offset_before.z());
+  probe.z() = std::max(lowest_centre.z(), before.z() + offset.z());
   // What the held object carries moves with it and does not stop it.
   std::vector<Body*> load = held ? carried_by(*held) : std::vector<Body*>{};
   const std::size_t carried = load.size();

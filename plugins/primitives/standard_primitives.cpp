@@ -109,7 +109,7 @@ class ArmMove : public Primitive {
     }
     // Taking a flat object from above with a preshape that says how high: the grasp centre stays
     // that far above the object's bottom, so that the fingertips clear what it lies on.
-    if (!held && !in_hand && target != "free" && target != "goal" && !initial && ctx.robot()) {
+    if (!in_hand && target != "free" && target != "goal" && !initial && ctx.robot()) {
       const auto role = role_from_name(target);
       const PerceivedObject* o = role ? ctx.object(*role, false) : nullptr;
       if (const auto height = ctx.robot()->preshape_height(ctx.preshape_in_use()); o && height)
