@@ -49,11 +49,17 @@ motion::Pose ArmController::tcp(const std::vector<double>& q) const {
   return to_pose(f);
 }
 
-Eigen::Vector3d ArmController::tcp_velocity(const std::vector<double>& q, const std::vector<double>& qdot) const {
+ArmState ArmController::state(const std::vector<double>& q, const std::vector<double>& qdot) const {
+  const KDL::JntArray jq = to_joints(q);
+  ArmState out;
+  KDL::Frame f;
+  fk_->JntToCart(jq, f);
+  out.tcp = to_pose(f);
   KDL::Jacobian j(chain_.getNrOfJoints());
-  jacobian_->JntToJac(to_joints(q), j);
-  const Eigen::VectorXd v = j.data * Eigen::Map<const Eigen::VectorXd>(qdot.data(), static_cast<Eigen::Index>(qdot.size()));
-  return v.head<3>();
+  jacobian_->JntToJac(jq, j);
+  out.jacobian = j.data;
+  out.twist = out.jacobian * Eigen::Map<const Eigen::VectorXd>(qdot.data(), static_cast<Eigen::Index>(qdot.size()));
+  return out;
 }
 
 std::vector<double> ArmController::inverse(const motion::Pose& goal, const std::vector<double>& seed) const {
@@ -71,18 +77,14 @@ std::vector<double> ArmController::inverse(const motion::Pose& goal, const std::
   return q;
 }
 
-std::vector<double> ArmController::torques(const std::vector<double>& q, const std::vector<double>& qdot,
-                                           const motion::Pose& desired, const Eigen::Vector3d& force) const {
+std::vector<double> ArmController::torques(const ArmState& state, const std::vector<double>& q,
+                                           const std::vector<double>& qdot, const motion::Pose& desired,
+                                           const Eigen::Vector3d& force) const {
   const unsigned n = chain_.getNrOfJoints();
   const KDL::JntArray jq = to_joints(q);
-  KDL::Frame f;
-  fk_->JntToCart(jq, f);
-  const motion::Pose now = to_pose(f);
-  KDL::Jacobian jk(n);
-  jacobian_->JntToJac(jq, jk);
-  const Eigen::MatrixXd& J = jk.data;
-  const Eigen::Map<const Eigen::VectorXd> qd(qdot.data(), n);
-  const Eigen::VectorXd twist = J * qd;
+  const motion::Pose& now = state.tcp;
+  const Eigen::MatrixXd& J = state.jacobian;
+  const Eigen::Matrix<double, 6, 1>& twist = state.twist;
 
   // The spring and damper of eq. 2.9, and the commanded force of eq. 2.13.
   const Eigen::Vector3d dt = gains_.damping_ratio * 2.0 * (gains_.stiffness * gains_.effective_mass).cwiseSqrt();

@@ -39,6 +39,14 @@ struct ArmLimits {
   std::vector<double> effort, velocity, lower, upper;  ///< per joint: Nm, rad/s, rad, rad
 };
 
+/// The arm's state at the tool centre point for joint angles q and velocities q̇: pose,
+/// Jacobian (6 × n, base frame) and twist J q̇. Computed once a step, for the sensors and the law.
+struct ArmState {
+  motion::Pose tcp;
+  Eigen::MatrixXd jacobian;
+  Eigen::Matrix<double, 6, 1> twist = Eigen::Matrix<double, 6, 1>::Zero();
+};
+
 class ArmController {
  public:
   ArmController(const KDL::Chain& chain, ImpedanceGains gains, ArmLimits limits);
@@ -46,15 +54,14 @@ class ArmController {
 
   /// The tool centre point for joint angles q.
   motion::Pose tcp(const std::vector<double>& q) const;
-  /// Its linear velocity.
-  Eigen::Vector3d tcp_velocity(const std::vector<double>& q, const std::vector<double>& qdot) const;
+  ArmState state(const std::vector<double>& q, const std::vector<double>& qdot) const;
   /// Joint angles within the limits that put the tool centre point at `goal`, searched from
   /// `seed`; empty when none is found within 1 mm and 0.5°.
   std::vector<double> inverse(const motion::Pose& goal, const std::vector<double>& seed) const;
 
-  /// The joint torques of the impedance law.
-  std::vector<double> torques(const std::vector<double>& q, const std::vector<double>& qdot, const motion::Pose& desired,
-                              const Eigen::Vector3d& force) const;
+  /// The joint torques of the impedance law, in the state `now` (of q, q̇).
+  std::vector<double> torques(const ArmState& now, const std::vector<double>& q, const std::vector<double>& qdot,
+                              const motion::Pose& desired, const Eigen::Vector3d& force) const;
 
   void set_rest(std::vector<double> q) { rest_ = std::move(q); }
   std::size_t joints() const { return chain_.getNrOfJoints(); }

@@ -168,6 +168,7 @@ struct OdeBackend::World {
   std::map<std::pair<int, int>, bool> touching;
   std::map<int, int> support;
   std::vector<double> q_arm, qd_arm;
+  ArmState arm_state;
   motion::Pose tcp;
   Eigen::Vector3d tcp_velocity = Eigen::Vector3d::Zero();
 
@@ -530,8 +531,9 @@ struct OdeBackend::World {
       q_arm[k] = dJointGetHingeAngle(hinge[arm_links[k]]);
       qd_arm[k] = dJointGetHingeAngleRate(hinge[arm_links[k]]);
     }
-    tcp = controller->tcp(q_arm);
-    tcp_velocity = controller->tcp_velocity(q_arm, qd_arm);
+    arm_state = controller->state(q_arm, qd_arm);
+    tcp = arm_state.tcp;
+    tcp_velocity = arm_state.twist.head<3>();
   }
 
   std::vector<double> hand_positions() const {
@@ -615,7 +617,7 @@ struct OdeBackend::World {
 
   void step_once() {
     read_arm();
-    const std::vector<double> tau = controller->torques(q_arm, qd_arm, desired, force_cmd);
+    const std::vector<double> tau = controller->torques(arm_state, q_arm, qd_arm, desired, force_cmd);
     for (std::size_t k = 0; k < arm_links.size(); ++k) dJointAddHingeTorque(hinge[arm_links[k]], tau[k]);
     drive_hand();
     contacts.clear();
