@@ -12,6 +12,7 @@
 #include <ode/ode.h>
 
 #include "arm_controller.hpp"
+#include "force_controller.hpp"
 #include "robot_model.hpp"
 
 namespace lam::sim {
@@ -27,6 +28,7 @@ constexpr double kAttachForce = 0.3;       // N on a finger's pads before it cou
 constexpr double kReleaseForce = 0.05;     // N on all pads below which the grip has let go
 constexpr double kHoldSqueeze = 0.15;      // rad past where a holding finger stopped that it keeps pushing to
 constexpr double kWristFilter = 0.01;      // s, the force sensor's low-pass time constant
+constexpr double kForceIntegralLimit = 20.0;  // N, the most the force loop's integral adds to arm_exert
 constexpr double kTactileFilter = 0.01;    // s, the pads' low-pass time constant
 constexpr double kRollingFriction = 0.01;  // m: rolling torque per newton of normal force
 constexpr double kSawFilter = 0.05;        // s, the low-pass on the blade's force and stroke speed
@@ -143,6 +145,7 @@ struct OdeBackend::World {
   std::vector<dJointID> hinge;  ///< per link; nullptr where the joint is fixed
   std::vector<int> arm_links, hand_links, mimic_links;
   std::unique_ptr<ArmController> controller;
+  std::unique_ptr<ForceController> force_control;
   std::deque<GeomInfo> infos;
   std::vector<dGeomID> robot_geoms;
   int palm_group = -1;
@@ -218,6 +221,7 @@ struct OdeBackend::World {
     }
     for (int l : hand_links) hand_effort.push_back(model.links[l].joint.effort);
     controller = std::make_unique<ArmController>(model.chain(arm_root, flange, tcp_offset), gains, limits);
+    force_control = std::make_unique<ForceController>(robot.number("force_kp", 0.5), robot.number("force_ki", 4.0), kForceIntegralLimit);
 
     // Bodies: one per group of links joined by fixed joints, at its centre of mass, built at q = 0.
     const std::vector<Eigen::Isometry3d> zero = model.forward(base, {});
@@ -617,7 +621,8 @@ struct OdeBackend::World {
 
   void step_once() {
     read_arm();
-    const std::vector<double> tau = controller->torques(arm_state, q_arm, qd_arm, desired, force_cmd);
+    const Eigen::Vector3d force = force_control->command(force_cmd, -wrist, kStep);
+    const std::vector<double> tau = controller->torques(arm_state, q_arm, qd_arm, desired, force);
     for (std::size_t k = 0; k < arm_links.size(); ++k) dJointAddHingeTorque(hinge[arm_links[k]], tau[k]);
     drive_hand();
     contacts.clear();

@@ -136,7 +136,10 @@ PrimitiveCatalog PrimitiveCatalog::standard() {
              role("over", {}, false,
                   "take x and y from this object and z from the top of the target"),
              optional("yaw", K::quantity, D::angle, qty(0, D::angle),
-                      "end-effector yaw relative to the target's major axis"),
+                      "a turn of the hand about the vertical, after any turn to the target's major axis"),
+             role("facing", {}, false,
+                  "turn the hand about the vertical so that the open side between its fingers "
+                  "(the hand's -y axis) faces this object"),
              choice("dmp", {"straight", "half_sine"}, "straight",
                     "the DMP's weights: zero (a straight line) or a half-sine bulge (Figure 2.6)"),
              optional("duration", K::quantity, D::time, qty(0, D::time),

@@ -127,6 +127,18 @@ class ArmMove : public Primitive {
       const double turn = std::remainder(along - std::atan2(x.y(), x.x()), M_PI);
       goal.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ())) * goal.orientation;
     }
+    if (const std::string facing = symbol(call, "facing"); !facing.empty()) {
+      // The open side between the fingers towards a neighbour, so that no finger comes down on it.
+      const PerceivedObject* o = ctx.object(*role_from_name(facing), false);
+      const Eigen::Vector3d open = goal.orientation * -Eigen::Vector3d::UnitY();
+      if (o && (o->position - point).head<2>().norm() > 1e-6) {
+        const Eigen::Vector3d to = o->position - point;
+        const double turn = std::remainder(std::atan2(to.y(), to.x()) - std::atan2(open.y(), open.x()), 2 * M_PI);
+        goal.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ())) * goal.orientation;
+      }
+    }
+    if (const double extra = number(call, "yaw", 0.0); extra != 0.0)
+      goal.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(extra, Eigen::Vector3d::UnitZ())) * goal.orientation;
     if (goal.position.head<2>().norm() > kReach) {
       error_ = fmt::format("the goal ({:.2f}, {:.2f}, {:.2f}) m is out of reach: {:.2f} m from the base, the arm "
                            "reaches {:.2f} m",

@@ -52,11 +52,9 @@ printf 'import "std.act"\nscene far { robot lwr_sdh\n  object a : red_apple at (
 printf 'robot r {\n  preshape = pinch(q = (0, 10) deg, close = (1, 2, 3))\n}\n' > "$tmp/preshape.act"
 expect check_preshape   1 "preshape.act:2:14: error: preshape 'pinch' needs q = \\(joint angles\\), and may have close" -- "$lamrun" check "$tmp/preshape.act"
 expect run_out_of_reach 1 "is out of reach: 1.24 m from the base" -- "$lamrun" --out "$tmp/far" "$tmp/far.act"
-# Thesis Table 2.6's actions on the simulation (push_together does not succeed yet: the hand rolls
-# the apple instead of pushing it; cut and stir succeed by their SECs, nothing is cut yet:
-# docs/simulation.md).
-for name in pick_and_place push_with_grasp push_by_holding poke put_on_top take_down push_apart cut stir; do
-  expect "ode_$name" 0 ": success in" -- "$lamrun" --out "$tmp/ode/$name" "examples/benchmarks/$name.act"
+# Thesis Table 2.6's actions on the simulation: success, and the SEC observed is the library's.
+for name in pick_and_place push_with_grasp push_by_holding poke put_on_top take_down push_apart push_together cut stir; do
+  expect "ode_$name" 0 "^1 +$name +success +[0-9.]+s +[0-9]+ +yes$" -- "$lamrun" --out "$tmp/ode/$name" "examples/benchmarks/$name.act"
 done
 expect ode_chained      0 "chained: success in" -- "$lamrun" --out "$tmp/ode/chained" examples/chained.act
 # Thesis Figures 4.1 and 4.4 in the simulation: success after a recovery.
