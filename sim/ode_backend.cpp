@@ -12,7 +12,7 @@
 #include <ode/ode.h>
 
 #include "arm_controller.hpp"
-#include "force_controller.hpp"
+#include "lam/core/motion/force_control.hpp"
 #include "robot_model.hpp"
 
 namespace lam::sim {
@@ -26,9 +26,9 @@ constexpr double kPadFriction = 1.0;        // rubber pads
 constexpr double kRobotFriction = 0.5;
 constexpr double kAttachForce = 0.3;       // N on a finger's pads before it counts as pressing
 constexpr double kReleaseForce = 0.05;     // N on all pads below which the grip has let go
-constexpr double kHoldSqueeze = 0.15;      // rad past where a holding finger stopped that it keeps pushing to
+constexpr double kHoldSqueeze = 0.15;      // rad past where a holding joint stopped that it keeps pushing to, the way it closed
 constexpr double kWristFilter = 0.01;      // s, the force sensor's low-pass time constant
-constexpr double kForceIntegralLimit = 20.0;  // N, the most the force loop's integral adds to arm_exert
+constexpr double kForceIntegralLimit = 60.0;  // N the force loop's integral may add to arm_exert: 4 cm of spring
 constexpr double kTactileFilter = 0.01;    // s, the pads' low-pass time constant
 constexpr double kRollingFriction = 0.01;  // m: rolling torque per newton of normal force
 constexpr double kSawFilter = 0.05;        // s, the low-pass on the blade's force and stroke speed
@@ -145,7 +145,7 @@ struct OdeBackend::World {
   std::vector<dJointID> hinge;  ///< per link; nullptr where the joint is fixed
   std::vector<int> arm_links, hand_links, mimic_links;
   std::unique_ptr<ArmController> controller;
-  std::unique_ptr<ForceController> force_control;
+  std::unique_ptr<motion::ForceController> force_control;
   std::deque<GeomInfo> infos;
   std::vector<dGeomID> robot_geoms;
   int palm_group = -1;
@@ -162,6 +162,7 @@ struct OdeBackend::World {
   enum class HandMode { position, velocity, hold };
   HandMode hand_mode = HandMode::position;
   std::vector<double> hand_target, hand_speed_cmd;
+  std::vector<double> hold_squeeze;  ///< per joint: how far past where it stopped a holding joint pushes
   double hand_speed = 0.5;
 
   // Sensing, from the last step
@@ -221,7 +222,7 @@ struct OdeBackend::World {
     }
     for (int l : hand_links) hand_effort.push_back(model.links[l].joint.effort);
     controller = std::make_unique<ArmController>(model.chain(arm_root, flange, tcp_offset), gains, limits);
-    force_control = std::make_unique<ForceController>(robot.number("force_kp", 0.5), robot.number("force_ki", 4.0), kForceIntegralLimit);
+    force_control = std::make_unique<motion::ForceController>(robot.number("force_kp", 0.5), robot.number("force_ki", 4.0), kForceIntegralLimit);
 
     // Bodies: one per group of links joined by fixed joints, at its centre of mass, built at q = 0.
     const std::vector<Eigen::Isometry3d> zero = model.forward(base, {});
@@ -555,7 +556,7 @@ struct OdeBackend::World {
         case HandMode::position: vel[k] = std::clamp(10.0 * (hand_target[k] - q[k]), -hand_speed, hand_speed); break;
         case HandMode::velocity: vel[k] = hand_speed_cmd[k]; break;
         case HandMode::hold:  // a holding hand keeps squeezing what it closed on, where it closed
-          vel[k] = std::clamp(10.0 * (hand_target[k] + (k == 0 ? 0.0 : kHoldSqueeze) - q[k]), -1.0, 1.0);
+          vel[k] = std::clamp(10.0 * (hand_target[k] + hold_squeeze[k] - q[k]), -1.0, 1.0);
           break;
       }
       dJointSetHingeParam(hinge[hand_links[k]], dParamVel, vel[k]);
@@ -668,9 +669,16 @@ struct OdeBackend::World {
       if (it == support.end() || f > support_force[{upper, it->second}]) support[upper] = lower;
     }
     const double alpha = kStep / (kWristFilter + kStep);
+    // Filtered readings decay towards zero without reaching it: below a micronewton they are zero
+    // (the trace then reads 0, not 1e-300, and the arithmetic stays out of slow denormals).
+    auto settle = [](double& v) { if (std::abs(v) < 1e-6) v = 0.0; };
     wrist += alpha * (external - wrist);
+    for (int k = 0; k < 3; ++k) settle(wrist[k]);
     const double beta = kStep / (kTactileFilter + kStep);
-    for (std::size_t i = 0; i < pads.size(); ++i) pad_force[i] += beta * (pads[i] - pad_force[i]);
+    for (std::size_t i = 0; i < pads.size(); ++i) {
+      pad_force[i] += beta * (pads[i] - pad_force[i]);
+      settle(pad_force[i]);
+    }
   }
 
   void update_attachment() {
@@ -776,24 +784,31 @@ struct OdeBackend::World {
       o.saw_velocity += a * (v - o.saw_velocity);
       const double thickness = 2 * o.half.z();
       o.cut_depth += o.saw_force * o.saw_velocity.norm() * kStep / (o.cut_resistance * thickness);
-      if (o.cut_depth >= thickness) split(index, at);
+      if (o.cut_depth >= thickness) split(index);
     }
   }
 
-  /// Cuts a capsule in two across its axis at `at`: the larger piece keeps the name, the other is
+  /// Cuts a capsule in two across its axis under the held blade: the larger piece keeps the name, the other is
   /// NAME.1 (NAME.2, … as cutting goes on).
-  void split(int index, const Eigen::Vector3d& at) {
+  void split(int index) {
     Object& o = objects[index];
     if (o.capsule_radius <= 0.0) return;  // only elongated fruit splits in this simulation
     const Eigen::Isometry3d pose = body_pose(o.body);
     const double r = o.capsule_radius, half = o.capsule_length / 2 + r;
-    const double s = std::clamp((pose.inverse() * at).x(), -half + 0.01, half - 0.01);
+    // Where the blade's middle is along the axis: the pieces go to either side of the whole blade.
+    const double s = std::clamp((pose.inverse() * vec(dBodyGetPosition(objects[attached].body))).x(), -half + 0.01, half - 0.01);
     dVector3 v, w;
     std::copy_n(dBodyGetLinearVel(o.body), 3, v);
     std::copy_n(dBodyGetAngularVel(o.body), 3, w);
     struct Piece {
       double from, to;
     };
+    // The blade stands in the cut: the pieces lie on either side of it, 3 mm clear.
+    const Eigen::Vector3d axis = pose.linear() * Eigen::Vector3d::UnitX();
+    const Eigen::Matrix3d blade = body_pose(objects[attached].body).linear();
+    double blade_half = 0.0;
+    for (int k = 0; k < 3; ++k) blade_half += std::abs(axis.dot(blade.col(k))) * objects[attached].half[k];
+    const double kerf = blade_half + 0.003;
     Piece a{-half, s}, b{s, half};
     if (a.to - a.from < b.to - b.from) std::swap(a, b);  // a: the larger, keeps the name
     const SceneObject spec = o.spec;
@@ -819,7 +834,7 @@ struct OdeBackend::World {
       objects[k].root = root;
       objects[k].just_cut = true;
       Eigen::Isometry3d t = pose;
-      t.translate(Eigen::Vector3d((p.from + p.to) / 2 + (p.to <= s + 1e-9 ? -0.001 : 0.001), 0, 0));  // a kerf
+      t.translate(Eigen::Vector3d((p.from + p.to) / 2 + (p.to <= s + 1e-9 ? -kerf : kerf), 0, 0));
       set_body_pose(objects[k].body, t);
       dBodySetLinearVel(objects[k].body, v[0], v[1], v[2]);
       dBodySetAngularVel(objects[k].body, w[0], w[1], w[2]);
@@ -869,6 +884,12 @@ struct OdeBackend::World {
       const bool was_closing = w_.hand_mode == HandMode::velocity && w_.hand_speed_cmd.size() > 1 && w_.hand_speed_cmd[1] > 0.0;
       if (stop && (was_closing || w_.hand_mode == HandMode::hold)) {
         // A hand that closed on something keeps its grip (as the SDH-2 keeps its motor current).
+        if (w_.hand_mode != HandMode::hold) {
+          // Each joint keeps pushing the way it was closing (a pinch opens its distal joints).
+          w_.hold_squeeze.assign(w_.hand_links.size(), 0.0);
+          for (std::size_t k = 0; k < w_.hold_squeeze.size() && k < w_.hand_speed_cmd.size(); ++k)
+            if (w_.hand_speed_cmd[k] != 0.0) w_.hold_squeeze[k] = std::copysign(kHoldSqueeze, w_.hand_speed_cmd[k]);
+        }
         w_.hand_mode = HandMode::hold;
         w_.hand_target = w_.hand_positions();
         return;

@@ -126,6 +126,9 @@ PrimitiveCatalog PrimitiveCatalog::standard() {
                   "place)"),
              optional("offset", K::vector, D::length, vec(0, 0, 0, D::length),
                       "T_off's translation from the target point, world axes"),
+             optional("along", K::vector, D::length, vec(0, 0, 0, D::length),
+                      "a further offset in the target's own axes, x along its major axis: where "
+                      "on a long object (a knife's handle) the hand goes"),
              choice("from", {"center", "top"}, "center",
                     "the target point: the object's centre of mass or the middle of its top face"),
              choice("pose", {"current", "initial"}, "current",
@@ -153,6 +156,9 @@ PrimitiveCatalog PrimitiveCatalog::standard() {
              optional("b", K::vector, D::length, vec(0, 0, 0, D::length), "cosine amplitudes"),
              required("omega", K::quantity, D::angular_velocity, "angular frequency"),
              required("duration", K::quantity, D::time, "how long to move"),
+             role("along", {}, false,
+                  "take a and b in this object's axes, x along its major axis (a knife's blade), "
+                  "instead of the world's"),
          }});
   {
     ParamSpec axis = required("axis", K::vector, D::none, "rotation axis, world frame");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -189,10 +190,13 @@ void KinematicBackend::drop(Body& body) {
 void KinematicBackend::load(const WorldSpec& spec) {
   if (!spec.scene || !spec.classes || !spec.robot) throw std::invalid_argument("the world needs a scene, classes and a robot");
   bodies_.clear();
+  pending_split_.clear();
+  pieces_.clear();
   held_.clear();
   falling_.clear();
   time_ = 0.0;
   rng_.seed(spec.seed);
+  force_control_ = motion::ForceController(spec.robot->number("force_kp", 0.5), spec.robot->number("force_ki", 4.0), 60.0);
   const Scene& scene = *spec.scene;
   if (auto it = scene.properties.find("noise"); it != scene.properties.end()) position_noise_ = it->second.quantity()->value;
   if (auto it = scene.properties.find("yaw_noise"); it != scene.properties.end()) yaw_noise_ = it->second.quantity()->value;
@@ -236,7 +240,8 @@ void KinematicBackend::move_arm(double dt) {
   const Eigen::Vector3d before = ee_.position;
   // The impedance law: the force command shifts the equilibrium by F / k. The hand travels
   // towards it at most at the arm's top speed, so it never jumps over an obstacle.
-  const Eigen::Vector3d desired = commanded_.position + force_cmd_ / kStiffness;
+  // With arm_exert, eq. 2.14's PI loop on the force the hand exerts (the reaction it felt last step).
+  const Eigen::Vector3d desired = commanded_.position + force_control_.command(force_cmd_, -external_, dt) / kStiffness;
   Eigen::Vector3d target = desired;
   const Eigen::Vector3d travel = target - before;
   const double reach = kMaxSpeed * dt;
@@ -247,7 +252,11 @@ void KinematicBackend::move_arm(double dt) {
   // turned past 90° opens downwards.
   const Eigen::Quaterniond turn = commanded_.orientation * grip_orientation_.inverse();
   const double tilt = std::acos(std::clamp((turn * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0));
-  const Eigen::Vector3d offset = held ? held_offset_ : Eigen::Vector3d::Zero();
+  // Turned about the vertical, the hand swings what it holds round the grasp centre with it.
+  const double yaw_turn = 2.0 * std::atan2(turn.z(), turn.w());  // the turn's twist about the vertical
+  const Eigen::Vector3d offset =
+      held ? Eigen::Vector3d(Eigen::AngleAxisd(yaw_turn, Eigen::Vector3d::UnitZ()) * held_offset_) : Eigen::Vector3d::Zero();
+  if (held) held->yaw = grip_yaw_ + yaw_turn;
   if (held && held->open_top) held->inverted = tilt > M_PI / 2;
   // What stops the hand from below: the palm itself, or the bottom of what it holds.
   Eigen::Vector3d lowest_box(1e-6, 1e-6, 0.0);  // the palm: a point
@@ -362,6 +371,35 @@ void KinematicBackend::saw(Body& body, double force, double stroke) {
     drop(body);
     return;
   }
+  // Nothing beside it: an elongated body comes apart in two under the blade (after this step).
+  if (body.elongated) pending_split_ = body.name;
+}
+
+void KinematicBackend::split(const std::string& name) {
+  Body* found = find(name);
+  const Body* blade = held_.empty() ? nullptr : find(held_);
+  if (!found || !blade) return;
+  Body whole = *found;
+  // Along the body's axis: where the blade's middle is, and how much of the axis the blade covers.
+  const Eigen::Vector3d axis(std::cos(whole.yaw), std::sin(whole.yaw), 0.0);
+  const double at = std::clamp((blade->position - whole.position).dot(axis), -whole.half.x() + 0.01, whole.half.x() - 0.01);
+  const Eigen::Vector3d blade_box = blade->box();
+  const double blade_half = std::abs(axis.x()) * blade_box.x() + std::abs(axis.y()) * blade_box.y();
+  const double clear = blade_half + 0.003;  // the pieces lie either side of the blade, 3 mm clear
+  // [from, to] along the axis; the larger piece keeps the name, the other is NAME.1, NAME.2, …
+  std::pair<double, double> big{-whole.half.x(), at}, small{at, whole.half.x()};
+  if (big.second - big.first < small.second - small.first) std::swap(big, small);
+  auto place = [&](Body& piece, std::pair<double, double> span) {
+    const double mid = (span.first + span.second) / 2;
+    piece.half.x() = (span.second - span.first) / 2;
+    piece.position = whole.position + axis * (mid + (mid < at ? -clear : clear));
+    piece.cut_depth = 0.0;
+  };
+  place(*found, big);
+  Body piece = whole;
+  piece.name = fmt::format("{}.{}", name, ++pieces_[name]);
+  place(piece, small);
+  bodies_.push_back(piece);
 }
 
 std::vector<Body*> KinematicBackend::carried_by(const Body& carrier) {
@@ -445,6 +483,7 @@ void KinematicBackend::move_hand(double dt) {
         held_ = candidate->name;
         held_offset_ = candidate->position - ee_.position;
         grip_orientation_ = ee_.orientation;
+        grip_yaw_ = candidate->yaw;
         grip_angle_ = q_[1];
         qdot_.assign(q_.size(), 0.0);  // the fingers stop on the object
         q_target_ = q_;
@@ -464,6 +503,7 @@ void KinematicBackend::move_hand(double dt) {
 void KinematicBackend::step(double dt) {
   move_hand(dt);
   move_arm(dt);
+  if (!pending_split_.empty()) split(std::exchange(pending_split_, std::string()));
   fall(dt);
   time_ += dt;
 }

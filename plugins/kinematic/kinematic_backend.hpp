@@ -20,12 +20,14 @@
 // - Objects are boxes for geometry (their shape's bounding box, turned by their yaw); vision
 //   reports their positions with seeded Gaussian noise and their surface distances exactly.
 
+#include <map>
 #include <optional>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "lam/core/backend.hpp"
+#include "lam/core/motion/force_control.hpp"
 
 namespace lam::kinematic {
 
@@ -97,6 +99,8 @@ class KinematicBackend : public Backend {
   bool scoopable(const Body& content, const Body& vessel, const Eigen::Vector3d& vessel_centre) const;
   /// A held blade pressing on `body` while moving `stroke` sideways with force `force`.
   void saw(Body& body, double force, double stroke);
+  /// Cuts an elongated body in two across its axis under the held blade.
+  void split(const std::string& name);
   void drop(Body& body);  ///< lets a body fall onto what is below it
   void move_arm(double dt);
   void move_hand(double dt);
@@ -106,6 +110,9 @@ class KinematicBackend : public Backend {
   std::vector<Body*> carried_by(const Body& carrier);
 
   std::vector<Body> bodies_;
+  motion::ForceController force_control_{0.5, 4.0, 60.0};  ///< eq. 2.14 with the robot's gains, 60 N of integral
+  std::string pending_split_;             ///< a body sawn through this step, split after it
+  std::map<std::string, int> pieces_;     ///< pieces cut off each body so far
   double time_ = 0.0;
   std::mt19937 rng_;
   double position_noise_ = 0.0, yaw_noise_ = 0.0;
@@ -122,6 +129,7 @@ class KinematicBackend : public Backend {
   std::string held_;
   std::vector<std::pair<std::string, double>> falling_;  ///< released objects and their speed
   Eigen::Quaterniond grip_orientation_ = Eigen::Quaterniond::Identity();
+  double grip_yaw_ = 0.0;  ///< the held body's yaw when grasped
   Eigen::Vector3d held_offset_ = Eigen::Vector3d::Zero();
   double closed_since_contact_ = 0.0, grip_angle_ = 0.0;
 

@@ -107,6 +107,9 @@ class ArmMove : public Primitive {
       const Eigen::Vector3d side(-dir.y(), dir.x(), 0.0);
       offset = dir * offset.x() + side * offset.y() + Eigen::Vector3d::UnitZ() * offset.z();
     }
+    // An offset along the target's major axis: a part of a long object, such as a knife's handle.
+    if (const Eigen::Vector3d along = vector3(call, "along"); !along.isZero())
+      offset += Eigen::AngleAxisd(yaw.value_or(0.0), Eigen::Vector3d::UnitZ()) * along;
     // Taking a flat object from above with a preshape that says how high: the grasp centre stays
     // that far above the object's bottom, so that the fingertips clear what it lies on.
     if (!in_hand && target != "free" && target != "goal" && !initial && ctx.robot()) {
@@ -171,7 +174,18 @@ class ArmMove : public Primitive {
 class ArmMovePeriodic : public Primitive {
  public:
   void start(const PrimitiveCall& call, PrimitiveContext& ctx) override {
-    motion_ = {ctx.arm().pose().position, vector3(call, "a"), vector3(call, "b"), number(call, "omega", 1.0)};
+    Eigen::Vector3d a = vector3(call, "a"), b = vector3(call, "b");
+    if (const std::string along = symbol(call, "along"); !along.empty()) {
+      // In the object's axes: a saw stroke along the blade, whichever way the knife lies (the
+      // object in the hand as it is now: it turned with the hand since the aiming picture).
+      const std::optional<Role> role = role_from_name(along);
+      const std::optional<PrimitiveContext::Held> in_hand = ctx.held();
+      const PerceivedObject* o = in_hand && role == in_hand->role ? &in_hand->now : ctx.object(*role, false);
+      const Eigen::AngleAxisd turn(o && o->yaw ? *o->yaw : 0.0, Eigen::Vector3d::UnitZ());
+      a = turn * a;
+      b = turn * b;
+    }
+    motion_ = {ctx.arm().pose().position, a, b, number(call, "omega", 1.0)};
     pose_ = ctx.arm().pose();
     duration_ = number(call, "duration", motion_.period());
     t_ = 0.0;

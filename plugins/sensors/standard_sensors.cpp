@@ -7,11 +7,21 @@ namespace lam::sensors {
 
 namespace {
 
-/// Every finger's mean pad force over the threshold: the hand holds something.
+/// Every finger's mean pad force over the threshold: the hand holds something. Once on, it stays
+/// on until a finger's force falls below kRelease of the threshold: a fingertip that bounces on
+/// the object as the grip settles does not let go of it (the same forces give the same answer,
+/// so reading twice in a tick is harmless).
 class Grasped : public Sensor {
  public:
+  static constexpr double kRelease = 0.1;
   void configure(const RobotDecl& robot) override { threshold_ = robot.number("grasp_threshold", 0.5); }
   bool read(const ArmDriver&, const HandDriver& hand) const override {
+    on_ = every_finger_over(hand, on_ ? kRelease * threshold_ : threshold_);
+    return on_;
+  }
+
+ private:
+  bool every_finger_over(const HandDriver& hand, double threshold) const {
     const auto pads = hand.tactile();
     const auto fingers = hand.pad_fingers();
     std::map<int, std::pair<double, int>> sum;
@@ -21,13 +31,12 @@ class Grasped : public Sensor {
     }
     if (sum.empty()) return false;
     for (const auto& [finger, s] : sum) {
-      if (s.first / s.second <= threshold_) return false;
+      if (s.first / s.second <= threshold) return false;
     }
     return true;
   }
-
- private:
   double threshold_ = 0.5;
+  mutable bool on_ = false;
 };
 
 /// The external force on the end effector along z over the threshold: the arm touches something.

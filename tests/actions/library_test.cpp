@@ -131,13 +131,18 @@ TEST(Library, ToolActionsGraspTheToolAndPutItDown) {
     EXPECT_EQ(a.sec.rows()[0].values.front(), Rel::N) << id;
     EXPECT_EQ(a.sec.rows()[0].values.back(), Rel::N) << id;
   }
-  // Cutting saws back and forth with Figure 2.7a's parameters while pressing (arm_exert).
+  // Cutting saws back and forth while pressing (arm_exert), with Figure 2.7a's stroke (its
+  // (8 mm, -10 mm) is 1.3 cm long) and frequency, along the blade.
   const auto& saw = action("cut").steps[2];
   EXPECT_EQ(saw[0].name, "arm_exert");
   EXPECT_EQ(saw[1].name, "arm_move_periodic");
   EXPECT_DOUBLE_EQ(saw[1].arg("omega")->quantity()->value, 1.8);
-  EXPECT_DOUBLE_EQ(saw[1].arg("a")->vector()->elements[0].value, 0.008);
-  EXPECT_DOUBLE_EQ(saw[1].arg("a")->vector()->elements[1].value, -0.01);
+  EXPECT_DOUBLE_EQ(saw[1].arg("a")->vector()->elements[0].value, 0.013);
+  EXPECT_EQ(saw[1].arg("along")->symbol()->name, "tool");
+  // Through, the blade meets what main lies on before it is lifted out of the cut.
+  EXPECT_EQ(sec_of("cut"),
+            "manipulator, tool : N T T T T T N\ntool, main : N N T T T N N\n"
+            "tool, main_support : N N N T N N N\nmain, main_support : T T T T T T T\n");
   // Stirring circles with Figure 2.7b's parameters.
   const auto& circle = action("stir").steps[2][0];
   EXPECT_DOUBLE_EQ(circle.arg("b")->vector()->elements[0].value, 0.03);

@@ -266,8 +266,8 @@ TEST(KinematicRunLibrary, Pipette) {
 // thickness, not through an eggplant's (thesis Table B.9: thin soft fruit cut, thick ones resisted).
 TEST(KinematicRunLibrary, AHardObjectResistsCuttingAway) {
   const auto r = run("object k : yellow_knife at (0.45, -0.25)\nobject board : cutting_board at (0.55, 0.1)\n"
-                     "object p : eggplant at (0.45, 0.1)\nobject m : banana at (0.653, 0.1)",
-                     "cut_away(tool = k, main = m, primary = p)");
+                     "object m : eggplant at (0.45, 0.1)\nobject p : banana at (0.653, 0.1)",
+                     "cut_away(tool = k, main = m, primary = p)");  // the blade comes down on the eggplant
   ASSERT_FALSE(r->result.success);
   EXPECT_EQ(r->result.actions[0].outcome, "failure");
 }

@@ -72,7 +72,9 @@ TEST(KinematicBackend, AForceCommandPressesWithThatForce) {
   w.move_to({0.5, 0.0, 0.10});
   w.backend.arm().command_force({0, 0, -4});
   w.backend.step(kDt);
-  EXPECT_NEAR(w.backend.arm().external_force().z(), 4.0, 1e-9);
+  EXPECT_GT(w.backend.arm().external_force().z(), 4.0);  // eq. 2.14's feed-forward and P term at first
+  for (int k = 0; k < 3000; ++k) w.backend.step(kDt);
+  EXPECT_NEAR(w.backend.arm().external_force().z(), 4.0, 0.05);  // the integral brings it to F_des
 }
 
 TEST(KinematicBackend, AClosingHandGripsTheObjectBetweenItsFingersAndCarriesIt) {

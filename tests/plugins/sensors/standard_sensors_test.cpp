@@ -41,7 +41,25 @@ TEST(Sensors, GraspedNeedsEveryFingerOverTheThreshold) {
   EXPECT_FALSE(grasped->read(arm, hand));
   hand.pads = {1.0, 0.2, 0.9, 0.5, 0.8, 0.4};  // means 0.6, 0.7, 0.6
   EXPECT_TRUE(grasped->read(arm, hand));
-  hand.pads = {2.0, 2.0, 2.0, 2.0, 0.1, 0.1};  // the third finger feels nothing
+  hand.pads = {2.0, 2.0, 2.0, 2.0, 0.0, 0.0};  // the third finger feels nothing
+  EXPECT_FALSE(grasped->read(arm, hand));
+  hand.pads = {2.0, 2.0, 2.0, 2.0, 0.3, 0.3};  // under the threshold: not yet a grasp
+  EXPECT_FALSE(grasped->read(arm, hand));
+}
+
+TEST(Sensors, GraspedLetsGoOnlyWhenAFingerHasAlmostNoForceLeft) {
+  auto grasped = make("grasped");
+  grasped->configure(robot(0.5, 3.0));
+  FakeArm arm;
+  FakeHand hand;
+  hand.pads = {1.0, 1.0, 1.0, 1.0, 1.0, 1.0};
+  EXPECT_TRUE(grasped->read(arm, hand));
+  hand.pads = {1.0, 1.0, 1.0, 1.0, 0.2, 0.0};  // a fingertip bouncing as the grip settles
+  EXPECT_TRUE(grasped->read(arm, hand));
+  EXPECT_TRUE(grasped->read(arm, hand));  // reading again changes nothing
+  hand.pads = {1.0, 1.0, 1.0, 1.0, 0.04, 0.0};  // the finger has let go
+  EXPECT_FALSE(grasped->read(arm, hand));
+  hand.pads = {1.0, 1.0, 1.0, 1.0, 0.2, 0.0};  // and a light touch does not grasp again
   EXPECT_FALSE(grasped->read(arm, hand));
 }
 
