@@ -420,6 +420,20 @@ void KinematicBackend::release() {
   held_.clear();
 }
 
+void KinematicBackend::slide_into_opening(Body& body) {
+  const Eigen::Vector3d box = body.box();
+  for (const Body& v : bodies_) {
+    if (&v == &body || !v.opens_up() || v.name == held_ || body.bottom() < v.top() - 1e-6) continue;
+    const Eigen::Vector3d inner = v.box() - Eigen::Vector3d::Constant(v.wall);
+    const Eigen::Vector2d off = (body.position - v.position).head<2>();
+    if (std::abs(off.x()) >= inner.x() || std::abs(off.y()) >= inner.y()) continue;  // centre not over it
+    if (box.x() > inner.x() || box.y() > inner.y()) continue;                         // does not fit
+    body.position.x() = v.position.x() + std::clamp(off.x(), -(inner.x() - box.x()), inner.x() - box.x());
+    body.position.y() = v.position.y() + std::clamp(off.y(), -(inner.y() - box.y()), inner.y() - box.y());
+    return;
+  }
+}
+
 void KinematicBackend::fall(double dt) {
   // A released object falls freely until it lands on what is below it.
   for (auto it = falling_.begin(); it != falling_.end();) {
@@ -428,6 +442,9 @@ void KinematicBackend::fall(double dt) {
       it = falling_.erase(it);
       continue;
     }
+    // Falling with its centre over a vessel's opening that it fits through, it tips in over the
+    // rim rather than resting across it.
+    slide_into_opening(*b);
     // What it carries falls with it.
     const std::vector<Body*> load = carried_by(*b);
     const double surface = surface_below(b->position, b->box(), b->name, nullptr, load, b);

@@ -99,6 +99,8 @@ class KinematicBackend : public Backend {
   bool scoopable(const Body& content, const Body& vessel, const Eigen::Vector3d& vessel_centre) const;
   /// A held blade pressing on `body` while moving `stroke` sideways with force `force`.
   void saw(Body& body, double force, double stroke);
+  /// A falling body whose centre is over a vessel's opening it fits through moves in over the rim.
+  void slide_into_opening(Body& body);
   /// Cuts an elongated body in two across its axis under the held blade.
   void split(const std::string& name);
   void drop(Body& body);  ///< lets a body fall onto what is below it

@@ -57,6 +57,21 @@ TEST(KinematicBackend, ObjectsRestOnWhatIsBelowThem) {
   EXPECT_GT(w.backend.perception().surface_distance("apple", "cup"), 0.1);
 }
 
+TEST(KinematicBackend, DroppedWithItsCentreOverABowlItTipsInOverTheRim) {
+  World w("object cucumber : cucumber at (0.4, -0.2)\nobject bowl : salad_bowl at (0.6, 0.35)");
+  w.move_to({0.4, -0.2, 0.2});
+  w.move_to({0.4, -0.2, 0.02});
+  w.close_hand();
+  ASSERT_EQ(w.backend.held(), "cucumber");
+  w.move_to({0.52, 0.35, 0.25}, 2.0);  // centre 8 cm off the bowl's: one end is over the rim
+  w.open_hand();
+  EXPECT_EQ(w.backend.support_of("cucumber"), "bowl");
+  const Body& c = *w.backend.body("cucumber");
+  const Body& b = *w.backend.body("bowl");
+  EXPECT_LE(c.position.x() - c.box().x(), b.position.x() + b.box().x());
+  EXPECT_GE(c.position.x() - c.box().x(), b.position.x() - b.box().x() + b.wall - 1e-9);
+}
+
 TEST(KinematicBackend, TheArmStopsOnTopOfAnObjectAndFeelsTheContactAlongZ) {
   World w("object box1 : box at (0.5, 0.0)");
   w.move_to({0.5, 0.0, 0.2});
