@@ -112,7 +112,8 @@ class KinematicBackend : public Backend {
   std::vector<Body*> carried_by(const Body& carrier);
 
   std::vector<Body> bodies_;
-  motion::ForceController force_control_{0.5, 4.0, 60.0};  ///< eq. 2.14 with the robot's gains, 60 N of integral
+  static constexpr double kForceIntegralLimit = 60.0;  ///< N eq. 2.14's integral may add: 4 cm of spring
+  motion::ForceController force_control_{0.0, 0.0};    ///< eq. 2.14, with the robot's gains from load()
   std::string pending_split_;             ///< a body sawn through this step, split after it
   std::map<std::string, int> pieces_;     ///< pieces cut off each body so far
   double time_ = 0.0;
