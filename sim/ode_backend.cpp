@@ -114,6 +114,10 @@ struct OdeBackend::World {
     std::string root;             ///< the scene object it was cut from (itself if never cut)
     double mass = 0.0;
     double capsule_radius = 0.0, capsule_length = 0.0;  ///< for capsules, which can be cut in two
+    // A liquid (a class with `particles = N`) is N small bodies: the liquid itself has none, its
+    // particles are objects of their own that the world outside the simulation never sees.
+    std::vector<int> particles;  ///< for a liquid: its particles
+    int liquid = -1;             ///< for a particle: its liquid
   };
   struct Group {  ///< links joined by fixed joints: one ODE body
     dBodyID body = nullptr;
@@ -480,6 +484,91 @@ struct OdeBackend::World {
 
   /// The height an object set down at (x, y) rests at: the highest top below its footprint, or a
   /// vessel's inner bottom when it fits through the opening.
+  /// A liquid of `count` particles (the class's shape, the mass split among them), poured in at
+  /// (x, y): layer on layer on what is there, inside a vessel whose opening is there.
+  void add_liquid(const SceneObject& o, const ClassLibrary& classes, const Eigen::Vector3d& at, int count) {
+    const Value* shape = object_property(o, classes, "shape");
+    if (!shape || !shape->call() || shape->call()->name != "sphere")
+      throw std::invalid_argument(fmt::format("object {}: a class with particles needs shape = sphere(radius = …)", o.name));
+    const double r = number(*shape->call(), "radius");
+    const Value* m = object_property(o, classes, "mass");
+    const double mass = m && m->quantity() ? m->quantity()->value : 0.01;
+    Object parent;
+    parent.name = o.name;
+    parent.cls = o.cls;
+    parent.spec = o;
+    parent.root = o.name;
+    parent.mass = mass;
+    parent.half = Eigen::Vector3d::Constant(r);
+    const int index = static_cast<int>(objects.size());
+    objects.push_back(std::move(parent));
+    object_index[o.name] = index;
+    // Where they go: a square grid of columns inside the vessel (or a 4 × 4 heap on a surface).
+    const Object* vessel = nullptr;
+    for (const Object& v : objects)
+      if (v.vessel && v.body && (vec(dBodyGetPosition(v.body)) - at).head<2>().norm() < v.inner_radius) vessel = &v;
+    const double pitch = 2 * r + 0.001;
+    std::vector<Eigen::Vector2d> columns;
+    const double reach = vessel ? vessel->inner_radius - r - 0.001 : 2 * pitch;
+    const Eigen::Vector2d centre = vessel ? Eigen::Vector2d(vec(dBodyGetPosition(vessel->body)).head<2>()) : at.head<2>();
+    for (double x = -reach; x <= reach + 1e-9; x += pitch)
+      for (double y = -reach; y <= reach + 1e-9; y += pitch)
+        if (std::hypot(x, y) <= reach + 1e-9) columns.push_back(centre + Eigen::Vector2d(x, y));
+    if (columns.empty()) columns.push_back(centre);
+    Object probe;
+    probe.half = Eigen::Vector3d::Constant(r);
+    const double floor = rest_height(probe, Eigen::Vector3d(centre.x(), centre.y(), 0.0));
+    SceneObject spec = o;
+    spec.overrides["mass"] = Value{Quantity{mass / count, Dimension::mass}};
+    for (int k = 0; k < count; ++k) {
+      spec.name = fmt::format("{}~{}", o.name, k + 1);
+      const Eigen::Vector2d xy = columns[static_cast<std::size_t>(k) % columns.size()];
+      const double z = floor + r + 5e-4 + pitch * static_cast<double>(static_cast<std::size_t>(k) / columns.size());
+      const int p = add_object(spec, classes, Eigen::Vector3d(xy.x(), xy.y(), z), false);
+      objects[p].liquid = index;
+      objects[index].particles.push_back(p);
+    }
+  }
+
+  /// Whether a point lies inside a vessel's walls, below its rim.
+  bool inside(const Object& vessel, const Eigen::Vector3d& point) const {
+    if (!vessel.vessel || !vessel.body) return false;
+    const Eigen::Vector3d local = body_pose(vessel.body).inverse() * point;
+    return local.head<2>().norm() < vessel.inner_radius && local.z() > -vessel.half.z() && local.z() < vessel.half.z();
+  }
+
+  /// The gap between two objects' bounding boxes, or 0 when they touch (or a particle is inside).
+  double distance(int i, int j) const {
+    if (touching.count({std::min(i, j), std::max(i, j)})) return 0.0;
+    const Object& a = objects[i];
+    const Object& b = objects[j];
+    if (a.body && inside(b, vec(dBodyGetPosition(a.body)))) return 0.0;
+    if (b.body && inside(a, vec(dBodyGetPosition(b.body)))) return 0.0;
+    const auto [la, ha] = aabb(a);
+    const auto [lb, hb] = aabb(b);
+    return (la - hb).cwiseMax(lb - ha).cwiseMax(0.0).norm();
+  }
+
+  /// Where a liquid is, seen from an object: its middle particle's distance (half of it is nearer).
+  double liquid_distance(const Object& liquid, int other) const {
+    std::vector<double> d;
+    for (int p : liquid.particles) d.push_back(distance(p, other));
+    if (d.empty()) return 1e9;
+    std::nth_element(d.begin(), d.begin() + static_cast<long>(d.size() / 2), d.end());
+    return d[d.size() / 2];
+  }
+
+  /// The box around a liquid's particles.
+  std::pair<Eigen::Vector3d, Eigen::Vector3d> liquid_box(const Object& liquid) const {
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = Eigen::Vector3d::Constant(-1e9);
+    for (int p : liquid.particles) {
+      const auto [l, h] = aabb(objects[p]);
+      lo = lo.cwiseMin(l);
+      hi = hi.cwiseMax(h);
+    }
+    return {lo, hi};
+  }
+
   double rest_height(const Object& ob, const Eigen::Vector3d& at) const {
     double surface = -1e9;
     for (const Object& other : objects) {
@@ -720,7 +809,7 @@ struct OdeBackend::World {
       dir += on_pad;
     }
     for (const auto& [object, f] : per_object) {
-      if (!objects[object].body) continue;
+      if (!objects[object].body || objects[object].liquid >= 0) continue;  // a grip holds solids only
       // Opposing across the palm: the pushes' components square to the palm axis point apart.
       const Eigen::Vector3d palm_axis = tcp.orientation * Eigen::Vector3d::UnitZ();
       auto across = [&](const Eigen::Vector3d& v) { return Eigen::Vector3d(v - v.dot(palm_axis) * palm_axis).normalized(); };
@@ -913,14 +1002,19 @@ struct OdeBackend::World {
       std::vector<PerceivedObject> out;
       std::normal_distribution<double> noise(0.0, 1.0);
       for (const Object& o : w_.objects) {
-        if (o.removed) continue;
-        const auto [lo, hi] = w_.aabb(o);
+        if (o.removed || o.liquid >= 0) continue;
+        const auto [lo, hi] = o.particles.empty() ? w_.aabb(o) : w_.liquid_box(o);
         PerceivedObject p;
         p.name = o.name;
         p.position = o.body ? vec(dBodyGetPosition(o.body)) : Eigen::Vector3d((lo + hi) / 2);
+        if (!o.particles.empty()) {  // a liquid: where its particles are on average
+          p.position.setZero();
+          for (int k : o.particles) p.position += vec(dBodyGetPosition(w_.objects[k].body));
+          p.position /= static_cast<double>(o.particles.size());
+        }
         p.top = hi.z();
         p.extent = (hi - lo) / 2;
-        if (o.body && w_.position_noise > 0)
+        if ((o.body || !o.particles.empty()) && w_.position_noise > 0)
           p.position += w_.position_noise * Eigen::Vector3d(noise(w_.rng), noise(w_.rng), noise(w_.rng));
         if (o.elongated && o.body) {
           // The yaw of the major axis (thesis 2.1.2.1).
@@ -936,11 +1030,14 @@ struct OdeBackend::World {
       const Object* y = w_.find(b);
       if (!x || !y) return 1e9;
       const int i = static_cast<int>(x - w_.objects.data()), j = static_cast<int>(y - w_.objects.data());
-      if (w_.touching.count({std::min(i, j), std::max(i, j)})) return 0.0;
-      const auto [la, ha] = w_.aabb(*x);
-      const auto [lb, hb] = w_.aabb(*y);
-      const Eigen::Vector3d gap = (la - hb).cwiseMax(lb - ha).cwiseMax(0.0);
-      return gap.norm();
+      if (!x->particles.empty() && y->particles.empty()) return w_.liquid_distance(*x, j);
+      if (!y->particles.empty() && x->particles.empty()) return w_.liquid_distance(*y, i);
+      if (!x->particles.empty()) {  // two liquids: their particle clouds' boxes
+        const auto [la, ha] = w_.liquid_box(*x);
+        const auto [lb, hb] = w_.liquid_box(*y);
+        return (la - hb).cwiseMax(lb - ha).cwiseMax(0.0).norm();
+      }
+      return w_.distance(i, j);
     }
 
    private:
@@ -996,7 +1093,12 @@ void OdeBackend::load(const WorldSpec& spec) {
   for (const SceneObject* o : order) {
     const bool rest = o->at.size() == 2;
     const Eigen::Vector3d p(o->at.size() > 0 ? o->at[0] : 0.0, o->at.size() > 1 ? o->at[1] : 0.0, o->at.size() > 2 ? o->at[2] : 0.0);
-    w.add_object(*o, *spec.classes, p, rest);
+    const Value* particles = object_property(*o, *spec.classes, "particles");
+    const double count = particles && particles->quantity() ? particles->quantity()->value : 1.0;
+    if (count < 1.0 || count > 500.0 || count != std::floor(count))
+      throw std::invalid_argument(fmt::format("object {}: particles = {} must be a whole number from 1 to 500", o->name, count));
+    if (count > 1.0) w.add_liquid(*o, *spec.classes, p, static_cast<int>(count));
+    else w.add_object(*o, *spec.classes, p, rest);
   }
   w.arm_driver = std::make_unique<World::Arm>(w);
   w.hand_driver = std::make_unique<World::Hand>(w);
@@ -1021,13 +1123,32 @@ Perception& OdeBackend::perception() { return *world_->vision; }
 std::vector<std::string> OdeBackend::objects() const {
   std::vector<std::string> out;
   for (const World::Object& o : world_->objects)
-    if (!o.removed) out.push_back(o.name);
+    if (!o.removed && o.liquid < 0) out.push_back(o.name);
   return out;
 }
 
 std::optional<std::string> OdeBackend::support_of(const std::string& object) const {
   const World::Object* o = world_->find(object);
   if (!o) return std::nullopt;
+  if (!o->particles.empty()) {
+    // A liquid is held by what most of its particles are in, or rest on past the other particles.
+    std::map<int, int> votes;
+    for (int p : o->particles) {
+      int holder = -1;
+      for (std::size_t v = 0; v < world_->objects.size() && holder < 0; ++v)
+        if (world_->inside(world_->objects[v], vec(dBodyGetPosition(world_->objects[p].body)))) holder = static_cast<int>(v);
+      for (int at = p, hops = 0; holder < 0 && hops < 64; ++hops) {
+        auto it = world_->support.find(at);
+        if (it == world_->support.end()) break;
+        if (world_->objects[it->second].liquid < 0) holder = it->second;
+        at = it->second;
+      }
+      if (holder >= 0) ++votes[holder];
+    }
+    if (votes.empty()) return std::nullopt;
+    const auto most = std::max_element(votes.begin(), votes.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+    return world_->objects[most->first].name;
+  }
   auto it = world_->support.find(static_cast<int>(o - world_->objects.data()));
   if (it == world_->support.end()) return std::nullopt;
   return world_->objects[it->second].name;
@@ -1061,6 +1182,7 @@ void OdeBackend::apply_fault(const Call& op) {
   if (it == w.object_index.end() || w.objects[it->second].removed)
     throw std::invalid_argument(fmt::format("{}: there is no object '{}'", op.name, name));
   World::Object& o = w.objects[it->second];
+  if (!o.particles.empty()) throw std::invalid_argument(fmt::format("{}: '{}' is a liquid; faults act on solid objects", op.name, name));
   if (!o.body) throw std::invalid_argument(fmt::format("{}: '{}' is fixed in the world", op.name, name));
   if (w.attached == it->second) w.detach();
   if (op.name == "remove") {

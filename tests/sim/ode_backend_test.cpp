@@ -244,6 +244,33 @@ TEST(OdeCutting, AKnifeSawsACucumberInTwoAndLeavesAnEggplantWhole) {
   EXPECT_EQ(std::find(eggplant.begin(), eggplant.end(), "f.1"), eggplant.end());
 }
 
+// Pouring (issue 5): the dressing is sixteen drops in the bottle; carried upright they stay in
+// it, tipped past the level of their content over a bowl they flow out and land in the bowl, and
+// the liquid's relations follow where most of its drops are.
+TEST(OdeLiquid, DropsStayInACarriedBottleAndPourIntoABowlWhenItIsTipped) {
+  auto w = world("object bottle : glass_bottle at (0.45, -0.2)\nobject dressing : salad_dressing at (0.45, -0.2)\n"
+                 "object bowl : salad_bowl at (0.55, 0.2)");
+  sim::OdeBackend& b = w->backend;
+  const std::vector<std::string> seen = b.objects();
+  EXPECT_EQ(std::count(seen.begin(), seen.end(), "dressing"), 1);  // one liquid, its drops unseen
+  EXPECT_EQ(seen.size(), 4u);                                      // and the table
+  EXPECT_EQ(b.support_of("dressing"), "bottle");
+  const GraspResult bottle = grasp_and_lift(*w, "bottle", "power", 0.25, 0.5);
+  ASSERT_TRUE(bottle.held_at_end);
+  EXPECT_EQ(b.support_of("dressing"), "bottle");  // carried along
+  EXPECT_EQ(b.perception().surface_distance("dressing", "bottle"), 0.0);
+  // Over the bowl, 30 cm up, then tipped 110° about y.
+  motion::Pose over = b.arm().pose();
+  over.position = Eigen::Vector3d(0.50, 0.2, 0.40);
+  move_to(b, over, 3.0, 0.5);
+  motion::Pose tipped = over;
+  tipped.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(110 * kDeg, Eigen::Vector3d::UnitY())) * over.orientation;
+  move_to(b, tipped, 5.0, 2.0);
+  EXPECT_EQ(b.support_of("dressing"), "bowl");
+  EXPECT_EQ(b.perception().surface_distance("dressing", "bowl"), 0.0);
+  EXPECT_GT(b.perception().surface_distance("dressing", "bottle"), 0.02);
+}
+
 // Every graspable kind of object of the library is lifted 20 cm with its class's grasp and held
 // for 10 s without slipping. Elongated ones lie along the hand's x axis, as arm_move turns it.
 // Knives and spoons lying flat too: the precision pinch's fingertips move level above the table.
