@@ -116,6 +116,7 @@ struct OdeBackend::World {
     double capsule_radius = 0.0, capsule_length = 0.0;  ///< for capsules, which can be cut in two
     // A liquid (a class with `particles = N`) is N small bodies: the liquid itself has none, its
     // particles are objects of their own that the world outside the simulation never sees.
+    std::optional<Eigen::Vector3d> handle;  ///< a handle's middle, body frame
     std::vector<int> particles;  ///< for a liquid: its particles
     int liquid = -1;             ///< for a particle: its liquid
   };
@@ -411,6 +412,13 @@ struct OdeBackend::World {
       ob.elongated = e[0].value > 2.5 * e[1].value;
       add(dCreateBox(space, e[0].value, e[1].value, e[2].value));
       dMassSetBoxTotal(&dm, mass, e[0].value, e[1].value, e[2].value);
+      if (const Value* h = s.arg("handle"); h && h->vector()) {
+        // A handle out of the -x end, its bottom level with the box's; the mass stays the box's.
+        const auto& g = h->vector()->elements;
+        ob.handle = Eigen::Vector3d(-e[0].value / 2 - g[0].value / 2, 0.0, -e[2].value / 2 + g[2].value / 2);
+        add(dCreateBox(space, g[0].value, g[1].value, g[2].value), *ob.handle);
+        ob.elongated = true;  // the handle says which way it lies
+      }
     } else if (s.name == "sphere") {
       const double r = number(s, "radius");
       ob.half = Eigen::Vector3d::Constant(r);
@@ -1016,6 +1024,7 @@ struct OdeBackend::World {
         p.extent = (hi - lo) / 2;
         if ((o.body || !o.particles.empty()) && w_.position_noise > 0)
           p.position += w_.position_noise * Eigen::Vector3d(noise(w_.rng), noise(w_.rng), noise(w_.rng));
+        if (o.handle && o.body) p.handle = body_pose(o.body) * *o.handle;
         if (o.elongated && o.body) {
           // The yaw of the major axis (thesis 2.1.2.1).
           const Eigen::Vector3d major = body_pose(o.body).linear() * Eigen::Vector3d::UnitX();

@@ -21,7 +21,11 @@ std::span<const PrimitiveSignature> shape_signatures() {
   using K = ParamKind;
   using D = Dimension;
   static const std::vector<PrimitiveSignature> kShapes = {
-      {"box", "a cuboid centred on the object's origin", {req("size", K::vector, D::length, "edge lengths along x, y, z")}},
+      {"box", "a cuboid centred on the object's origin",
+       {req("size", K::vector, D::length, "edge lengths along x, y, z"),
+        spec("handle", K::vector, D::length,
+             "a handle of these edge lengths sticking out of the -x end, its bottom level with the box's "
+             "(a cutting board's)")}},
       {"sphere", "a ball", {req("radius", K::quantity, D::length, "radius")}},
       {"cylinder", "a cylinder with its axis along the object's z",
        {req("radius", K::quantity, D::length, "radius"), req("length", K::quantity, D::length, "length along the axis")}},

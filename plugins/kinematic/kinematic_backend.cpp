@@ -31,6 +31,12 @@ void shape_into(const Value* shape, Body& b) {
     const auto& e = s.arg("size")->vector()->elements;
     b.half = {e[0].value / 2, e[1].value / 2, e[2].value / 2};
     b.elongated = e[0].value > 2.5 * e[1].value;
+    if (const Value* h = s.arg("handle"); h && h->vector()) {
+      const auto& g = h->vector()->elements;
+      b.handle_half = {g[0].value / 2, g[1].value / 2, g[2].value / 2};
+      b.handle = Eigen::Vector3d(-b.half.x() - b.handle_half.x(), 0.0, -b.half.z() + b.handle_half.z());
+      b.elongated = true;  // the handle says which way it lies
+    }
   } else if (s.name == "sphere") {
     b.half = Eigen::Vector3d::Constant(number(s, "radius"));
   } else if (s.name == "cylinder") {
@@ -68,6 +74,11 @@ Eigen::Vector3d Body::box() const {
 }
 
 double surface_distance(const Body& a, const Body& b) { return box_distance(a.position, a.box(), b.position, b.box()); }
+
+std::optional<Eigen::Vector3d> Body::handle_position() const {
+  if (!handle) return std::nullopt;
+  return Eigen::Vector3d(position + Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * *handle);
+}
 
 // ---- drivers
 
@@ -115,7 +126,7 @@ class KinematicBackend::Vision : public Perception {
     std::vector<PerceivedObject> out;
     std::normal_distribution<double> pos(0.0, 1.0);
     for (const Body& b : w_.bodies_) {
-      PerceivedObject o{b.name, b.position, std::nullopt, b.top(), b.box()};
+      PerceivedObject o{b.name, b.position, std::nullopt, b.top(), b.box(), b.handle_position()};
       if (w_.position_noise_ > 0)
         o.position += w_.position_noise_ * Eigen::Vector3d(pos(w_.rng_), pos(w_.rng_), pos(w_.rng_));
       if (b.elongated) o.yaw = b.yaw + (w_.yaw_noise_ > 0 ? w_.yaw_noise_ * pos(w_.rng_) : 0.0);
@@ -485,7 +496,12 @@ void KinematicBackend::move_hand(double dt) {
     const Eigen::Vector3d fingers = ee_.position - Eigen::Vector3d(0, 0, kFingerReach / 2);
     for (const Body& b : bodies_) {
       if (b.name == "table") continue;
-      const double d = box_distance(fingers, Eigen::Vector3d(0, 0, kFingerReach / 2), b.position, b.box());
+      double d = box_distance(fingers, Eigen::Vector3d(0, 0, kFingerReach / 2), b.position, b.box());
+      if (const auto h = b.handle_position()) {  // or its handle (as a box about the vertical: it is narrow)
+        const double c = std::abs(std::cos(b.yaw)), s = std::abs(std::sin(b.yaw));
+        const Eigen::Vector3d box(c * b.handle_half.x() + s * b.handle_half.y(), s * b.handle_half.x() + c * b.handle_half.y(), b.handle_half.z());
+        d = std::min(d, box_distance(fingers, Eigen::Vector3d(0, 0, kFingerReach / 2), *h, box));
+      }
       if (d <= best) {
         best = d;
         candidate = &b;

@@ -44,6 +44,11 @@ struct Body {
   bool blade = false;           ///< a knife
   double cut_resistance = 0.0;  ///< N/m; 0: not cuttable
   double cut_depth = 0.0;       ///< how far a blade has sunk into it
+  std::optional<Eigen::Vector3d> handle;  ///< a handle's middle, body frame (it sticks out of the -x end)
+  Eigen::Vector3d handle_half = Eigen::Vector3d::Zero();
+
+  /// The handle's middle in the world, if it has one.
+  std::optional<Eigen::Vector3d> handle_position() const;
 
   bool opens_up() const { return open_top && !inverted; }
   bool opens_down() const { return open_top && inverted; }

@@ -85,9 +85,15 @@ class ArmMove : public Primitive {
       }
       point = o->position;
       top = o->top;
-      yaw = o->yaw;
+      // (Not for what the hand holds, taken back to where it was: the grip keeps its turn.)
+      if (!(in_hand && role == in_hand->role)) yaw = o->yaw;
     }
-    if (symbol(call, "from", "center") == "top") point.z() = top + (held ? held->top - held->position.z() : 0.0);
+    const std::string from = symbol(call, "from", "center");
+    if (from == "top") point.z() = top + (held ? held->top - held->position.z() : 0.0);
+    if (from == "handle" && target != "free" && target != "goal") {
+      const PerceivedObject* o = ctx.object(*role_from_name(target), initial);
+      if (o && o->handle) point = *o->handle;
+    }
     if (const std::string over = symbol(call, "over"); !over.empty()) {
       const PerceivedObject* o = ctx.object(*role_from_name(over), false);
       if (o) point = {o->position.x(), o->position.y(), top};

@@ -271,6 +271,36 @@ TEST(OdeLiquid, DropsStayInACarriedBottleAndPourIntoABowlWhenItIsTipped) {
   EXPECT_GT(b.perception().surface_distance("dressing", "bottle"), 0.02);
 }
 
+// A flat board cannot be pinched from above; a paddle board is taken by its handle and lifted.
+TEST(OdeHand, LiftsACuttingBoardByItsHandle) {
+  auto w = world("object board : cutting_board at (0.62, 0.0)");
+  sim::OdeBackend& b = w->backend;
+  std::optional<Eigen::Vector3d> handle;
+  for (const PerceivedObject& o : b.perception().perceive())
+    if (o.name == "board") handle = o.handle;
+  ASSERT_TRUE(handle);
+  EXPECT_NEAR(handle->x(), 0.62 - 0.21, 0.002);
+  const RobotDecl& robot = w->program.program.robots.at("lwr_sdh");
+  b.hand().command_positions(robot.preshape("precision"), 1.0);
+  run(b, 1.5);
+  motion::Pose at = b.arm().pose();
+  at.position = *handle + Eigen::Vector3d(0, 0, 0.10);
+  move_to(b, at, 2.0, 0.5);
+  at.position.z() = 0.035;  // the precision pinch's grasp height over the table
+  move_to(b, at, 2.0, 0.5);
+  std::vector<double> close(7, 0.0);
+  const std::vector<double> closing = robot.preshape_closing("precision");
+  for (std::size_t j = 0; j < closing.size(); ++j) close[j] = 0.5 * closing[j];
+  b.hand().command_velocities(close);
+  for (int k = 0; k < 5000 && b.attached().empty(); ++k) b.step(sim::OdeBackend::kStep);
+  b.hand().command_velocities(std::vector<double>(7, 0.0));
+  ASSERT_EQ(b.attached(), "board");
+  at.position.z() += 0.2;
+  move_to(b, at, 2.0, 2.0);
+  EXPECT_GT(b.object_pose("board")->position.z(), 0.15);
+  EXPECT_EQ(b.attached(), "board");
+}
+
 // Every graspable kind of object of the library is lifted 20 cm with its class's grasp and held
 // for 10 s without slipping. Elongated ones lie along the hand's x axis, as arm_move turns it.
 // Knives and spoons lying flat too: the precision pinch's fingertips move level above the table.

@@ -72,6 +72,21 @@ TEST(KinematicBackend, DroppedWithItsCentreOverABowlItTipsInOverTheRim) {
   EXPECT_GE(c.position.x() - c.box().x(), b.position.x() - b.box().x() + b.wall - 1e-9);
 }
 
+TEST(KinematicBackend, ABoardIsSeenWithItsHandleAndTakenByIt) {
+  World w("object board : cutting_board at (0.6, 0.1)");
+  std::optional<Eigen::Vector3d> handle;
+  for (const PerceivedObject& o : w.backend.perception().perceive())
+    if (o.name == "board") handle = o.handle;
+  ASSERT_TRUE(handle);  // 32 cm board, 10 cm handle out of its -x end, 2 cm thick on the table
+  EXPECT_NEAR(handle->x(), 0.6 - 0.16 - 0.05, 1e-9);
+  EXPECT_NEAR(handle->y(), 0.1, 1e-9);
+  EXPECT_NEAR(handle->z(), 0.01, 1e-9);
+  w.move_to({handle->x(), handle->y(), 0.2});
+  w.move_to({handle->x(), handle->y(), 0.035});
+  w.close_hand();
+  EXPECT_EQ(w.backend.held(), "board");
+}
+
 TEST(KinematicBackend, TheArmStopsOnTopOfAnObjectAndFeelsTheContactAlongZ) {
   World w("object box1 : box at (0.5, 0.0)");
   w.move_to({0.5, 0.0, 0.2});

@@ -19,6 +19,7 @@ struct PerceivedObject {
   std::optional<double> yaw;                            ///< elongated objects only, radians
   double top = 0.0;                                     ///< height of the object's top face
   Eigen::Vector3d extent = Eigen::Vector3d::Zero();     ///< half sizes of its axis-aligned bounding box
+  std::optional<Eigen::Vector3d> handle;                ///< the middle of its handle, if it has one
 };
 
 class BOOST_SYMBOL_VISIBLE Perception : public Component {
