@@ -21,10 +21,10 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 
-# The main job until the salad (issue 6) lands: the chained scenario of thesis Figure 2.22 in the
-# ODE simulation, leaving its report and trace in lam-out/.
+# The main job: the salad of thesis 2.4.3 in the ODE simulation, leaving its report, trace and
+# plots in lam-out/.
 run: build
-	$(LAMRUN) examples/chained.act
+	$(LAMRUN) examples/salad.act
 
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)

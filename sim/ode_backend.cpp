@@ -27,6 +27,7 @@ constexpr double kRobotFriction = 0.5;
 constexpr double kAttachForce = 0.3;       // N on a finger's pads before it counts as pressing
 constexpr double kReleaseForce = 0.05;     // N on all pads below which the grip has let go
 constexpr double kHoldSqueeze = 0.15;      // rad past where a holding joint stopped that it keeps pushing to, the way it closed
+constexpr double kHoldSpeed = 0.2;         // rad/s at most a holding joint moves: it squeezes, it does not strike
 constexpr double kWristFilter = 0.01;      // s, the force sensor's low-pass time constant
 constexpr double kForceIntegralLimit = 60.0;  // N the force loop's integral may add to arm_exert: 4 cm of spring
 constexpr double kTactileFilter = 0.01;    // s, the pads' low-pass time constant
@@ -653,7 +654,7 @@ struct OdeBackend::World {
         case HandMode::position: vel[k] = std::clamp(10.0 * (hand_target[k] - q[k]), -hand_speed, hand_speed); break;
         case HandMode::velocity: vel[k] = hand_speed_cmd[k]; break;
         case HandMode::hold:  // a holding hand keeps squeezing what it closed on, where it closed
-          vel[k] = std::clamp(10.0 * (hand_target[k] + hold_squeeze[k] - q[k]), -1.0, 1.0);
+          vel[k] = std::clamp(10.0 * (hand_target[k] + hold_squeeze[k] - q[k]), -kHoldSpeed, kHoldSpeed);
           break;
       }
       dJointSetHingeParam(hinge[hand_links[k]], dParamVel, vel[k]);

@@ -59,6 +59,7 @@ class ActionWorld : public ExecutionWorld, public PrimitiveContext {
       pair_rules_.push_back(std::move(rules));
     }
     snapshot_ = backend_.perception().perceive();
+    start_orientation_ = backend_.arm().pose().orientation;
     initial_ = snapshot_;
     latest_ = snapshot_;
     relations_ = vision_relations();
@@ -92,6 +93,10 @@ class ActionWorld : public ExecutionWorld, public PrimitiveContext {
     }
     motion::Pose up = backend_.arm().pose();
     up.position.z() = std::max(up.position.z() + 0.15, 0.30);  // retract: up, out of the way
+    // and turned back as at the action's start: its turns (arm_rotate) are relative, so a column
+    // run again after a recovery must start from the same orientation (a bottle half tipped when
+    // the pour went wrong is set upright).
+    up.orientation = start_orientation_;
     retract_.emplace(backend_.arm().pose(), up, 1.5);
     retract_->join(backend_.arm().pose().position, backend_.arm().velocity());
     recovery_time_ = 0.0;
@@ -167,7 +172,7 @@ class ActionWorld : public ExecutionWorld, public PrimitiveContext {
     if (!grasped() || it == objects_.end()) return std::nullopt;
     const PerceivedObject* o = find(latest_, it->second);
     if (!o) return std::nullopt;
-    return Held{action_.handled(), *o};
+    return Held{action_.handled(), *o, grip_orientation_.value_or(backend_.arm().pose().orientation)};
   }
 
   const std::string& primitive_name() const { return primitive_name_; }
@@ -177,12 +182,16 @@ class ActionWorld : public ExecutionWorld, public PrimitiveContext {
 
   /// The hand rises straight up by `height` over `duration` (thesis 2.1.1: "then it retracts and
   /// the action ends"): between two actions of a task, so that the next one does not start among
-  /// the objects the last one left, nor preshape the hand around what it just let go.
-  void retract(double height, double duration) {
+  /// the objects the last one left, nor preshape the hand around what it just let go. It rises
+  /// at least `clearance` above the tallest object, so that the next action's first move, which
+  /// sets off from here, passes over a bottle standing near.
+  void retract(double height, double clearance, double duration) {
     primitive_name_ = "(retract)";
     const motion::Pose from = backend_.arm().pose();
     motion::Pose to = from;
-    to.position.z() += height;
+    double tallest = 0.0;
+    for (const PerceivedObject& o : latest_) tallest = std::max(tallest, o.top);
+    to.position.z() = std::max(from.position.z() + height, tallest + clearance);
     motion::CartesianDmp dmp(from, to, duration, {});
     const int ticks = static_cast<int>(std::lround(duration / settings_.dt));
     for (int k = 0; k < ticks; ++k) {
@@ -277,6 +286,9 @@ class ActionWorld : public ExecutionWorld, public PrimitiveContext {
   void advance(double dt) {
     backend_.step(dt);
     latest_ = backend_.perception().perceive();  // one picture a tick
+    // The hand's orientation as it took hold: where a held object taken back is turned back to.
+    if (!grasped()) grip_orientation_.reset();
+    else if (!grip_orientation_) grip_orientation_ = backend_.arm().pose().orientation;
     const std::vector<PerceivedObject>& now = latest_;
     update_relations(now);
     if (backend_.time() + 1e-9 >= next_sample_) {
@@ -339,6 +351,8 @@ class ActionWorld : public ExecutionWorld, public PrimitiveContext {
   std::shared_ptr<Primitive> running_;
   std::string primitive_name_;
   std::optional<motion::CartesianDmp> retract_;
+  Eigen::Quaterniond start_orientation_ = Eigen::Quaterniond::Identity();  ///< the hand's, as the action began
+  std::optional<Eigen::Quaterniond> grip_orientation_;  ///< the hand's, as it took hold of what it holds
   double recovery_time_ = 0.0;
   int column_ = 1;
 };
@@ -367,6 +381,7 @@ std::map<Role, std::string> bind(const ActionDef& action, const Invocation& inv,
 }  // namespace
 
 constexpr double kRetractHeight = 0.15;   // m
+constexpr double kRetractClearance = 0.12;  // m above the tallest object: the fingers reach below the grasp centre
 constexpr double kRetractDuration = 1.5;  // s
 
 TaskResult run_task(const RunInputs& in, Backend& backend, const PrimitiveFactory& primitives,
@@ -447,7 +462,7 @@ TaskResult run_task(const RunInputs& in, Backend& backend, const PrimitiveFactor
     r.sec_match = compare_sec(action->sec, r.sec_observed).equal;
     if (engine.state() == EngineState::Success) {
       r.outcome = "success";
-      if (i + 1 < count) world.retract(kRetractHeight, kRetractDuration);
+      if (i + 1 < count) world.retract(kRetractHeight, kRetractClearance, kRetractDuration);
       continue;
     }
     r.outcome = "failure";

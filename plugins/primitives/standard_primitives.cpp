@@ -125,6 +125,8 @@ class ArmMove : public Primitive {
         point.z() = std::max(point.z(), o->position.z() - (o->top - o->position.z()) + *height);
     }
     motion::Pose goal = ctx.arm().pose();
+    // The object in the hand taken back to where it was goes back as it was, turned as when taken.
+    if (in_hand && initial && role_from_name(target) == in_hand->role) goal.orientation = in_hand->hand_at_grip;
     goal.position = point + offset;
     if (held && target != "free") goal.position += ctx.arm().pose().position - held->position;
     if (yaw) {

@@ -65,6 +65,10 @@ expect ode_apple_moved    0 "^1 +put_on_top +success +[0-9.]+s +[1-9] +yes$" -- 
 expect ode_apple_snatched 0 "^1 +put_on_top +success +[0-9.]+s +[1-9] +yes$" -- "$lamrun" --out "$tmp/ode/snatched" examples/faults/apple_snatched.act
 expect run_kinematic    0 "chained: success in" -- "$lamrun" --backend kinematic --out "$tmp/run" examples/chained.act
 expect salad_kinematic  0 "salad: success in" -- "$lamrun" --backend kinematic --out "$tmp/salad" examples/salad.act
+# The main job (make run): the salad in the simulation, every action by its SEC.
+expect salad_ode        0 "salad: success in" -- "$lamrun" --out "$tmp/salad_ode" examples/salad.act
+expect salad_ode_secs   0 "^5$" -- grep -c '"sec_match": true' "$tmp/salad_ode/report.json"
+expect salad_ode_pieces 0 "cucumber1.1" -- head -1 "$tmp/salad_ode/trace.csv"
 expect run_report       0 '"outcome": "success"' -- cat "$tmp/run/report.json"
 expect run_plots        0 'id="sec_3_1"' -- cat "$tmp/run/timeline.svg"
 expect run_trajectory   0 'id="trajectory"' -- cat "$tmp/run/trajectory.svg"

@@ -49,6 +49,7 @@ class PrimitiveContext {
   struct Held {
     Role role;
     PerceivedObject now;
+    Eigen::Quaterniond hand_at_grip = Eigen::Quaterniond::Identity();  ///< the hand's orientation as it took hold
   };
   virtual std::optional<Held> held() const { return std::nullopt; }
   /// The robot the action runs on (its preshapes and how they close), or nullptr.
