@@ -63,6 +63,10 @@ expect ode_cut_pieces   0 "cucumber1.1" -- head -1 "$tmp/ode/cut/trace.csv"
 # Thesis Figures 4.1 and 4.4 in the simulation: success after a recovery.
 expect ode_apple_moved    0 "^1 +put_on_top +success +[0-9.]+s +[1-9] +yes$" -- "$lamrun" --out "$tmp/ode/moved" examples/faults/apple_moved.act
 expect ode_apple_snatched 0 "^1 +put_on_top +success +[0-9.]+s +[1-9] +yes$" -- "$lamrun" --out "$tmp/ode/snatched" examples/faults/apple_snatched.act
+# Figures 4.2 and 4.3: the board moved before placing; the apple not where the hand comes down.
+expect ode_board_moved  0 "^1 +put_on_top +success +[0-9.]+s +[1-9] +yes$" -- "$lamrun" --out "$tmp/ode/board_moved" examples/faults/board_moved.act
+expect ode_apple_slips  0 "^1 +push_by_holding +success +[0-9.]+s +[1-9] +yes$" -- "$lamrun" --out "$tmp/ode/apple_slips" examples/faults/apple_slips.act
+expect ode_resumed_at   0 '"resumed_at": 3' -- cat "$tmp/ode/board_moved/report.json"
 expect run_kinematic    0 "chained: success in" -- "$lamrun" --backend kinematic --out "$tmp/run" examples/chained.act
 expect salad_kinematic  0 "salad: success in" -- "$lamrun" --backend kinematic --out "$tmp/salad" examples/salad.act
 # The main job (make run): the salad in the simulation, every action by its SEC.
