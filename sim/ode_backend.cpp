@@ -32,6 +32,7 @@ constexpr double kWristFilter = 0.01;      // s, the force sensor's low-pass tim
 constexpr double kForceIntegralLimit = 60.0;  // N the force loop's integral may add to arm_exert: 4 cm of spring
 constexpr double kTactileFilter = 0.01;    // s, the pads' low-pass time constant
 constexpr double kRollingFriction = 0.01;  // m: rolling torque per newton of normal force
+constexpr double kNearGap = 0.05;          // m: bounding boxes nearer than this are looked at shape by shape
 constexpr double kSawFilter = 0.05;        // s, the low-pass on the blade's force and stroke speed
 constexpr double kMaxSawSpeed = 0.2;       // m/s
 
@@ -59,6 +60,59 @@ void set_body_pose(dBodyID b, const Eigen::Isometry3d& t) {
   dBodySetQuaternion(b, dq);
   dBodySetLinearVel(b, 0, 0, 0);
   dBodySetAngularVel(b, 0, 0, 0);
+}
+
+/// The distance between two shapes, from above: the gap between their bounding boxes, and for two
+/// boxes the nearest of points spread over each one's edges to the other box (exact where a
+/// corner or an edge is nearest, as for a tilted spoon's tip over a rim; never less than the truth,
+/// so near shapes are not taken for touching ones).
+double geom_gap(dGeomID a, dGeomID b) {
+  dReal ba[6], bb[6];
+  dGeomGetAABB(a, ba);
+  dGeomGetAABB(b, bb);
+  const Eigen::Vector3d lo_a(ba[0], ba[2], ba[4]), hi_a(ba[1], ba[3], ba[5]);
+  const Eigen::Vector3d lo_b(bb[0], bb[2], bb[4]), hi_b(bb[1], bb[3], bb[5]);
+  const double boxes = (lo_a - hi_b).cwiseMax(lo_b - hi_a).cwiseMax(0.0).norm();
+  if (dGeomGetClass(a) != dBoxClass || dGeomGetClass(b) != dBoxClass) return boxes;
+  struct Box {
+    Eigen::Matrix3d r;
+    Eigen::Vector3d c, h;
+  };
+  auto box = [](dGeomID g) {
+    Box out;
+    const dReal* p = dGeomGetPosition(g);
+    const dReal* m = dGeomGetRotation(g);  // row-major 3 × 4
+    dVector3 size;
+    dGeomBoxGetLengths(g, size);
+    out.c = Eigen::Vector3d(p[0], p[1], p[2]);
+    for (int row = 0; row < 3; ++row)
+      for (int col = 0; col < 3; ++col) out.r(row, col) = m[4 * row + col];
+    out.h = Eigen::Vector3d(size[0], size[1], size[2]) / 2;
+    return out;
+  };
+  auto to_box = [](const Box& x, const Eigen::Vector3d& p) {  // a point's distance to a box
+    const Eigen::Vector3d local = x.r.transpose() * (p - x.c);
+    return (local.cwiseAbs() - x.h).cwiseMax(0.0).norm();
+  };
+  auto nearest = [&](const Box& from, const Box& to) {  // over 9 points on each of from's 12 edges
+    constexpr int kPerEdge = 9;
+    double best = 1e9;
+    for (int axis = 0; axis < 3; ++axis) {
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      for (int su = -1; su <= 1; su += 2)
+        for (int sv = -1; sv <= 1; sv += 2)
+          for (int k = 0; k < kPerEdge; ++k) {
+            Eigen::Vector3d local;
+            local[axis] = from.h[axis] * (2.0 * k / (kPerEdge - 1) - 1.0);
+            local[u] = su * from.h[u];
+            local[v] = sv * from.h[v];
+            best = std::min(best, to_box(to, from.c + from.r * local));
+          }
+    }
+    return best;
+  };
+  const Box x = box(a), y = box(b);
+  return std::max(boxes, std::min(nearest(x, y), nearest(y, x)));
 }
 
 Eigen::Isometry3d body_pose(dBodyID b) {
@@ -546,7 +600,9 @@ struct OdeBackend::World {
     return local.head<2>().norm() < vessel.inner_radius && local.z() > -vessel.half.z() && local.z() < vessel.half.z();
   }
 
-  /// The gap between two objects' bounding boxes, or 0 when they touch (or a particle is inside).
+  /// The gap between two objects' surfaces, or 0 when they touch (or a particle is inside): the
+  /// gap between their bounding boxes, and where those are near, the nearest of their shapes'
+  /// gaps (a long spoon held tilted over a cup has a bounding box far bigger than itself).
   double distance(int i, int j) const {
     if (touching.count({std::min(i, j), std::max(i, j)})) return 0.0;
     const Object& a = objects[i];
@@ -555,7 +611,12 @@ struct OdeBackend::World {
     if (b.body && inside(a, vec(dBodyGetPosition(b.body)))) return 0.0;
     const auto [la, ha] = aabb(a);
     const auto [lb, hb] = aabb(b);
-    return (la - hb).cwiseMax(lb - ha).cwiseMax(0.0).norm();
+    const double boxes = (la - hb).cwiseMax(lb - ha).cwiseMax(0.0).norm();
+    if (boxes > kNearGap) return boxes;
+    double nearest = 1e9;
+    for (dGeomID ga : a.geoms)
+      for (dGeomID gb : b.geoms) nearest = std::min(nearest, geom_gap(ga, gb));
+    return std::max(boxes, nearest);
   }
 
   /// Where a liquid is, seen from an object: its middle particle's distance (half of it is nearer).

@@ -271,6 +271,15 @@ TEST(OdeLiquid, DropsStayInACarriedBottleAndPourIntoABowlWhenItIsTipped) {
   EXPECT_GT(b.perception().surface_distance("dressing", "bottle"), 0.02);
 }
 
+// Vision's distance between two shapes is their real gap, not their bounding boxes': two knives
+// lying parallel at 45°, 6 cm apart centre to centre, have boxes that overlap and a 3.6 cm gap.
+TEST(OdeVision, TheGapBetweenTurnedBoxesIsTheirOwnNotTheirBoundingBoxes) {
+  const double d = 0.06 / std::sqrt(2.0);
+  auto w = world(fmt::format("object a : yellow_knife at (0.5, 0.0) yaw 45 deg\nobject b : yellow_knife at ({}, {}) yaw 45 deg", 0.5 - d, d));
+  run(w->backend, 0.2);
+  EXPECT_NEAR(w->backend.perception().surface_distance("a", "b"), 0.06 - 0.024, 0.002);
+}
+
 // A flat board cannot be pinched from above; a paddle board is taken by its handle and lifted.
 TEST(OdeHand, LiftsACuttingBoardByItsHandle) {
   auto w = world("object board : cutting_board at (0.62, 0.0)");
