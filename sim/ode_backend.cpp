@@ -32,6 +32,7 @@ constexpr double kWristFilter = 0.01;      // s, the force sensor's low-pass tim
 constexpr double kForceIntegralLimit = 60.0;  // N the force loop's integral may add to arm_exert: 4 cm of spring
 constexpr double kTactileFilter = 0.01;    // s, the pads' low-pass time constant
 constexpr double kRollingFriction = 0.01;  // m: rolling torque per newton of normal force
+constexpr double kHandleClearance = 0.002;  // m a handle's bottom stands over its box's
 constexpr double kNearGap = 0.05;          // m: bounding boxes nearer than this are looked at shape by shape
 constexpr double kSawFilter = 0.05;        // s, the low-pass on the blade's force and stroke speed
 constexpr double kMaxSawSpeed = 0.2;       // m/s
@@ -468,9 +469,10 @@ struct OdeBackend::World {
       add(dCreateBox(space, e[0].value, e[1].value, e[2].value));
       dMassSetBoxTotal(&dm, mass, e[0].value, e[1].value, e[2].value);
       if (const Value* h = s.arg("handle"); h && h->vector()) {
-        // A handle out of the -x end, its bottom level with the box's; the mass stays the box's.
+        // A handle out of the -x end, its bottom 2 mm over the box's (it does not bear on what the
+        // box stands on: fewer contacts); the mass stays the box's.
         const auto& g = h->vector()->elements;
-        ob.handle = Eigen::Vector3d(-e[0].value / 2 - g[0].value / 2, 0.0, -e[2].value / 2 + g[2].value / 2);
+        ob.handle = Eigen::Vector3d(-e[0].value / 2 - g[0].value / 2, 0.0, -e[2].value / 2 + g[2].value / 2 + kHandleClearance);
         add(dCreateBox(space, g[0].value, g[1].value, g[2].value), *ob.handle);
         ob.elongated = true;  // the handle says which way it lies
       }

@@ -24,7 +24,7 @@ std::span<const PrimitiveSignature> shape_signatures() {
       {"box", "a cuboid centred on the object's origin",
        {req("size", K::vector, D::length, "edge lengths along x, y, z"),
         spec("handle", K::vector, D::length,
-             "a handle of these edge lengths sticking out of the -x end, its bottom level with the box's "
+             "a handle of these edge lengths sticking out of the -x end, its bottom 2 mm over the box's "
              "(a cutting board's)")}},
       {"sphere", "a ball", {req("radius", K::quantity, D::length, "radius")}},
       {"cylinder", "a cylinder with its axis along the object's z",

@@ -34,7 +34,7 @@ void shape_into(const Value* shape, Body& b) {
     if (const Value* h = s.arg("handle"); h && h->vector()) {
       const auto& g = h->vector()->elements;
       b.handle_half = {g[0].value / 2, g[1].value / 2, g[2].value / 2};
-      b.handle = Eigen::Vector3d(-b.half.x() - b.handle_half.x(), 0.0, -b.half.z() + b.handle_half.z());
+      b.handle = Eigen::Vector3d(-b.half.x() - b.handle_half.x(), 0.0, -b.half.z() + b.handle_half.z() + 0.002);
       b.elongated = true;  // the handle says which way it lies
     }
   } else if (s.name == "sphere") {

@@ -80,7 +80,7 @@ TEST(KinematicBackend, ABoardIsSeenWithItsHandleAndTakenByIt) {
   ASSERT_TRUE(handle);  // 32 cm board, 10 cm handle out of its -x end, 2 cm thick on the table
   EXPECT_NEAR(handle->x(), 0.6 - 0.16 - 0.05, 1e-9);
   EXPECT_NEAR(handle->y(), 0.1, 1e-9);
-  EXPECT_NEAR(handle->z(), 0.01, 1e-9);
+  EXPECT_NEAR(handle->z(), 0.012, 1e-9);  // 2 mm over the table
   w.move_to({handle->x(), handle->y(), 0.2});
   w.move_to({handle->x(), handle->y(), 0.035});
   w.close_hand();
