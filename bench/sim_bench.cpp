@@ -56,32 +56,25 @@ BENCHMARK(BM_ArmAlone)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
 // The salad's objects (thesis 2.4.3): cucumber on the table, cutting board, knife, bowl with a
 // cube in it, bottle, spoon, and the hand holding an apple.
+constexpr const char* kSaladObjects =
+    "object cucumber1 : cucumber at (0.45, -0.25)\n"
+    "object board1 : cutting_board at (0.55, 0.10)\n"
+    "object knife1 : yellow_knife at (0.35, 0.30)\n"
+    "object bowl1 : white_bowl at (0.70, -0.20)\n"
+    "object piece1 : small_cube at (0.70, -0.20)\n"
+    "object bottle1 : glass_bottle at (0.30, -0.40)\n"
+    "object spoon1 : orange_spoon at (0.65, 0.35)\n"
+    "object apple1 : red_apple at (0.40, 0.00)\n";
+
 void BM_SaladScene(benchmark::State& state) {
-  auto w = world(
-      "object cucumber1 : cucumber at (0.45, -0.25)\n"
-      "object board1 : cutting_board at (0.55, 0.10)\n"
-      "object knife1 : yellow_knife at (0.35, 0.30)\n"
-      "object bowl1 : white_bowl at (0.70, -0.20)\n"
-      "object piece1 : small_cube at (0.70, -0.20)\n"
-      "object bottle1 : glass_bottle at (0.30, -0.40)\n"
-      "object spoon1 : orange_spoon at (0.65, 0.35)\n"
-      "object apple1 : red_apple at (0.40, 0.00)");
+  auto w = world(kSaladObjects);
   simulate(state, *w);
 }
 BENCHMARK(BM_SaladScene)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
 // The same with the kitchen physics' cost: the dressing's sixteen drops in the bottle (issue 5).
 void BM_SaladSceneWithDressing(benchmark::State& state) {
-  auto w = world(
-      "object cucumber1 : cucumber at (0.45, -0.25)\n"
-      "object board1 : cutting_board at (0.55, 0.10)\n"
-      "object knife1 : yellow_knife at (0.35, 0.30)\n"
-      "object bowl1 : white_bowl at (0.70, -0.20)\n"
-      "object piece1 : small_cube at (0.70, -0.20)\n"
-      "object bottle1 : glass_bottle at (0.30, -0.40)\n"
-      "object dressing1 : salad_dressing at (0.30, -0.40)\n"
-      "object spoon1 : orange_spoon at (0.65, 0.35)\n"
-      "object apple1 : red_apple at (0.40, 0.00)");
+  auto w = world(std::string(kSaladObjects) + "object dressing1 : salad_dressing at (0.30, -0.40)");
   simulate(state, *w);
 }
 BENCHMARK(BM_SaladSceneWithDressing)->Unit(benchmark::kMillisecond)->MinTime(3.0);
