@@ -1,27 +1,34 @@
 #include "standard_sensors.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <vector>
 
 namespace lam::sensors {
 
 namespace {
 
-/// Every finger's mean pad force over the threshold: the hand holds something. Once on, it stays
-/// on until a finger's force falls below kRelease of the threshold: a fingertip that bounces on
-/// the object as the grip settles does not let go of it (the same forces give the same answer,
-/// so reading twice in a tick is harmless).
+/// Every finger's mean pad force over the threshold: the hand holds something (thesis 2.1.2.2).
+/// Once on, it stays on while two fingers still press with kRelease of the threshold: a fingertip
+/// that bounces as the grip settles, or the one that lifts off as a held bottle is tipped and its
+/// weight comes onto the other two, does not let go of it; one finger alone holds nothing. (The
+/// same forces give the same answer, so reading twice in a tick is harmless.)
 class Grasped : public Sensor {
  public:
   static constexpr double kRelease = 0.1;
   void configure(const RobotDecl& robot) override { threshold_ = robot.number("grasp_threshold", 0.5); }
   bool read(const ArmDriver&, const HandDriver& hand) const override {
-    on_ = every_finger_over(hand, on_ ? kRelease * threshold_ : threshold_);
+    const std::vector<double> means = finger_means(hand);
+    const auto over = [&](double threshold) {
+      return static_cast<std::size_t>(std::count_if(means.begin(), means.end(), [&](double m) { return m > threshold; }));
+    };
+    on_ = on_ ? over(kRelease * threshold_) >= 2 : !means.empty() && over(threshold_) == means.size();
     return on_;
   }
 
  private:
-  bool every_finger_over(const HandDriver& hand, double threshold) const {
+  static std::vector<double> finger_means(const HandDriver& hand) {
     const auto pads = hand.tactile();
     const auto fingers = hand.pad_fingers();
     std::map<int, std::pair<double, int>> sum;
@@ -29,11 +36,9 @@ class Grasped : public Sensor {
       sum[fingers[i]].first += pads[i];
       sum[fingers[i]].second += 1;
     }
-    if (sum.empty()) return false;
-    for (const auto& [finger, s] : sum) {
-      if (s.first / s.second <= threshold) return false;
-    }
-    return true;
+    std::vector<double> means;
+    for (const auto& [finger, s] : sum) means.push_back(s.first / s.second);
+    return means;
   }
   double threshold_ = 0.5;
   mutable bool on_ = false;
@@ -60,7 +65,7 @@ std::unique_ptr<Sensor> make(const std::string& name) {
 }
 
 void register_all(PluginRegistrar& registrar) {
-  registrar.add(ComponentKind::sensor, "grasped", "mean tactile force of every finger over grasp_threshold",
+  registrar.add(ComponentKind::sensor, "grasped", "mean tactile force of every finger over grasp_threshold; off when fewer than two fingers press",
                 [] { return make("grasped"); });
   registrar.add(ComponentKind::sensor, "contact_z", "external force along z over contact_threshold",
                 [] { return make("contact_z"); });

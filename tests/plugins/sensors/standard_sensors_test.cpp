@@ -34,20 +34,21 @@ RobotDecl robot(double grasp, double contact) {
 }
 
 TEST(Sensors, GraspedNeedsEveryFingerOverTheThreshold) {
-  auto grasped = make("grasped");
-  grasped->configure(robot(0.5, 3.0));
-  FakeArm arm;
-  FakeHand hand;
-  EXPECT_FALSE(grasped->read(arm, hand));
-  hand.pads = {1.0, 0.2, 0.9, 0.5, 0.8, 0.4};  // means 0.6, 0.7, 0.6
-  EXPECT_TRUE(grasped->read(arm, hand));
-  hand.pads = {2.0, 2.0, 2.0, 2.0, 0.0, 0.0};  // the third finger feels nothing
-  EXPECT_FALSE(grasped->read(arm, hand));
-  hand.pads = {2.0, 2.0, 2.0, 2.0, 0.3, 0.3};  // under the threshold: not yet a grasp
-  EXPECT_FALSE(grasped->read(arm, hand));
+  const auto grasps = [](std::vector<double> pads) {
+    auto grasped = make("grasped");
+    grasped->configure(robot(0.5, 3.0));
+    FakeArm arm;
+    FakeHand hand;
+    hand.pads = std::move(pads);
+    return grasped->read(arm, hand);
+  };
+  EXPECT_FALSE(grasps({0, 0, 0, 0, 0, 0}));
+  EXPECT_TRUE(grasps({1.0, 0.2, 0.9, 0.5, 0.8, 0.4}));   // means 0.6, 0.7, 0.6
+  EXPECT_FALSE(grasps({2.0, 2.0, 2.0, 2.0, 0.0, 0.0}));  // the third finger feels nothing
+  EXPECT_FALSE(grasps({2.0, 2.0, 2.0, 2.0, 0.3, 0.3}));  // under the threshold: not yet a grasp
 }
 
-TEST(Sensors, GraspedLetsGoOnlyWhenAFingerHasAlmostNoForceLeft) {
+TEST(Sensors, GraspedLetsGoOnlyWhenFewerThanTwoFingersStillPress) {
   auto grasped = make("grasped");
   grasped->configure(robot(0.5, 3.0));
   FakeArm arm;
@@ -57,7 +58,9 @@ TEST(Sensors, GraspedLetsGoOnlyWhenAFingerHasAlmostNoForceLeft) {
   hand.pads = {1.0, 1.0, 1.0, 1.0, 0.2, 0.0};  // a fingertip bouncing as the grip settles
   EXPECT_TRUE(grasped->read(arm, hand));
   EXPECT_TRUE(grasped->read(arm, hand));  // reading again changes nothing
-  hand.pads = {1.0, 1.0, 1.0, 1.0, 0.04, 0.0};  // the finger has let go
+  hand.pads = {0.0, 4.0, 0.0, 5.0, 0.0, 0.0};  // a tipped bottle's weight on two fingers: still held
+  EXPECT_TRUE(grasped->read(arm, hand));
+  hand.pads = {0.0, 4.0, 0.0, 0.04, 0.0, 0.0};  // one finger alone holds nothing
   EXPECT_FALSE(grasped->read(arm, hand));
   hand.pads = {1.0, 1.0, 1.0, 1.0, 0.2, 0.0};  // and a light touch does not grasp again
   EXPECT_FALSE(grasped->read(arm, hand));
