@@ -758,8 +758,10 @@ struct OdeBackend::World {
     for (int k = 0; k < n; ++k) {
       c[k].surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
       c[k].surface.mu = std::sqrt(ia->friction * ib->friction);
-      if (ia->kind != GeomInfo::Kind::robot && ib->kind != GeomInfo::Kind::robot) {
-        // Fruit is not a perfect ball: a little rolling and spinning resistance between objects.
+      const auto drop = [&](const GeomInfo* i) { return i->object >= 0 && objects[i->object].liquid >= 0; };
+      if (ia->kind != GeomInfo::Kind::robot && ib->kind != GeomInfo::Kind::robot && !drop(ia) && !drop(ib)) {
+        // Fruit is not a perfect ball: a little rolling and spinning resistance between objects
+        // (not for a liquid's drops, which run).
         c[k].surface.mode |= dContactRolling;
         c[k].surface.rho = c[k].surface.rho2 = kRollingFriction;
         c[k].surface.rhoN = kRollingFriction;
@@ -1085,6 +1087,7 @@ struct OdeBackend::World {
           p.position /= static_cast<double>(o.particles.size());
         }
         p.top = hi.z();
+        p.bottom = lo.z();
         p.extent = (hi - lo) / 2;
         if ((o.body || !o.particles.empty()) && w_.position_noise > 0)
           p.position += w_.position_noise * Eigen::Vector3d(noise(w_.rng), noise(w_.rng), noise(w_.rng));

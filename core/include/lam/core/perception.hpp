@@ -18,6 +18,7 @@ struct PerceivedObject {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< centre of mass, world frame
   std::optional<double> yaw;                            ///< elongated objects only, radians
   double top = 0.0;                                     ///< height of the object's top face
+  std::optional<double> bottom;                         ///< height of its lowest point (else as far below as top is above)
   Eigen::Vector3d extent = Eigen::Vector3d::Zero();     ///< half sizes of its axis-aligned bounding box
   std::optional<Eigen::Vector3d> handle;                ///< the middle of its handle, if it has one
 };
