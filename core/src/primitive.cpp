@@ -141,6 +141,9 @@ PrimitiveCatalog PrimitiveCatalog::standard() {
                   "take x and y from this object and z from the top of the target"),
              optional("yaw", K::quantity, D::angle, qty(0, D::angle),
                       "a turn of the hand about the vertical, after any turn to the target's major axis"),
+             optional("heading", K::quantity, D::angle, std::nullopt,
+                      "turn the hand about the vertical so that its x axis points this way (from "
+                      "the world's x axis), whatever way it pointed before; the turns below follow"),
              role("facing", {}, false,
                   "turn the hand about the vertical so that the open side between its fingers "
                   "(the hand's -y axis) faces this object"),

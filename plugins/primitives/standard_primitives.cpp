@@ -28,6 +28,10 @@ std::string symbol(const PrimitiveCall& c, std::string_view name, std::string fa
   return v && v->symbol() ? v->symbol()->name : fallback;
 }
 
+/// The height of an object's lowest point (as far below its centre as its top is above, when the
+/// perception does not say).
+double bottom_of(const PerceivedObject& o) { return o.bottom.value_or(2 * o.position.z() - o.top); }
+
 /// Runs a Cartesian DMP to a goal pose, then lets the arm settle.
 class DmpMotion {
  public:
@@ -89,7 +93,9 @@ class ArmMove : public Primitive {
       if (!(in_hand && role == in_hand->role)) yaw = o->yaw;
     }
     const std::string from = symbol(call, "from", "center");
-    if (from == "top") point.z() = top + (held ? held->top - held->position.z() : 0.0);
+    // The held object's lowest point goes onto a `top` target: its centre that high above it.
+    const double held_above = held ? held->position.z() - bottom_of(*held) : 0.0;
+    if (from == "top") point.z() = top + held_above;
     if (from == "handle" && target != "free" && target != "goal") {
       const PerceivedObject* o = ctx.object(*role_from_name(target), initial);
       if (o && o->handle) point = *o->handle;
@@ -129,6 +135,12 @@ class ArmMove : public Primitive {
     if (in_hand && initial && role_from_name(target) == in_hand->role) goal.orientation = in_hand->hand_at_grip;
     goal.position = point + offset;
     if (held && target != "free") goal.position += ctx.arm().pose().position - held->position;
+    if (const Value* heading = arg(call, "heading"); heading && heading->quantity()) {
+      // A known heading, whatever the hand did before: the arm then takes the same posture.
+      const Eigen::Vector3d x = goal.orientation * Eigen::Vector3d::UnitX();
+      const double turn = std::remainder(heading->quantity()->value - std::atan2(x.y(), x.x()), 2 * M_PI);
+      goal.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ())) * goal.orientation;
+    }
     if (yaw) {
       // Turn the hand about the vertical so that its x axis lies along an elongated target (thesis
       // 2.1.2.1): the fingers then close across it; with something in the hand (a knife), across
