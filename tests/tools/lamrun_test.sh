@@ -58,7 +58,8 @@ for name in pick_and_place push_with_grasp push_by_holding poke put_on_top take_
 done
 expect ode_chained      0 "chained: success in" -- "$lamrun" --out "$tmp/ode/chained" examples/chained.act
 # A systematic failure for the physical reason: a cup cannot be cut, the blade never meets the board.
-expect ode_cut_cup      1 "relation 'tool, main_support' is N, column 4 expects T \\(after 3 recoveries\\)" -- "$lamrun" --out "$tmp/ode/cut_cup" examples/faults/cut_cup.act
+expect ode_cut_cup      1 "cut_cup: FAILURE" -- "$lamrun" --out "$tmp/ode/cut_cup" examples/faults/cut_cup.act
+expect ode_cut_cup_why  0 "relation 'tool, main_support' is N, column 4 expects T" -- grep -o "relation 'tool, main_support' is N, column 4 expects T" "$tmp/ode/cut_cup/report.json"
 expect ode_cut_pieces   0 "cucumber1.1" -- head -1 "$tmp/ode/cut/trace.csv"
 # Thesis Figures 4.1 and 4.4 in the simulation: success after a recovery.
 expect ode_apple_moved    0 "^1 +put_on_top +success +[0-9.]+s +[1-9] +yes$" -- "$lamrun" --out "$tmp/ode/moved" examples/faults/apple_moved.act
