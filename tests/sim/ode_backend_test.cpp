@@ -284,16 +284,21 @@ TEST(OdeVision, TheGapBetweenTurnedBoxesIsTheirOwnNotTheirBoundingBoxes) {
 TEST(OdeHand, LiftsACuttingBoardByItsHandle) {
   auto w = world("object board : cutting_board at (0.62, 0.0)");
   sim::OdeBackend& b = w->backend;
-  std::optional<Eigen::Vector3d> handle;
-  for (const PerceivedObject& o : b.perception().perceive())
-    if (o.name == "board") handle = o.handle;
-  ASSERT_TRUE(handle);
-  EXPECT_NEAR(handle->x(), 0.62 - 0.21, 0.002);
+  Eigen::Vector3d handle = Eigen::Vector3d::Zero();
+  bool seen = false;
+  for (const PerceivedObject& o : b.perception().perceive()) {
+    if (o.name == "board" && o.handle) {
+      handle = *o.handle;
+      seen = true;
+    }
+  }
+  ASSERT_TRUE(seen);
+  EXPECT_NEAR(handle.x(), 0.62 - 0.21, 0.002);
   const RobotDecl& robot = w->program.program.robots.at("lwr_sdh");
   b.hand().command_positions(robot.preshape("precision"), 1.0);
   run(b, 1.5);
   motion::Pose at = b.arm().pose();
-  at.position = *handle + Eigen::Vector3d(0, 0, 0.10);
+  at.position = handle + Eigen::Vector3d(0, 0, 0.10);
   move_to(b, at, 2.0, 0.5);
   at.position.z() = 0.035;  // the precision pinch's grasp height over the table
   move_to(b, at, 2.0, 0.5);
