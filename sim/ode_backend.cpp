@@ -6,6 +6,7 @@
 #include <map>
 #include <mutex>
 #include <random>
+#include <set>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -31,6 +32,7 @@ constexpr double kHoldSpeed = 0.2;         // rad/s at most a holding joint move
 constexpr double kWristFilter = 0.01;      // s, the force sensor's low-pass time constant
 constexpr double kForceIntegralLimit = 60.0;  // N the force loop's integral may add to arm_exert: 4 cm of spring
 constexpr double kTactileFilter = 0.01;    // s, the pads' low-pass time constant
+constexpr double kLeaveVessel = 0.01;      // m beyond a vessel's rim or wall an object in it must go to be out
 constexpr double kRollingFriction = 0.01;  // m: rolling torque per newton of normal force
 constexpr double kHandleClearance = 0.002;  // m a handle's bottom stands over its box's
 constexpr double kNearGap = 0.05;          // m: bounding boxes nearer than this are looked at shape by shape
@@ -595,12 +597,27 @@ struct OdeBackend::World {
     }
   }
 
-  /// Whether a point lies inside a vessel's walls, below its rim.
-  bool inside(const Object& vessel, const Eigen::Vector3d& point) const {
+  /// Whether a point lies inside a vessel's walls, below its rim; `margin` beyond both.
+  bool inside(const Object& vessel, const Eigen::Vector3d& point, double margin = 0.0) const {
     if (!vessel.vessel || !vessel.body) return false;
     const Eigen::Vector3d local = body_pose(vessel.body).inverse() * point;
-    return local.head<2>().norm() < vessel.inner_radius && local.z() > -vessel.half.z() && local.z() < vessel.half.z();
+    return local.head<2>().norm() < vessel.inner_radius + margin && local.z() > -vessel.half.z() &&
+           local.z() < vessel.half.z() + margin;
   }
+
+  /// Whether an object is in a vessel, as vision sees it: its centre goes in below the rim and
+  /// counts as out only once 1 cm beyond it (thesis Table 2.3's touching and leaving thresholds):
+  /// a spoon that stops just as it dips in does not flicker in and out.
+  bool in_vessel(int vessel, int object) const {
+    const Object& v = objects[vessel];
+    const Object& o = objects[object];
+    if (!o.body || !v.vessel) return false;
+    const bool was = in_vessel_.count({vessel, object}) > 0;
+    const bool now = inside(v, vec(dBodyGetPosition(o.body)), was ? kLeaveVessel : 0.0);
+    if (now != was) now ? (void)in_vessel_.insert({vessel, object}) : (void)in_vessel_.erase({vessel, object});
+    return now;
+  }
+  mutable std::set<std::pair<int, int>> in_vessel_;  ///< (vessel, object) pairs vision last saw inside
 
   /// The gap between two objects' surfaces, or 0 when they touch (or a particle is inside): the
   /// gap between their bounding boxes, and where those are near, the nearest of their shapes'
@@ -609,8 +626,7 @@ struct OdeBackend::World {
     if (touching.count({std::min(i, j), std::max(i, j)})) return 0.0;
     const Object& a = objects[i];
     const Object& b = objects[j];
-    if (a.body && inside(b, vec(dBodyGetPosition(a.body)))) return 0.0;
-    if (b.body && inside(a, vec(dBodyGetPosition(b.body)))) return 0.0;
+    if (in_vessel(j, i) || in_vessel(i, j)) return 0.0;
     const auto [la, ha] = aabb(a);
     const auto [lb, hb] = aabb(b);
     const double boxes = (la - hb).cwiseMax(lb - ha).cwiseMax(0.0).norm();

@@ -143,8 +143,15 @@ TEST(Library, ToolActionsGraspTheToolAndPutItDown) {
   EXPECT_EQ(sec_of("cut"),
             "manipulator, tool : N T T T T T N\ntool, main : N N T T T N N\n"
             "tool, main_support : N N N T N N N\nmain, main_support : T T T T T T T\n");
-  // Stirring circles with Figure 2.7b's parameters.
-  const auto& circle = action("stir").steps[2][0];
+  // Stirring lifts the tool straight up before it carries it over main (so that it meets main only
+  // from above), goes 3 cm under main's rim, and circles there with Figure 2.7b's parameters.
+  const auto& stir = action("stir").steps;
+  EXPECT_EQ(stir[1][0].arg("target")->symbol()->name, "tool");
+  EXPECT_EQ(stir[1][0].arg("pose")->symbol()->name, "initial");
+  EXPECT_EQ(stir[2][0].name, "arm_move");
+  EXPECT_DOUBLE_EQ(stir[2][0].arg("offset")->vector()->elements[2].value, -0.03);
+  ASSERT_EQ(stir[2][1].name, "arm_move_periodic");
+  const auto& circle = stir[2][1];
   EXPECT_DOUBLE_EQ(circle.arg("b")->vector()->elements[0].value, 0.03);
   EXPECT_DOUBLE_EQ(circle.arg("a")->vector()->elements[1].value, -0.05);
   EXPECT_DOUBLE_EQ(circle.arg("omega")->quantity()->value, 1.0);

@@ -74,6 +74,14 @@ expect salad_kinematic  0 "salad: success in" -- "$lamrun" --backend kinematic -
 expect salad_ode        0 "salad: success in" -- "$lamrun" --out "$tmp/salad_ode" examples/salad.act
 expect salad_ode_secs   0 "^5$" -- grep -c '"sec_match": true' "$tmp/salad_ode/report.json"
 expect salad_ode_pieces 0 "cucumber1.1" -- head -1 "$tmp/salad_ode/trace.csv"
+# The spoon stirs inside the bowl (13 cm, 8 cm high): nearly all the circle long (9 samples in 10)
+# its centre is below the rim and within the walls.
+inside_bowl='NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+  $c["action"] == 5 && $c["primitive"] == "arm_move_periodic" {
+    n++; dx = $c["obj_spoon1_x"] - $c["obj_bowl1_x"]; dy = $c["obj_spoon1_y"] - $c["obj_bowl1_y"]
+    if ($c["obj_spoon1_z"] < $c["obj_bowl1_z"] + 0.04 && dx * dx + dy * dy < 0.125 * 0.125) k++ }
+  END { print (n > 0 && k >= 0.9 * n ? "inside" : "outside"), k + 0, "of", n + 0 }'
+expect salad_ode_stir   0 "^inside [0-9]+ of [0-9]+$" -- awk -F, "$inside_bowl" "$tmp/salad_ode/trace.csv"
 expect run_report       0 '"outcome": "success"' -- cat "$tmp/run/report.json"
 expect run_plots        0 'id="sec_3_1"' -- cat "$tmp/run/timeline.svg"
 expect run_trajectory   0 'id="trajectory"' -- cat "$tmp/run/trajectory.svg"
