@@ -619,7 +619,7 @@ struct OdeBackend::World {
   }
   mutable std::set<std::pair<int, int>> in_vessel_;  ///< (vessel, object) pairs vision last saw inside
 
-  /// The gap between two objects' surfaces, or 0 when they touch (or a particle is inside): the
+  /// The gap between two objects' surfaces, or 0 when they touch (or one is in the other, a vessel): the
   /// gap between their bounding boxes, and where those are near, the nearest of their shapes'
   /// gaps (a long spoon held tilted over a cup has a bounding box far bigger than itself).
   double distance(int i, int j) const {
@@ -771,13 +771,14 @@ struct OdeBackend::World {
     const auto* ia = static_cast<const GeomInfo*>(dGeomGetData(ga));
     const auto* ib = static_cast<const GeomInfo*>(dGeomGetData(gb));
     const bool soft = ia->pad >= 0 || ib->pad >= 0;
+    // Fruit is not a perfect ball: a little rolling and spinning resistance between objects (not
+    // for a liquid's drops, which run).
+    const auto drop = [&](const GeomInfo* i) { return i->object >= 0 && objects[i->object].liquid >= 0; };
+    const bool rolls = ia->kind != GeomInfo::Kind::robot && ib->kind != GeomInfo::Kind::robot && !drop(ia) && !drop(ib);
     for (int k = 0; k < n; ++k) {
       c[k].surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
       c[k].surface.mu = std::sqrt(ia->friction * ib->friction);
-      const auto drop = [&](const GeomInfo* i) { return i->object >= 0 && objects[i->object].liquid >= 0; };
-      if (ia->kind != GeomInfo::Kind::robot && ib->kind != GeomInfo::Kind::robot && !drop(ia) && !drop(ib)) {
-        // Fruit is not a perfect ball: a little rolling and spinning resistance between objects
-        // (not for a liquid's drops, which run).
+      if (rolls) {
         c[k].surface.mode |= dContactRolling;
         c[k].surface.rho = c[k].surface.rho2 = kRollingFriction;
         c[k].surface.rhoN = kRollingFriction;

@@ -32,6 +32,17 @@ std::string symbol(const PrimitiveCall& c, std::string_view name, std::string fa
 /// perception does not say).
 double bottom_of(const PerceivedObject& o) { return o.bottom.value_or(2 * o.position.z() - o.top); }
 
+/// Where a hand axis points about the vertical, from the world's x axis.
+double heading_of(const Eigen::Quaterniond& hand, const Eigen::Vector3d& axis) {
+  const Eigen::Vector3d a = hand * axis;
+  return std::atan2(a.y(), a.x());
+}
+
+/// The hand turned by `angle` about the vertical.
+Eigen::Quaterniond turned(const Eigen::Quaterniond& hand, double angle) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ())) * hand;
+}
+
 /// Runs a Cartesian DMP to a goal pose, then lets the arm settle.
 class DmpMotion {
  public:
@@ -137,31 +148,28 @@ class ArmMove : public Primitive {
     if (held && target != "free") goal.position += ctx.arm().pose().position - held->position;
     if (const Value* heading = arg(call, "heading"); heading && heading->quantity()) {
       // A known heading, whatever the hand did before: the arm then takes the same posture.
-      const Eigen::Vector3d x = goal.orientation * Eigen::Vector3d::UnitX();
-      const double turn = std::remainder(heading->quantity()->value - std::atan2(x.y(), x.x()), 2 * M_PI);
-      goal.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ())) * goal.orientation;
+      const double turn = heading->quantity()->value - heading_of(goal.orientation, Eigen::Vector3d::UnitX());
+      goal.orientation = turned(goal.orientation, std::remainder(turn, 2 * M_PI));
     }
     if (yaw) {
       // Turn the hand about the vertical so that its x axis lies along an elongated target (thesis
       // 2.1.2.1): the fingers then close across it; with something in the hand (a knife), across
       // the target, to cut it. A half turn either way will do.
-      const Eigen::Vector3d x = goal.orientation * Eigen::Vector3d::UnitX();
       const double along = *yaw + (in_hand ? M_PI / 2 : 0.0);
-      const double turn = std::remainder(along - std::atan2(x.y(), x.x()), M_PI);
-      goal.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ())) * goal.orientation;
+      const double turn = along - heading_of(goal.orientation, Eigen::Vector3d::UnitX());
+      goal.orientation = turned(goal.orientation, std::remainder(turn, M_PI));
     }
     if (const std::string facing = symbol(call, "facing"); !facing.empty()) {
       // The open side between the fingers towards a neighbour, so that no finger comes down on it.
       const PerceivedObject* o = ctx.object(*role_from_name(facing), false);
-      const Eigen::Vector3d open = goal.orientation * -Eigen::Vector3d::UnitY();
       if (o && (o->position - point).head<2>().norm() > 1e-6) {
         const Eigen::Vector3d to = o->position - point;
-        const double turn = std::remainder(std::atan2(to.y(), to.x()) - std::atan2(open.y(), open.x()), 2 * M_PI);
-        goal.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ())) * goal.orientation;
+        const double turn = std::atan2(to.y(), to.x()) - heading_of(goal.orientation, -Eigen::Vector3d::UnitY());
+        goal.orientation = turned(goal.orientation, std::remainder(turn, 2 * M_PI));
       }
     }
     if (const double extra = number(call, "yaw", 0.0); extra != 0.0)
-      goal.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(extra, Eigen::Vector3d::UnitZ())) * goal.orientation;
+      goal.orientation = turned(goal.orientation, extra);
     if (goal.position.head<2>().norm() > kReach) {
       error_ = fmt::format("the goal ({:.2f}, {:.2f}, {:.2f}) m is out of reach: {:.2f} m from the base, the arm "
                            "reaches {:.2f} m",
