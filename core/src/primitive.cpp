@@ -129,9 +129,9 @@ PrimitiveCatalog PrimitiveCatalog::standard() {
              optional("along", K::vector, D::length, vec(0, 0, 0, D::length),
                       "a further offset in the target's own axes, x along its major axis: where "
                       "on a long object (a knife's handle) the hand goes"),
-             choice("from", {"center", "top", "handle"}, "center",
-                    "the target point: the object's centre of mass, the middle of its top face, or the "
-                    "middle of its handle (its centre if it has none)"),
+             choice("from", {"center", "top", "bottom", "handle"}, "center",
+                    "the target point: the object's centre of mass, the middle of its top face, its "
+                    "lowest point, or the middle of its handle (its centre if it has none)"),
              choice("pose", {"current", "initial"}, "current",
                     "use the target's pose as perceived now or at the action's start"),
              role("away_from", {}, false,
@@ -144,9 +144,17 @@ PrimitiveCatalog PrimitiveCatalog::standard() {
              optional("heading", K::quantity, D::angle, std::nullopt,
                       "turn the hand about the vertical so that its x axis points this way (from "
                       "the world's x axis), whatever way it pointed before; the turns below follow"),
+             role("bearing", {}, false,
+                  "measure the heading from the line from the robot's base to this object instead"),
              role("facing", {}, false,
                   "turn the hand about the vertical so that the open side between its fingers "
                   "(the hand's -y axis) faces this object"),
+             optional("max_force", K::quantity, D::force, std::nullopt,
+                      "a guarded move: it stops where the force from outside on the hand (or on "
+                      "what it holds) passes this"),
+             optional("enter", K::quantity, D::length, std::nullopt,
+                      "what the hand holds must end this far under the target's top (a spoon in a "
+                      "cup), or the move fails: it was held back on the target"),
              choice("dmp", {"straight", "half_sine"}, "straight",
                     "the DMP's weights: zero (a straight line) or a half-sine bulge (Figure 2.6)"),
              optional("duration", K::quantity, D::time, qty(0, D::time),
@@ -170,6 +178,9 @@ PrimitiveCatalog PrimitiveCatalog::standard() {
            "Rotate the end effector about an axis through it (axis/angle), a special case of "
            "arm_move.",
            {axis, required("angle", K::quantity, D::angle, "rotation angle"),
+            role("along", {}, false,
+                 "take the axis in this object's axes instead of the world's: x along it (from its "
+                 "handle towards its head, or its major axis), z up"),
             optional("duration", K::quantity, D::time, qty(0, D::time),
                      "0: chosen from the angle and the speed limits")}});
   }

@@ -73,6 +73,15 @@ Eigen::Vector3d Body::box() const {
   return {c * half.x() + s * half.y(), s * half.x() + c * half.y(), half.z()};
 }
 
+Eigen::Vector3d Body::extent() const {
+  const std::optional<Eigen::Vector3d> h = handle_position();
+  if (!h) return box();
+  const double c = std::abs(std::cos(yaw)), s = std::abs(std::sin(yaw));
+  const Eigen::Vector3d handle_box(c * handle_half.x() + s * handle_half.y(), s * handle_half.x() + c * handle_half.y(),
+                                   handle_half.z());
+  return box().cwiseMax((*h - position).cwiseAbs() + handle_box);
+}
+
 double surface_distance(const Body& a, const Body& b) { return box_distance(a.position, a.box(), b.position, b.box()); }
 
 std::optional<Eigen::Vector3d> Body::handle_position() const {
@@ -126,7 +135,7 @@ class KinematicBackend::Vision : public Perception {
     std::vector<PerceivedObject> out;
     std::normal_distribution<double> pos(0.0, 1.0);
     for (const Body& b : w_.bodies_) {
-      PerceivedObject o{b.name, b.position, std::nullopt, b.top(), b.bottom(), b.box(), b.handle_position()};
+      PerceivedObject o{b.name, b.position, std::nullopt, b.top(), b.bottom(), b.extent(), b.handle_position()};
       if (w_.position_noise_ > 0)
         o.position += w_.position_noise_ * Eigen::Vector3d(pos(w_.rng_), pos(w_.rng_), pos(w_.rng_));
       if (b.elongated) o.yaw = b.yaw + (w_.yaw_noise_ > 0 ? w_.yaw_noise_ * pos(w_.rng_) : 0.0);

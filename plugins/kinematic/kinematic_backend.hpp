@@ -55,6 +55,9 @@ struct Body {
 
   /// The half extents of the axis-aligned box around the body, its yaw applied.
   Eigen::Vector3d box() const;
+  /// The half extents, about its centre, of a box around the body and its handle (what vision
+  /// reports: a hand on the handle is at the object).
+  Eigen::Vector3d extent() const;
   double top() const { return position.z() + half.z(); }
   double bottom() const { return position.z() - half.z(); }
 };

@@ -43,6 +43,14 @@ Eigen::Quaterniond turned(const Eigen::Quaterniond& hand, double angle) {
   return Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ())) * hand;
 }
 
+/// Where the robot's arm stands (its declaration's `base`, else the world's origin).
+Eigen::Vector3d robot_base(const PrimitiveContext& ctx) {
+  const Value* v = ctx.robot() ? ctx.robot()->property("base") : nullptr;
+  if (!v || !v->vector() || v->vector()->elements.size() != 3) return Eigen::Vector3d::Zero();
+  const auto& e = v->vector()->elements;
+  return {e[0].value, e[1].value, e[2].value};
+}
+
 /// Runs a Cartesian DMP to a goal pose, then lets the arm settle.
 class DmpMotion {
  public:
@@ -55,15 +63,20 @@ class DmpMotion {
     goal_ = to.position;
   }
   PrimitiveStatus tick(ArmDriver& arm, double dt) {
-    arm.command_pose(dmp_->step(dt));
+    const motion::Pose p = dmp_->step(dt);
+    commanded_ = p.position;
+    arm.command_pose(p);
     const bool settled = dmp_->time() >= duration_ && (dmp_->reached(1e-3) || dmp_->time() >= duration_ + 1.0);
     return settled ? PrimitiveStatus::done() : PrimitiveStatus::running();
   }
   void hold(ArmDriver& arm) const { arm.command_pose(arm.pose()); }
   const Eigen::Vector3d& goal() const { return goal_; }
+  /// Where the hand is told to be now.
+  const Eigen::Vector3d& commanded() const { return commanded_; }
 
  private:
   std::optional<motion::CartesianDmp> dmp_;
+  Eigen::Vector3d commanded_ = Eigen::Vector3d::Zero();
   double duration_ = 1.0;
   Eigen::Vector3d goal_ = Eigen::Vector3d::Zero();
 };
@@ -80,7 +93,7 @@ class ArmMove : public Primitive {
     const PerceivedObject* held =
         in_hand && (role_from_name(target) != in_hand->role || initial) ? &in_hand->now : nullptr;
     Eigen::Vector3d point = kSafePosition;
-    double top = point.z();
+    double top = point.z(), bottom = 0.0;
     std::optional<double> yaw;  // an elongated target's major axis
     if (target == "goal") {
       const auto g = ctx.goal();
@@ -91,6 +104,7 @@ class ArmMove : public Primitive {
       point = *g;
       const PerceivedObject* main = ctx.object(Role::main, true);
       top = point.z() + (main ? main->top - main->position.z() : 0.0);  // main's top, once there
+      bottom = point.z() - (main ? main->position.z() - bottom_of(*main) : 0.0);
     } else if (target != "free") {
       const auto role = role_from_name(target);
       const PerceivedObject* o = role ? ctx.object(*role, initial) : nullptr;
@@ -100,13 +114,16 @@ class ArmMove : public Primitive {
       }
       point = o->position;
       top = o->top;
+      bottom = bottom_of(*o);
       // (Not for what the hand holds, taken back to where it was: the grip keeps its turn.)
       if (!(in_hand && role == in_hand->role)) yaw = o->yaw;
     }
     const std::string from = symbol(call, "from", "center");
-    // The held object's lowest point goes onto a `top` target: its centre that high above it.
+    // The held object's lowest point goes onto a `top` (or `bottom`) height: its centre that far
+    // above it.
     const double held_above = held ? held->position.z() - bottom_of(*held) : 0.0;
     if (from == "top") point.z() = top + held_above;
+    if (from == "bottom" && target != "free") point.z() = bottom + held_above;
     if (from == "handle" && target != "free" && target != "goal") {
       const PerceivedObject* o = ctx.object(*role_from_name(target), initial);
       if (o && o->handle) point = *o->handle;
@@ -147,8 +164,21 @@ class ArmMove : public Primitive {
     goal.position = point + offset;
     if (held && target != "free") goal.position += ctx.arm().pose().position - held->position;
     if (const Value* heading = arg(call, "heading"); heading && heading->quantity()) {
-      // A known heading, whatever the hand did before: the arm then takes the same posture.
-      const double turn = heading->quantity()->value - heading_of(goal.orientation, Eigen::Vector3d::UnitX());
+      // A known heading, whatever the hand did before: the arm then takes the same posture. From
+      // the world's x axis, or from the line from the robot's base to an object.
+      double from_axis = 0.0;
+      if (const std::string bearing = symbol(call, "bearing"); !bearing.empty()) {
+        const PerceivedObject* o = ctx.object(*role_from_name(bearing), false);
+        const Eigen::Vector3d base = robot_base(ctx);
+        if (o) from_axis = std::atan2(o->position.y() - base.y(), o->position.x() - base.x());
+      }
+      // What is turned: the hand's x axis, or a held object's way from its handle to its head.
+      double held_turn = 0.0;
+      if (in_hand && in_hand->now.handle && (in_hand->now.position - *in_hand->now.handle).head<2>().norm() > 1e-6) {
+        const Eigen::Vector3d to_head = in_hand->now.position - *in_hand->now.handle;
+        held_turn = std::atan2(to_head.y(), to_head.x()) - heading_of(ctx.arm().pose().orientation, Eigen::Vector3d::UnitX());
+      }
+      const double turn = from_axis + heading->quantity()->value - held_turn - heading_of(goal.orientation, Eigen::Vector3d::UnitX());
       goal.orientation = turned(goal.orientation, std::remainder(turn, 2 * M_PI));
     }
     if (yaw) {
@@ -181,10 +211,31 @@ class ArmMove : public Primitive {
     double duration = number(call, "duration", 0.0);
     if (duration <= 0.0) duration = std::max(0.8, distance / 0.15);  // about 15 cm/s
     motion_.start(ctx.arm().pose(), goal, duration, symbol(call, "dmp", "straight") == "half_sine", ctx.arm());
+    max_force_ = number(call, "max_force", 0.0);
+    enter_ = number(call, "enter", 0.0);
+    target_ = target;
+    target_role_ = role_from_name(target);
   }
   PrimitiveStatus tick(PrimitiveContext& ctx, double dt) override {
     if (!error_.empty()) return PrimitiveStatus::failed(error_);
-    return motion_.tick(ctx.arm(), dt);
+    PrimitiveStatus status = motion_.tick(ctx.arm(), dt);
+    // A guarded move stops where something pushes back harder than it may.
+    const double force = ctx.arm().external_force().norm();
+    if (max_force_ > 0.0 && force > max_force_) {
+      motion_.hold(ctx.arm());
+      status = PrimitiveStatus::done();
+    }
+    if (status.kind != PrimitiveStatus::Kind::done || enter_ <= 0.0) return status;
+    // What the hand holds must have gone into the target (a spoon into a cup), not been held
+    // back on it (on the rim).
+    const std::optional<PrimitiveContext::Held> in_hand = ctx.held();
+    const PerceivedObject* t = target_role_ ? ctx.object(*target_role_, false) : nullptr;
+    if (!in_hand || !t) return status;
+    const double under = t->top - bottom_of(in_hand->now);
+    if (under >= enter_) return status;
+    return PrimitiveStatus::failed(fmt::format("arm_move({}) was held back: {} got {:.1f} cm under {}'s top, it must go "
+                                               "{:.1f} cm in (the force on the hand is {:.1f} N)",
+                                               target_, in_hand->now.name, under * 100, t->name, enter_ * 100, force));
   }
   void stop(PrimitiveContext& ctx) override {
     if (error_.empty()) motion_.hold(ctx.arm());
@@ -197,6 +248,10 @@ class ArmMove : public Primitive {
  private:
   DmpMotion motion_;
   std::string error_;
+  double max_force_ = 0.0;
+  double enter_ = 0.0;
+  std::string target_;
+  std::optional<Role> target_role_;
 };
 
 class ArmMovePeriodic : public Primitive {
@@ -236,7 +291,20 @@ class ArmMovePeriodic : public Primitive {
 class ArmRotate : public Primitive {
  public:
   void start(const PrimitiveCall& call, PrimitiveContext& ctx) override {
-    const Eigen::Vector3d axis = vector3(call, "axis").normalized();
+    Eigen::Vector3d axis = vector3(call, "axis").normalized();
+    if (const std::string along = symbol(call, "along"); !along.empty()) {
+      // In the object's axes: x along it, from its handle (a spoon's) towards its head, else along
+      // its major axis; z up.
+      const std::optional<Role> role = role_from_name(along);
+      const std::optional<PrimitiveContext::Held> in_hand = ctx.held();
+      const PerceivedObject* o = in_hand && role == in_hand->role ? &in_hand->now : (role ? ctx.object(*role, false) : nullptr);
+      double heading = o && o->yaw ? *o->yaw : 0.0;
+      if (o && o->handle && (o->position - *o->handle).head<2>().norm() > 1e-6) {
+        const Eigen::Vector3d from_handle = o->position - *o->handle;
+        heading = std::atan2(from_handle.y(), from_handle.x());
+      }
+      axis = Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ()) * axis;
+    }
     const double angle = number(call, "angle", 0.0);
     motion::Pose goal = ctx.arm().pose();
     goal.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(angle, axis)) * goal.orientation;

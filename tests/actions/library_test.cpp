@@ -143,13 +143,21 @@ TEST(Library, ToolActionsGraspTheToolAndPutItDown) {
   EXPECT_EQ(sec_of("cut"),
             "manipulator, tool : N T T T T T N\ntool, main : N N T T T N N\n"
             "tool, main_support : N N N T N N N\nmain, main_support : T T T T T T T\n");
-  // Stirring lifts the tool straight up before it carries it over main (so that it meets main only
-  // from above), goes 3 cm under main's rim, and circles there with Figure 2.7b's parameters.
+  // Stirring takes the spoon by its handle, lifts it straight up before it carries it over main
+  // (so that it meets main only from above), tips its head down 60°, goes in 4 cm under main's
+  // rim by a guarded move that fails unless the spoon got 1 cm in (Table B.10: a spoon too big
+  // for the cup), and circles there with Figure 2.7b's parameters.
   const auto& stir = action("stir").steps;
+  EXPECT_EQ(stir[0][1].arg("from")->symbol()->name, "handle");
   EXPECT_EQ(stir[1][0].arg("target")->symbol()->name, "tool");
   EXPECT_EQ(stir[1][0].arg("pose")->symbol()->name, "initial");
+  ASSERT_EQ(stir[1][2].name, "arm_rotate");
+  EXPECT_DOUBLE_EQ(stir[1][2].arg("angle")->quantity()->value, 60 * M_PI / 180);
+  EXPECT_EQ(stir[1][2].arg("along")->symbol()->name, "tool");
   EXPECT_EQ(stir[2][0].name, "arm_move");
-  EXPECT_DOUBLE_EQ(stir[2][0].arg("offset")->vector()->elements[2].value, -0.03);
+  EXPECT_DOUBLE_EQ(stir[2][0].arg("offset")->vector()->elements[2].value, -0.04);
+  EXPECT_DOUBLE_EQ(stir[2][0].arg("max_force")->quantity()->value, 5.0);
+  EXPECT_DOUBLE_EQ(stir[2][0].arg("enter")->quantity()->value, 0.01);
   ASSERT_EQ(stir[2][1].name, "arm_move_periodic");
   const auto& circle = stir[2][1];
   EXPECT_DOUBLE_EQ(circle.arg("b")->vector()->elements[0].value, 0.03);

@@ -259,7 +259,7 @@ TEST(KinematicRunLibrary, CutAway) {
 }
 TEST(KinematicRunLibrary, Load) {
   // The cup scoops the cube out of the bowl and is put back with it.
-  const auto r = run("object c : blue_cup at (0.45, -0.2)\nobject w : white_bowl at (0.55, 0.15)\n"
+  const auto r = run("object c : yellow_cup at (0.45, -0.2)\nobject w : white_bowl at (0.55, 0.15)\n"
                      "object x : small_cube at (0.55, 0.15)",
                      "load(main = c, load = x, primary = w)");
   expect_success(*r);

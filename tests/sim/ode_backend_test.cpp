@@ -13,7 +13,9 @@
 #include <fmt/format.h>
 
 #include "lam/dsl/load.hpp"
+#include "lam/core/task_runner.hpp"
 #include "ode_backend.hpp"
+#include "standard_primitives.hpp"
 #include "standard_sensors.hpp"
 
 namespace lam {
@@ -100,11 +102,15 @@ GraspResult grasp_and_lift(World& w, const std::string& object, const std::strin
   b.hand().command_positions(q, 1.0);
   run(b, 1.5);
   const motion::Pose start = *b.object_pose(object);
+  // Where the hand takes it: its middle, or the middle of its handle (a spoon's, a board's).
+  Eigen::Vector3d take = start.position;
+  for (const PerceivedObject& o : b.perception().perceive())
+    if (o.name == object && o.handle) take = *o.handle;
   motion::Pose above = b.arm().pose();
-  above.position = start.position + Eigen::Vector3d(0, 0, 0.10);
+  above.position = take + Eigen::Vector3d(0, 0, 0.10);
   move_to(b, above, 2.0, 0.5);
   motion::Pose at = above;
-  at.position = start.position;
+  at.position = take;
   // As arm_move does: a preshape with a height keeps the grasp centre that far above the bottom.
   if (const auto height = w.program.program.robots.at("lwr_sdh").preshape_height(preshape)) {
     double bottom = start.position.z();
@@ -313,6 +319,70 @@ TEST(OdeHand, LiftsACuttingBoardByItsHandle) {
   move_to(b, at, 2.0, 2.0);
   EXPECT_GT(b.object_pose("board")->position.z(), 0.15);
   EXPECT_EQ(b.attached(), "board");
+}
+
+// Stirring (thesis Table B.10): the library's stir, run by the engine in the simulation. A
+// spoon's head goes through a cup's opening that is wider than it and stirs; one wider than the
+// opening is held back on the rim, and the action fails for that reason.
+struct StirRun {
+  TaskResult result;
+  double deepest = -1.0;  ///< how far under the cup's rim the spoon's lowest point got (m)
+};
+StirRun stir(const std::string& spoon, const std::string& cup) {
+  auto w = std::make_unique<World>();
+  dsl::LoadOptions options;
+  options.act_path = {std::string(LAM_SOURCE_DIR) + "/actions", std::string(LAM_SOURCE_DIR) + "/robots"};
+  w->program = dsl::load_source(
+      fmt::format("import \"std.act\"\nscene s {{ robot lwr_sdh\n  object spoon1 : {} at (0.40, -0.25) yaw 180 deg\n"
+                  "  object cup1 : {} at (0.55, 0.1) }}\ntask t in s {{ stir(tool = spoon1, main = cup1) }}\n",
+                  spoon, cup),
+      "stir.act", options);
+  EXPECT_TRUE(w->program.ok());
+  const dsl::Program& p = w->program.program;
+  w->backend.load({&p.scenes.at("s"), &p.classes, &p.robots.at("lwr_sdh"), 1});
+  const RobotDecl& robot = p.robots.at("lwr_sdh");
+  SensorSet sensors{sensors::make("grasped"), sensors::make("contact_z")};
+  sensors.grasped->configure(robot);
+  sensors.contact_z->configure(robot);
+  StirRun out;
+  RunSettings settings;
+  // Watch the spoon's lowest point against the cup's rim in the column that goes in and stirs (at
+  // each primitive and once a simulated second: the circle takes 12.6 s at one depth).
+  settings.on_progress = [&](const Progress& at) {
+    if (at.column != 3) return;
+    double rim = 0.0, bottom = 1e9;
+    for (const PerceivedObject& o : w->backend.perception().perceive()) {
+      if (o.name == "cup1") rim = o.top;
+      if (o.name == "spoon1" && o.bottom) bottom = *o.bottom;
+    }
+    out.deepest = std::max(out.deepest, rim - bottom);
+  };
+  out.result = run_task({&p.tasks.front(), &p.ontology, &p.classes, &p.scenes.at("s"), &robot}, w->backend,
+                        [](const std::string& name) { return std::shared_ptr<Primitive>(primitives::make(name)); },
+                        sensors, settings);
+  return out;
+}
+
+bool held_back(const TaskResult& r) {
+  for (const ActionResult& a : r.actions)
+    for (const Recovery& c : a.recoveries)
+      if (c.cause.find("was held back: spoon1 got") != std::string::npos) return true;
+  return false;
+}
+
+TEST(OdeStirring, ASpoonStirsInACupWiderThanItsHead) {
+  const StirRun r = stir("orange_spoon", "yellow_cup");  // 5.8 cm head, 8.2 cm opening
+  EXPECT_TRUE(r.result.success) << r.result.reason;
+  EXPECT_GT(r.deepest, 0.03);
+}
+
+TEST(OdeStirring, ASpoonWiderThanTheOpeningIsHeldBackOnTheRim) {
+  for (const auto& [spoon, cup] : {std::pair{"orange_spoon", "blue_cup"}, std::pair{"black_spoon", "yellow_cup"}}) {
+    const StirRun r = stir(spoon, cup);
+    EXPECT_FALSE(r.result.success) << spoon << " in " << cup;
+    EXPECT_TRUE(held_back(r.result)) << spoon << " in " << cup << ": " << r.result.reason;
+    EXPECT_LT(r.deepest, 0.01) << spoon << " in " << cup;
+  }
 }
 
 // Every graspable kind of object of the library is lifted 20 cm with its class's grasp and held

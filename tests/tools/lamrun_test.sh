@@ -75,13 +75,19 @@ expect salad_ode        0 "salad: success in" -- "$lamrun" --out "$tmp/salad_ode
 expect salad_ode_secs   0 "^5$" -- grep -c '"sec_match": true' "$tmp/salad_ode/report.json"
 expect salad_ode_pieces 0 "cucumber1.1" -- head -1 "$tmp/salad_ode/trace.csv"
 # The spoon stirs inside the bowl (13 cm, 8 cm high): nearly all the circle long (9 samples in 10)
-# its centre is below the rim and within the walls.
+# its centre is within the walls and at most 1.5 cm over the rim (the head is tipped 60°: its
+# lowest point, 2.5 cm under its centre, is then at least 1 cm in).
 inside_bowl='NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
   $c["action"] == 5 && $c["primitive"] == "arm_move_periodic" {
     n++; dx = $c["obj_spoon1_x"] - $c["obj_bowl1_x"]; dy = $c["obj_spoon1_y"] - $c["obj_bowl1_y"]
-    if ($c["obj_spoon1_z"] < $c["obj_bowl1_z"] + 0.04 && dx * dx + dy * dy < 0.125 * 0.125) k++ }
+    if ($c["obj_spoon1_z"] < $c["obj_bowl1_z"] + 0.055 && dx * dx + dy * dy < 0.125 * 0.125) k++ }
   END { print (n > 0 && k >= 0.9 * n ? "inside" : "outside"), k + 0, "of", n + 0 }'
 expect salad_ode_stir   0 "^inside [0-9]+ of [0-9]+$" -- awk -F, "$inside_bowl" "$tmp/salad_ode/trace.csv"
+# Thesis Table B.10: a spoon whose head goes through the cup's opening stirs in it; one whose
+# head is wider is held back on the rim, and stir fails for that reason.
+expect ode_stir_fits    0 "fits: success in" -- "$lamrun" --out "$tmp/ode/stir_fits" examples/stir_cups.act fits
+expect ode_stir_too_big 1 "too_big: FAILURE" -- "$lamrun" --out "$tmp/ode/stir_too_big" examples/stir_cups.act too_big
+expect ode_stir_too_big_why 0 "was held back: spoon1 got -?[0-9.]+ cm under cup1's top" -- grep -oE "was held back: spoon1 got -?[0-9.]+ cm under cup1's top" "$tmp/ode/stir_too_big/report.json"
 expect run_report       0 '"outcome": "success"' -- cat "$tmp/run/report.json"
 expect run_plots        0 'id="sec_3_1"' -- cat "$tmp/run/timeline.svg"
 expect run_trajectory   0 'id="trajectory"' -- cat "$tmp/run/trajectory.svg"
