@@ -936,7 +936,8 @@ struct OdeBackend::World {
       if (!blade || other->object < 0 || other->object == attached) continue;
       if (objects[other->object].cut_resistance <= 0.0) continue;
       const double f = std::abs(c.force_on_a().dot(c.normal));
-      auto& [force, point] = pressed[other->object];
+      // (Eigen leaves a default-made vector unset: start the sum at zero.)
+      auto& [force, point] = pressed.try_emplace(other->object, 0.0, Eigen::Vector3d::Zero()).first->second;
       force += f;
       point += f * c.position;
     }

@@ -129,9 +129,9 @@ PrimitiveCatalog PrimitiveCatalog::standard() {
              optional("along", K::vector, D::length, vec(0, 0, 0, D::length),
                       "a further offset in the target's own axes, x along its major axis: where "
                       "on a long object (a knife's handle) the hand goes"),
-             choice("from", {"center", "top", "bottom", "handle"}, "center",
-                    "the target point: the object's centre of mass, the middle of its top face, its "
-                    "lowest point, or the middle of its handle (its centre if it has none)"),
+             choice("from", {"center", "top", "handle"}, "center",
+                    "the target point: the object's centre of mass, the middle of its top face, or the "
+                    "middle of its handle (its centre if it has none)"),
              choice("pose", {"current", "initial"}, "current",
                     "use the target's pose as perceived now or at the action's start"),
              role("away_from", {}, false,

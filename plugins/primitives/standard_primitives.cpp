@@ -93,7 +93,7 @@ class ArmMove : public Primitive {
     const PerceivedObject* held =
         in_hand && (role_from_name(target) != in_hand->role || initial) ? &in_hand->now : nullptr;
     Eigen::Vector3d point = kSafePosition;
-    double top = point.z(), bottom = 0.0;
+    double top = point.z();
     std::optional<double> yaw;  // an elongated target's major axis
     if (target == "goal") {
       const auto g = ctx.goal();
@@ -104,7 +104,6 @@ class ArmMove : public Primitive {
       point = *g;
       const PerceivedObject* main = ctx.object(Role::main, true);
       top = point.z() + (main ? main->top - main->position.z() : 0.0);  // main's top, once there
-      bottom = point.z() - (main ? main->position.z() - bottom_of(*main) : 0.0);
     } else if (target != "free") {
       const auto role = role_from_name(target);
       const PerceivedObject* o = role ? ctx.object(*role, initial) : nullptr;
@@ -114,16 +113,13 @@ class ArmMove : public Primitive {
       }
       point = o->position;
       top = o->top;
-      bottom = bottom_of(*o);
       // (Not for what the hand holds, taken back to where it was: the grip keeps its turn.)
       if (!(in_hand && role == in_hand->role)) yaw = o->yaw;
     }
     const std::string from = symbol(call, "from", "center");
-    // The held object's lowest point goes onto a `top` (or `bottom`) height: its centre that far
-    // above it.
+    // The held object's lowest point goes onto a `top` target: its centre that high above it.
     const double held_above = held ? held->position.z() - bottom_of(*held) : 0.0;
     if (from == "top") point.z() = top + held_above;
-    if (from == "bottom" && target != "free") point.z() = bottom + held_above;
     if (from == "handle" && target != "free" && target != "goal") {
       const PerceivedObject* o = ctx.object(*role_from_name(target), initial);
       if (o && o->handle) point = *o->handle;
