@@ -43,6 +43,13 @@ Eigen::Quaterniond turned(const Eigen::Quaterniond& hand, double angle) {
   return Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ())) * hand;
 }
 
+/// Which way an object with a handle points about the vertical, from its handle to its head.
+std::optional<double> head_heading(const PerceivedObject& o) {
+  if (!o.handle || (o.position - *o.handle).head<2>().norm() < 1e-6) return std::nullopt;
+  const Eigen::Vector3d to_head = o.position - *o.handle;
+  return std::atan2(to_head.y(), to_head.x());
+}
+
 /// Where the robot's arm stands (its declaration's `base`, else the world's origin).
 Eigen::Vector3d robot_base(const PrimitiveContext& ctx) {
   const Value* v = ctx.robot() ? ctx.robot()->property("base") : nullptr;
@@ -63,20 +70,15 @@ class DmpMotion {
     goal_ = to.position;
   }
   PrimitiveStatus tick(ArmDriver& arm, double dt) {
-    const motion::Pose p = dmp_->step(dt);
-    commanded_ = p.position;
-    arm.command_pose(p);
+    arm.command_pose(dmp_->step(dt));
     const bool settled = dmp_->time() >= duration_ && (dmp_->reached(1e-3) || dmp_->time() >= duration_ + 1.0);
     return settled ? PrimitiveStatus::done() : PrimitiveStatus::running();
   }
   void hold(ArmDriver& arm) const { arm.command_pose(arm.pose()); }
   const Eigen::Vector3d& goal() const { return goal_; }
-  /// Where the hand is told to be now.
-  const Eigen::Vector3d& commanded() const { return commanded_; }
 
  private:
   std::optional<motion::CartesianDmp> dmp_;
-  Eigen::Vector3d commanded_ = Eigen::Vector3d::Zero();
   double duration_ = 1.0;
   Eigen::Vector3d goal_ = Eigen::Vector3d::Zero();
 };
@@ -170,10 +172,8 @@ class ArmMove : public Primitive {
       }
       // What is turned: the hand's x axis, or a held object's way from its handle to its head.
       double held_turn = 0.0;
-      if (in_hand && in_hand->now.handle && (in_hand->now.position - *in_hand->now.handle).head<2>().norm() > 1e-6) {
-        const Eigen::Vector3d to_head = in_hand->now.position - *in_hand->now.handle;
-        held_turn = std::atan2(to_head.y(), to_head.x()) - heading_of(ctx.arm().pose().orientation, Eigen::Vector3d::UnitX());
-      }
+      if (const std::optional<double> head = in_hand ? head_heading(in_hand->now) : std::nullopt)
+        held_turn = *head - heading_of(ctx.arm().pose().orientation, Eigen::Vector3d::UnitX());
       const double turn = from_axis + heading->quantity()->value - held_turn - heading_of(goal.orientation, Eigen::Vector3d::UnitX());
       goal.orientation = turned(goal.orientation, std::remainder(turn, 2 * M_PI));
     }
@@ -294,11 +294,7 @@ class ArmRotate : public Primitive {
       const std::optional<Role> role = role_from_name(along);
       const std::optional<PrimitiveContext::Held> in_hand = ctx.held();
       const PerceivedObject* o = in_hand && role == in_hand->role ? &in_hand->now : (role ? ctx.object(*role, false) : nullptr);
-      double heading = o && o->yaw ? *o->yaw : 0.0;
-      if (o && o->handle && (o->position - *o->handle).head<2>().norm() > 1e-6) {
-        const Eigen::Vector3d from_handle = o->position - *o->handle;
-        heading = std::atan2(from_handle.y(), from_handle.x());
-      }
+      const double heading = !o ? 0.0 : head_heading(*o).value_or(o->yaw.value_or(0.0));
       axis = Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ()) * axis;
     }
     const double angle = number(call, "angle", 0.0);
