@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Thesis Table B.9 in the simulation: the library's cut with the yellow knife on each of the
 # thesis's fruit on a cutting board (and a cup, which is not cuttable). Prints one line per object:
-# outcome, retries, simulated seconds, and for a failure the reason.
+# outcome, retries, simulated seconds, and for a failure the first try's cause (later tries may
+# end otherwise: a knife sawing on and on may work loose in the pinch).
 #   scripts/table-b9.sh [BUILD_DIR] [SEED]
 set -euo pipefail
 build=${1:-build}
@@ -11,7 +12,7 @@ lamrun="$build/tools/lamrun/lamrun"
 [[ -x $lamrun ]] || { echo "table-b9: no $lamrun (run make first)" >&2; exit 2; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-printf '%-12s %-8s %7s %8s  %s\n' object outcome retries "sim [s]" reason
+printf '%-12s %-8s %7s %8s  %s\n' object outcome retries "sim [s]" "first cause"
 for object in cucumber zucchini banana carrot eggplant red_apple orange blue_cup; do
   cat > "$tmp/$object.act" <<ACT
 import "std.act"
@@ -25,7 +26,8 @@ ACT
   python3 - "$tmp/$object/report.json" "$object" <<'PY'
 import json, sys
 a = json.load(open(sys.argv[1]))["actions"][0]
-reason = a.get("reason") or ""
+causes = [r["cause"] for r in a.get("recoveries", [])]
+reason = (causes[0] if causes else a.get("reason") or "") if a["outcome"] != "success" else ""
 print(f"{sys.argv[2]:<12} {a['outcome']:<8} {a['retries']:>7} {a['t_end'] - a['t_start']:>8.1f}  {reason}")
 PY
 done
