@@ -328,22 +328,38 @@ struct StirRun {
   TaskResult result;
   double deepest = -1.0;  ///< how far under the cup's rim the spoon's lowest point got (m)
 };
-StirRun stir(const std::string& spoon, const std::string& cup) {
+/// A world of std.act and a scene with these items, and its task `t` of these lines.
+std::unique_ptr<World> world_with_task(const std::string& scene_items, const std::string& task_lines) {
   auto w = std::make_unique<World>();
   dsl::LoadOptions options;
   options.act_path = {std::string(LAM_SOURCE_DIR) + "/actions", std::string(LAM_SOURCE_DIR) + "/robots"};
-  w->program = dsl::load_source(
-      fmt::format("import \"std.act\"\nscene s {{ robot lwr_sdh\n  object spoon1 : {} at (0.40, -0.25) yaw 180 deg\n"
-                  "  object cup1 : {} at (0.55, 0.1) }}\ntask t in s {{ stir(tool = spoon1, main = cup1) }}\n",
-                  spoon, cup),
-      "stir.act", options);
-  EXPECT_TRUE(w->program.ok());
+  w->program = dsl::load_source("import \"std.act\"\nscene s {\n  robot lwr_sdh\n" + scene_items + "\n}\ntask t in s {\n" +
+                                    task_lines + "\n}\n",
+                                "task.act", options);
+  std::string text;
+  for (const auto& d : w->program.diagnostics) text += dsl::format(d);
+  if (!w->program.ok()) throw std::runtime_error(text);
   const dsl::Program& p = w->program.program;
   w->backend.load({&p.scenes.at("s"), &p.classes, &p.robots.at("lwr_sdh"), 1});
+  return w;
+}
+
+/// Runs the world's task with the library's primitives and the standard sensors.
+TaskResult run_task(World& w, const RunSettings& settings = {}) {
+  const dsl::Program& p = w.program.program;
   const RobotDecl& robot = p.robots.at("lwr_sdh");
   SensorSet sensors{sensors::make("grasped"), sensors::make("contact_z")};
   sensors.grasped->configure(robot);
   sensors.contact_z->configure(robot);
+  return run_task({&p.tasks.front(), &p.ontology, &p.classes, &p.scenes.at("s"), &robot}, w.backend,
+                  [](const std::string& name) { return std::shared_ptr<Primitive>(primitives::make(name)); }, sensors,
+                  settings);
+}
+
+StirRun stir(const std::string& spoon, const std::string& cup) {
+  auto w = world_with_task(fmt::format("object spoon1 : {} at (0.40, -0.25) yaw 180 deg\nobject cup1 : {} at (0.55, 0.1)",
+                                       spoon, cup),
+                           "stir(tool = spoon1, main = cup1)");
   StirRun out;
   RunSettings settings;
   // Watch the spoon's lowest point against the cup's rim in the column that goes in and stirs (at
@@ -357,9 +373,7 @@ StirRun stir(const std::string& spoon, const std::string& cup) {
     }
     out.deepest = std::max(out.deepest, rim - bottom);
   };
-  out.result = run_task({&p.tasks.front(), &p.ontology, &p.classes, &p.scenes.at("s"), &robot}, w->backend,
-                        [](const std::string& name) { return std::shared_ptr<Primitive>(primitives::make(name)); },
-                        sensors, settings);
+  out.result = run_task(*w, settings);
   return out;
 }
 
@@ -383,6 +397,18 @@ TEST(OdeStirring, ASpoonWiderThanTheOpeningIsHeldBackOnTheRim) {
     EXPECT_TRUE(held_back(r.result)) << spoon << " in " << cup << ": " << r.result.reason;
     EXPECT_LT(r.deepest, 0.01) << spoon << " in " << cup;
   }
+}
+
+// Unloading (issue 5): the library's unload takes the paddle board by its handle, lifts it, and
+// tips it beside the bowl: the cucumber on it rolls off into the bowl.
+TEST(OdeUnloading, ATippedBoardLetsWhatLiesOnItRollIntoTheBowl) {
+  auto w = world_with_task("object board1 : cutting_board at (0.62, 0.0)\nobject cucumber1 : cucumber at (0.62, 0.0)\n"
+                           "object bowl1 : salad_bowl at (0.50, 0.35)",
+                           "unload(main = board1, load = cucumber1, secondary = bowl1)");
+  EXPECT_EQ(w->backend.support_of("cucumber1"), "board1");
+  const TaskResult r = run_task(*w);
+  EXPECT_TRUE(r.success) << r.reason;
+  EXPECT_EQ(w->backend.support_of("cucumber1"), "bowl1");
 }
 
 // Every graspable kind of object of the library is lifted 20 cm with its class's grasp and held
