@@ -132,13 +132,6 @@ double number(const Call& c, std::string_view arg) {
   return v && v->quantity() ? v->quantity()->value : 0.0;
 }
 
-Eigen::Vector3d vector_property(const RobotDecl& r, std::string_view name, const Eigen::Vector3d& fallback) {
-  const Value* v = r.property(name);
-  if (!v || !v->vector() || v->vector()->elements.size() != 3) return fallback;
-  const auto& e = v->vector()->elements;
-  return {e[0].value, e[1].value, e[2].value};
-}
-
 }  // namespace
 
 // ---- the world's state
@@ -271,10 +264,10 @@ struct OdeBackend::World {
     for (std::size_t i = 0; i < model.links.size(); ++i)
       if (!model.links[i].joint.mimic.empty()) mimic_links.push_back(static_cast<int>(i));
 
-    const Eigen::Vector3d tcp_offset = vector_property(robot, "tcp", Eigen::Vector3d(0, 0, 0.15));
+    const Eigen::Vector3d tcp_offset = robot.vector3("tcp", Eigen::Vector3d(0, 0, 0.15));
     ImpedanceGains gains;
-    gains.stiffness = vector_property(robot, "stiffness", gains.stiffness);
-    gains.rotational_stiffness = vector_property(robot, "rotational_stiffness", gains.rotational_stiffness);
+    gains.stiffness = robot.vector3("stiffness", gains.stiffness);
+    gains.rotational_stiffness = robot.vector3("rotational_stiffness", gains.rotational_stiffness);
     gains.damping_ratio = robot.number("damping_ratio", gains.damping_ratio);
     ArmLimits limits;
     for (int l : arm_links) {
@@ -1174,7 +1167,7 @@ void OdeBackend::load(const WorldSpec& spec) {
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   const std::vector<double>& at = scene.robot_at;
   if (at.size() >= 2) base.translation() = Eigen::Vector3d(at[0], at[1], at.size() > 2 ? at[2] : 0.0);
-  else base.translation() = vector_property(*spec.robot, "base", Eigen::Vector3d::Zero());
+  else base.translation() = spec.robot->vector3("base", Eigen::Vector3d::Zero());
   w.classes = spec.classes;
   w.build_robot(*spec.robot, base);
 

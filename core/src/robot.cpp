@@ -51,6 +51,13 @@ double RobotDecl::number(std::string_view name, double fallback) const {
   return v && v->quantity() ? v->quantity()->value : fallback;
 }
 
+Eigen::Vector3d RobotDecl::vector3(std::string_view name, const Eigen::Vector3d& fallback) const {
+  const Value* v = property(name);
+  if (!v || !v->vector() || v->vector()->elements.size() != 3) return fallback;
+  const auto& e = v->vector()->elements;
+  return {e[0].value, e[1].value, e[2].value};
+}
+
 std::vector<double> RobotDecl::preshape(std::string_view name) const {
   for (const auto& [n, v] : properties) {
     if (n != "preshape" || !v.call() || v.call()->name != name) continue;

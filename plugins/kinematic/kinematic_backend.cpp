@@ -68,18 +68,20 @@ double box_distance(const Eigen::Vector3d& ca, const Eigen::Vector3d& ha, const 
 
 }  // namespace
 
-Eigen::Vector3d Body::box() const {
+namespace {
+/// The half extents of the axis-aligned box around a box of these half extents turned by `yaw`.
+Eigen::Vector3d yawed(const Eigen::Vector3d& half, double yaw) {
   const double c = std::abs(std::cos(yaw)), s = std::abs(std::sin(yaw));
   return {c * half.x() + s * half.y(), s * half.x() + c * half.y(), half.z()};
 }
+}  // namespace
+
+Eigen::Vector3d Body::box() const { return yawed(half, yaw); }
 
 Eigen::Vector3d Body::extent() const {
   const std::optional<Eigen::Vector3d> h = handle_position();
   if (!h) return box();
-  const double c = std::abs(std::cos(yaw)), s = std::abs(std::sin(yaw));
-  const Eigen::Vector3d handle_box(c * handle_half.x() + s * handle_half.y(), s * handle_half.x() + c * handle_half.y(),
-                                   handle_half.z());
-  return box().cwiseMax((*h - position).cwiseAbs() + handle_box);
+  return box().cwiseMax((*h - position).cwiseAbs() + yawed(handle_half, yaw));
 }
 
 double surface_distance(const Body& a, const Body& b) { return box_distance(a.position, a.box(), b.position, b.box()); }
@@ -507,9 +509,7 @@ void KinematicBackend::move_hand(double dt) {
       if (b.name == "table") continue;
       double d = box_distance(fingers, Eigen::Vector3d(0, 0, kFingerReach / 2), b.position, b.box());
       if (const auto h = b.handle_position()) {  // or its handle (as a box about the vertical: it is narrow)
-        const double c = std::abs(std::cos(b.yaw)), s = std::abs(std::sin(b.yaw));
-        const Eigen::Vector3d box(c * b.handle_half.x() + s * b.handle_half.y(), s * b.handle_half.x() + c * b.handle_half.y(), b.handle_half.z());
-        d = std::min(d, box_distance(fingers, Eigen::Vector3d(0, 0, kFingerReach / 2), *h, box));
+        d = std::min(d, box_distance(fingers, Eigen::Vector3d(0, 0, kFingerReach / 2), *h, yawed(b.handle_half, b.yaw)));
       }
       if (d <= best) {
         best = d;

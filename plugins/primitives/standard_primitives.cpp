@@ -50,12 +50,19 @@ std::optional<double> head_heading(const PerceivedObject& o) {
   return std::atan2(to_head.y(), to_head.x());
 }
 
-/// Where the robot's arm stands (its declaration's `base`, else the world's origin).
-Eigen::Vector3d robot_base(const PrimitiveContext& ctx) {
-  const Value* v = ctx.robot() ? ctx.robot()->property("base") : nullptr;
-  if (!v || !v->vector() || v->vector()->elements.size() != 3) return Eigen::Vector3d::Zero();
-  const auto& e = v->vector()->elements;
-  return {e[0].value, e[1].value, e[2].value};
+/// The object in a role as it is now: the hand's copy if the hand holds it (it turned with the
+/// hand since the action's first picture), else as perceived.
+std::optional<PerceivedObject> now(PrimitiveContext& ctx, std::string_view role_name) {
+  const std::optional<Role> role = role_from_name(role_name);
+  if (const std::optional<PrimitiveContext::Held> in_hand = ctx.held(); in_hand && role == in_hand->role) return in_hand->now;
+  const PerceivedObject* o = role ? ctx.object(*role, false) : nullptr;
+  return o ? std::optional<PerceivedObject>(*o) : std::nullopt;
+}
+
+/// Which way an object's own x axis points about the vertical: from its handle to its head, else
+/// along its major axis (0 when it has neither).
+double axes_heading(const std::optional<PerceivedObject>& o) {
+  return o ? head_heading(*o).value_or(o->yaw.value_or(0.0)) : 0.0;
 }
 
 /// Runs a Cartesian DMP to a goal pose, then lets the arm settle.
@@ -167,7 +174,7 @@ class ArmMove : public Primitive {
       double from_axis = 0.0;
       if (const std::string bearing = symbol(call, "bearing"); !bearing.empty()) {
         const PerceivedObject* o = ctx.object(*role_from_name(bearing), false);
-        const Eigen::Vector3d base = robot_base(ctx);
+        const Eigen::Vector3d base = ctx.robot() ? ctx.robot()->vector3("base", Eigen::Vector3d::Zero()) : Eigen::Vector3d::Zero();
         if (o) from_axis = std::atan2(o->position.y() - base.y(), o->position.x() - base.x());
       }
       // What is turned: the hand's x axis, or a held object's way from its handle to its head.
@@ -255,12 +262,8 @@ class ArmMovePeriodic : public Primitive {
   void start(const PrimitiveCall& call, PrimitiveContext& ctx) override {
     Eigen::Vector3d a = vector3(call, "a"), b = vector3(call, "b");
     if (const std::string along = symbol(call, "along"); !along.empty()) {
-      // In the object's axes: a saw stroke along the blade, whichever way the knife lies (the
-      // object in the hand as it is now: it turned with the hand since the aiming picture).
-      const std::optional<Role> role = role_from_name(along);
-      const std::optional<PrimitiveContext::Held> in_hand = ctx.held();
-      const PerceivedObject* o = in_hand && role == in_hand->role ? &in_hand->now : ctx.object(*role, false);
-      const Eigen::AngleAxisd turn(o && o->yaw ? *o->yaw : 0.0, Eigen::Vector3d::UnitZ());
+      // In the object's axes: a saw stroke along the blade, whichever way the knife lies.
+      const Eigen::AngleAxisd turn(axes_heading(now(ctx, along)), Eigen::Vector3d::UnitZ());
       a = turn * a;
       b = turn * b;
     }
@@ -289,13 +292,8 @@ class ArmRotate : public Primitive {
   void start(const PrimitiveCall& call, PrimitiveContext& ctx) override {
     Eigen::Vector3d axis = vector3(call, "axis").normalized();
     if (const std::string along = symbol(call, "along"); !along.empty()) {
-      // In the object's axes: x along it, from its handle (a spoon's) towards its head, else along
-      // its major axis; z up.
-      const std::optional<Role> role = role_from_name(along);
-      const std::optional<PrimitiveContext::Held> in_hand = ctx.held();
-      const PerceivedObject* o = in_hand && role == in_hand->role ? &in_hand->now : (role ? ctx.object(*role, false) : nullptr);
-      const double heading = !o ? 0.0 : head_heading(*o).value_or(o->yaw.value_or(0.0));
-      axis = Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ()) * axis;
+      // In the object's axes: x along it (a spoon's from its handle to its head), z up.
+      axis = Eigen::AngleAxisd(axes_heading(now(ctx, along)), Eigen::Vector3d::UnitZ()) * axis;
     }
     const double angle = number(call, "angle", 0.0);
     motion::Pose goal = ctx.arm().pose();

@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "lam/core/primitive.hpp"
 #include "lam/core/value.hpp"
 
@@ -24,6 +26,8 @@ struct RobotDecl {
   const Value* property(std::string_view name) const;
   /// A numeric property in SI units, or `fallback` when it is not set.
   double number(std::string_view name, double fallback) const;
+  /// A three-element vector property in SI units (`base = (0, 0, 0)`), or `fallback`.
+  Eigen::Vector3d vector3(std::string_view name, const Eigen::Vector3d& fallback) const;
   /// The names of the declared preshapes (`preshape = power(…)`).
   std::vector<std::string> preshapes() const;
   /// The joint angles of a preshape (radians); empty when the robot has none of that name.
