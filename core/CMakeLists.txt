@@ -4,6 +4,7 @@ add_library(lam_core
   src/did_you_mean.cpp
   src/engine.cpp
   src/fsm.cpp
+  src/grip.cpp
   src/motion/cartesian_dmp.cpp
   src/motion/dmp.cpp
   src/motion/force_control.cpp

@@ -27,8 +27,10 @@ constexpr double kPadFriction = 1.0;        // rubber pads
 constexpr double kRobotFriction = 0.5;
 constexpr double kAttachForce = 0.3;       // N on a finger's pads before it counts as pressing
 constexpr double kReleaseForce = 0.05;     // N on all pads below which the grip has let go
-constexpr double kHoldSqueeze = 0.15;      // rad past where a holding joint stopped that it keeps pushing to, the way it closed
-constexpr double kHoldSpeed = 0.2;         // rad/s at most a holding joint moves: it squeezes, it does not strike
+// How far past where a holding joint stopped it keeps pushing to, the way it closed, and how fast
+// it moves at most: it squeezes, it does not strike. Per joint kind: turning fingers, sliding ones.
+constexpr double kHoldSqueeze[2] = {0.15, 0.01};  // rad, m
+constexpr double kHoldSpeed[2] = {0.2, 0.02};      // rad/s, m/s
 constexpr double kWristFilter = 0.01;      // s, the force sensor's low-pass time constant
 constexpr double kForceIntegralLimit = 60.0;  // N the force loop's integral may add to arm_exert: 4 cm of spring
 constexpr double kTactileFilter = 0.01;    // s, the pads' low-pass time constant
@@ -118,6 +120,26 @@ double geom_gap(dGeomID a, dGeomID b) {
   return std::max(boxes, std::min(nearest(x, y), nearest(y, x)));
 }
 
+// A robot joint is an ODE hinge (revolute) or slider (prismatic); these read and set either.
+bool slider(dJointID j) { return dJointGetType(j) == dJointTypeSlider; }
+double joint_position(dJointID j) { return slider(j) ? dJointGetSliderPosition(j) : dJointGetHingeAngle(j); }
+double joint_rate(dJointID j) { return slider(j) ? dJointGetSliderPositionRate(j) : dJointGetHingeAngleRate(j); }
+void set_joint_param(dJointID j, int parameter, double value) {
+  if (slider(j)) dJointSetSliderParam(j, parameter, value);
+  else dJointSetHingeParam(j, parameter, value);
+}
+/// What a joint's drive and stops exert on its child, along (or about) its axis: from the joint's
+/// force feedback.
+double joint_effort(dJointID j, const dJointFeedback& f) {
+  dVector3 axis;
+  if (slider(j)) {
+    dJointGetSliderAxis(j, axis);
+    return f.f1[0] * axis[0] + f.f1[1] * axis[1] + f.f1[2] * axis[2];
+  }
+  dJointGetHingeAxis(j, axis);
+  return f.t1[0] * axis[0] + f.t1[1] * axis[1] + f.t1[2] * axis[2];
+}
+
 Eigen::Isometry3d body_pose(dBodyID b) {
   const dReal* p = dBodyGetPosition(b);
   const dReal* q = dBodyGetQuaternion(b);
@@ -198,7 +220,7 @@ struct OdeBackend::World {
   RobotModel model;
   std::vector<Group> groups;
   std::vector<int> link_group;
-  std::vector<dJointID> hinge;  ///< per link; nullptr where the joint is fixed
+  std::vector<dJointID> hinge;  ///< per link: a hinge or a slider; nullptr where the joint is fixed
   std::vector<int> arm_links, hand_links, mimic_links;
   std::unique_ptr<ArmController> controller;
   std::unique_ptr<motion::ForceController> force_control;
@@ -207,6 +229,9 @@ struct OdeBackend::World {
   int palm_group = -1;
   std::vector<int> pad_fingers;
   std::vector<double> hand_effort;
+  std::vector<HandJoint> hand_joints;                ///< the hand's commanded joints, as its driver reports them
+  std::deque<dJointFeedback> hand_feedback;          ///< per hand joint: the force its drive exerts
+  bool tactile = true;                               ///< whether the hand reports its pads' forces (tactile = pads)
 
   // Objects
   std::vector<Object> objects;
@@ -220,6 +245,7 @@ struct OdeBackend::World {
   std::vector<double> hand_target, hand_speed_cmd;
   std::vector<double> hold_squeeze;  ///< per joint: how far past where it stopped a holding joint pushes
   double hand_speed = 0.5;
+  bool closing = false;  ///< the fingers close to grasp (HandDriver::Motion::closing)
 
   // Sensing, from the last step
   std::vector<Contact> contacts;
@@ -372,26 +398,63 @@ struct OdeBackend::World {
         }
       }
     }
-    // Hinges, at q = 0: the child is body 1, so the angle and torque are the child's about the axis.
+    // Hinges and sliders, at q = 0: the child is body 1, so the angle (or position) and torque
+    // (or force) are the child's about (along) the axis.
     hinge.assign(model.links.size(), nullptr);
     for (std::size_t i = 0; i < model.links.size(); ++i) {
       const ModelLink& l = model.links[i];
-      if (l.parent < 0 || l.joint.type != ModelJoint::Type::revolute) continue;
-      dJointID j = dJointCreateHinge(world, nullptr);
-      dJointAttach(j, groups[link_group[i]].body, groups[link_group[l.parent]].body);
+      if (l.parent < 0 || !l.joint.moves()) continue;
       const Eigen::Vector3d anchor = zero[i].translation(), axis = zero[i].linear() * l.joint.axis;
-      dJointSetHingeAnchor(j, anchor.x(), anchor.y(), anchor.z());
-      dJointSetHingeAxis(j, axis.x(), axis.y(), axis.z());
-      dJointSetHingeParam(j, dParamLoStop, std::max(l.joint.lower, -M_PI + 1e-3));
-      dJointSetHingeParam(j, dParamHiStop, std::min(l.joint.upper, M_PI - 1e-3));
+      dJointID j = nullptr;
+      if (l.joint.type == ModelJoint::Type::revolute) {
+        j = dJointCreateHinge(world, nullptr);
+        dJointAttach(j, groups[link_group[i]].body, groups[link_group[l.parent]].body);
+        dJointSetHingeAnchor(j, anchor.x(), anchor.y(), anchor.z());
+        dJointSetHingeAxis(j, axis.x(), axis.y(), axis.z());
+        dJointSetHingeParam(j, dParamLoStop, std::max(l.joint.lower, -M_PI + 1e-3));
+        dJointSetHingeParam(j, dParamHiStop, std::min(l.joint.upper, M_PI - 1e-3));
+      } else {
+        j = dJointCreateSlider(world, nullptr);
+        dJointAttach(j, groups[link_group[i]].body, groups[link_group[l.parent]].body);
+        dJointSetSliderAxis(j, axis.x(), axis.y(), axis.z());
+        dJointSetSliderParam(j, dParamLoStop, l.joint.lower);
+        dJointSetSliderParam(j, dParamHiStop, l.joint.upper);
+      }
       hinge[i] = j;
     }
-    // The start: the hand pointing down (tool x along −x) 45 cm above the table, the elbow up.
-    const motion::Pose start{base * Eigen::Vector3d(0.40, 0.0, 0.45),
+    hand_feedback.resize(hand_links.size());
+    for (std::size_t k = 0; k < hand_links.size(); ++k) {
+      const ModelJoint& j = model.links[hand_links[k]].joint;
+      dJointSetFeedback(hinge[hand_links[k]], &hand_feedback[k]);
+      hand_joints.push_back({j.name, j.type == ModelJoint::Type::revolute ? HandJoint::Kind::revolute : HandJoint::Kind::prismatic,
+                             j.lower, j.upper, j.velocity});
+    }
+    // What the hand is: its fingers are the links below the palm that carry pads; whether it
+    // reports the pads' forces as touch is the declaration's (`tactile = none`: rubber that grips
+    // but feels nothing, as the Franka Hand's fingertips).
+    const int fingers = static_cast<int>(finger_roots.size());
+    if (robot.fingers() > 0 && robot.fingers() != fingers)
+      throw std::invalid_argument(fmt::format("robot {}: the hand declares fingers = {}, but its model {} has {} with pads "
+                                              "(links named *_pad)", robot.name, robot.fingers(), hand_path, fingers));
+    tactile = robot.tactile().value_or(!pad_fingers.empty());
+    if (tactile && pad_fingers.empty())
+      throw std::invalid_argument(fmt::format("robot {}: the hand declares tactile = pads, but its model {} has no pad links "
+                                              "(links named *_pad)", robot.name, hand_path));
+    // The start: the hand pointing down (tool x along −x) at the declared start, from a posture
+    // searched from the declared one.
+    const motion::Pose start{base * robot.start(),
                              Eigen::Quaterniond(base.linear()) * Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitY()))};
     const motion::Pose local{base.inverse() * start.position, Eigen::Quaterniond(base.linear().transpose()) * start.orientation};
-    const std::vector<double> q0 = controller->inverse(local, {0, -0.5, 0, 1.7, 0, -0.94, 0});
-    if (q0.empty()) throw std::invalid_argument(fmt::format("robot {}: no arm posture within the joint limits reaches the start pose", robot.name));
+    std::vector<double> seed = robot.posture();
+    if (!seed.empty() && seed.size() != arm_links.size())
+      throw std::invalid_argument(fmt::format("robot {}: posture has {} joint angles, the arm {} has {} joints", robot.name,
+                                              seed.size(), arm_path, arm_links.size()));
+    seed.resize(arm_links.size(), 0.0);
+    const std::vector<double> q0 = controller->inverse(local, seed);
+    if (q0.empty())
+      throw std::invalid_argument(fmt::format("robot {}: no arm posture within the joint limits reaches the start pose "
+                                              "({:.2f}, {:.2f}, {:.2f}) m from the base; set start = (…) or posture = (…)",
+                                              robot.name, robot.start().x(), robot.start().y(), robot.start().z()));
     controller->set_rest(q0);
 
     // Then into the start posture: the arm at q0, the hand straight. A posture with every hand
@@ -406,13 +469,14 @@ struct OdeBackend::World {
       }
       for (std::size_t i = 0; i < model.links.size(); ++i) {
         if (!hinge[i]) continue;
-        const double read = dJointGetHingeAngle(hinge[i]), expected = model.joint_value(static_cast<int>(i), q);
+        const double read = joint_position(hinge[i]), expected = model.joint_value(static_cast<int>(i), q);
         if (std::abs(read - expected) > 1e-6)
           throw std::logic_error(fmt::format("joint {}: the simulation reads {} rad for {} rad", model.links[i].joint.name, read, expected));
       }
     };
     std::vector<double> q = q0;
-    q.resize(model.actuated().size(), 0.2);
+    for (std::size_t k = q0.size(); k < model.actuated().size(); ++k)
+      q.push_back(model.links[model.actuated()[k]].joint.type == ModelJoint::Type::revolute ? 0.2 : 0.01);
     pose_all(q);
     std::fill(q.begin() + static_cast<long>(q0.size()), q.end(), 0.0);
     pose_all(q);
@@ -703,8 +767,8 @@ struct OdeBackend::World {
     q_arm.resize(arm_links.size());
     qd_arm.resize(arm_links.size());
     for (std::size_t k = 0; k < arm_links.size(); ++k) {
-      q_arm[k] = dJointGetHingeAngle(hinge[arm_links[k]]);
-      qd_arm[k] = dJointGetHingeAngleRate(hinge[arm_links[k]]);
+      q_arm[k] = joint_position(hinge[arm_links[k]]);
+      qd_arm[k] = joint_rate(hinge[arm_links[k]]);
     }
     arm_state = controller->state(q_arm, qd_arm);
     tcp = arm_state.tcp;
@@ -713,7 +777,7 @@ struct OdeBackend::World {
 
   std::vector<double> hand_positions() const {
     std::vector<double> q;
-    for (int l : hand_links) q.push_back(dJointGetHingeAngle(hinge[l]));
+    for (int l : hand_links) q.push_back(joint_position(hinge[l]));
     return q;
   }
 
@@ -721,27 +785,28 @@ struct OdeBackend::World {
     const std::vector<double> q = hand_positions();
     std::vector<double> vel(hand_links.size(), 0.0);
     for (std::size_t k = 0; k < hand_links.size(); ++k) {
-      double fmax = hand_effort[k];
+      const int kind = hand_joints[k].kind == HandJoint::Kind::revolute ? 0 : 1;
+      const double top = hand_joints[k].velocity > 0.0 ? hand_joints[k].velocity : 1e9;  // the drive's own top speed
       switch (hand_mode) {
-        case HandMode::position: vel[k] = std::clamp(10.0 * (hand_target[k] - q[k]), -hand_speed, hand_speed); break;
-        case HandMode::velocity: vel[k] = hand_speed_cmd[k]; break;
+        case HandMode::position: vel[k] = std::clamp(10.0 * (hand_target[k] - q[k]), -std::min(hand_speed, top), std::min(hand_speed, top)); break;
+        case HandMode::velocity: vel[k] = std::clamp(hand_speed_cmd[k], -top, top); break;
         case HandMode::hold:  // a holding hand keeps squeezing what it closed on, where it closed
-          vel[k] = std::clamp(10.0 * (hand_target[k] + hold_squeeze[k] - q[k]), -kHoldSpeed, kHoldSpeed);
+          vel[k] = std::clamp(10.0 * (hand_target[k] + hold_squeeze[k] - q[k]), -kHoldSpeed[kind], kHoldSpeed[kind]);
           break;
       }
-      dJointSetHingeParam(hinge[hand_links[k]], dParamVel, vel[k]);
-      dJointSetHingeParam(hinge[hand_links[k]], dParamFMax, fmax);
+      set_joint_param(hinge[hand_links[k]], dParamVel, vel[k]);
+      set_joint_param(hinge[hand_links[k]], dParamFMax, hand_effort[k]);
     }
     for (int l : mimic_links) {
       const ModelJoint& j = model.links[l].joint;
       const int leader = model.find_joint_link(j.mimic);
-      const double q_leader = dJointGetHingeAngle(hinge[leader]);
-      const double q_self = dJointGetHingeAngle(hinge[l]);
+      const double q_leader = joint_position(hinge[leader]);
+      const double q_self = joint_position(hinge[l]);
       double v_leader = 0.0;
       for (std::size_t k = 0; k < hand_links.size(); ++k)
         if (hand_links[k] == leader) v_leader = vel[k];
-      dJointSetHingeParam(hinge[l], dParamVel, j.multiplier * v_leader + 20.0 * (j.multiplier * q_leader - q_self));
-      dJointSetHingeParam(hinge[l], dParamFMax, j.effort);
+      set_joint_param(hinge[l], dParamVel, j.multiplier * v_leader + 20.0 * (j.multiplier * q_leader - q_self));
+      set_joint_param(hinge[l], dParamFMax, j.effort);
     }
   }
 
@@ -797,7 +862,11 @@ struct OdeBackend::World {
     read_arm();
     const Eigen::Vector3d force = force_control->command(force_cmd, -wrist, kStep);
     const std::vector<double> tau = controller->torques(arm_state, q_arm, qd_arm, desired, force);
-    for (std::size_t k = 0; k < arm_links.size(); ++k) dJointAddHingeTorque(hinge[arm_links[k]], tau[k]);
+    for (std::size_t k = 0; k < arm_links.size(); ++k) {
+      dJointID j = hinge[arm_links[k]];
+      if (slider(j)) dJointAddSliderForce(j, tau[k]);
+      else dJointAddHingeTorque(j, tau[k]);
+    }
     drive_hand();
     contacts.clear();
     dSpaceCollide(space, this, &near_callback);
@@ -875,8 +944,7 @@ struct OdeBackend::World {
     // Pads of two fingers pressing one object from opposing sides make the grip, when the hand
     // closes to grasp (a preshape moving the fingers to positions never grips, as on a real hand
     // whose preshape is made in free space).
-    const bool grasping = (hand_mode == HandMode::velocity && hand_speed_cmd.size() > 1 && hand_speed_cmd[1] > 0.0) ||
-                          hand_mode == HandMode::hold;
+    const bool grasping = (hand_mode == HandMode::velocity && closing) || hand_mode == HandMode::hold;
     if (!grasping) return;
     std::map<int, std::vector<std::pair<double, Eigen::Vector3d>>> per_object;  // object → per finger (force, direction)
     const int fingers = pad_fingers.empty() ? 0 : *std::max_element(pad_fingers.begin(), pad_fingers.end()) + 1;
@@ -1053,28 +1121,41 @@ struct OdeBackend::World {
       w_.hand_speed = speed;
       w_.hand_mode = HandMode::position;
     }
-    void command_velocities(const std::vector<double>& qdot) override {
-      const bool stop = std::all_of(qdot.begin(), qdot.end(), [](double v) { return v == 0.0; });
-      const bool was_closing = w_.hand_mode == HandMode::velocity && w_.hand_speed_cmd.size() > 1 && w_.hand_speed_cmd[1] > 0.0;
-      if (stop && (was_closing || w_.hand_mode == HandMode::hold)) {
-        // A hand that closed on something keeps its grip (as the SDH-2 keeps its motor current).
-        if (w_.hand_mode != HandMode::hold) {
-          // Each joint keeps pushing the way it was closing (a pinch opens its distal joints).
-          w_.hold_squeeze.assign(w_.hand_links.size(), 0.0);
-          for (std::size_t k = 0; k < w_.hold_squeeze.size() && k < w_.hand_speed_cmd.size(); ++k)
-            if (w_.hand_speed_cmd[k] != 0.0) w_.hold_squeeze[k] = std::copysign(kHoldSqueeze, w_.hand_speed_cmd[k]);
-        }
-        w_.hand_mode = HandMode::hold;
-        w_.hand_target = w_.hand_positions();
-        return;
-      }
+    void command_velocities(const std::vector<double>& qdot, Motion motion) override {
       w_.hand_speed_cmd = qdot;
       w_.hand_speed_cmd.resize(w_.hand_links.size(), 0.0);
       w_.hand_mode = HandMode::velocity;
+      w_.closing = motion == Motion::closing;
       w_.hand_target = w_.hand_positions();
     }
-    std::vector<double> tactile() const override { return w_.pad_force; }
-    std::vector<int> pad_fingers() const override { return w_.pad_fingers; }
+    void stop_fingers() override {
+      if (w_.hand_mode == HandMode::velocity && w_.closing) {
+        // A hand that closed on something keeps its grip (as the SDH-2 keeps its motor current):
+        // each joint keeps pushing the way it was closing (a pinch opens its distal joints).
+        w_.hold_squeeze.assign(w_.hand_links.size(), 0.0);
+        for (std::size_t k = 0; k < w_.hold_squeeze.size(); ++k) {
+          const int kind = w_.hand_joints[k].kind == HandJoint::Kind::revolute ? 0 : 1;
+          if (w_.hand_speed_cmd[k] != 0.0) w_.hold_squeeze[k] = std::copysign(kHoldSqueeze[kind], w_.hand_speed_cmd[k]);
+        }
+        w_.hand_mode = HandMode::hold;
+      }
+      if (w_.hand_mode == HandMode::hold) {
+        w_.hand_target = w_.hand_positions();
+        return;
+      }
+      w_.hand_speed_cmd.assign(w_.hand_links.size(), 0.0);
+      w_.hand_mode = HandMode::velocity;
+      w_.closing = false;
+      w_.hand_target = w_.hand_positions();
+    }
+    std::vector<HandJoint> joints() const override { return w_.hand_joints; }
+    std::vector<double> efforts() const override {
+      std::vector<double> out;
+      for (std::size_t k = 0; k < w_.hand_links.size(); ++k) out.push_back(joint_effort(w_.hinge[w_.hand_links[k]], w_.hand_feedback[k]));
+      return out;
+    }
+    std::vector<double> tactile() const override { return w_.tactile ? w_.pad_force : std::vector<double>{}; }
+    std::vector<int> pad_fingers() const override { return w_.tactile ? w_.pad_fingers : std::vector<int>{}; }
 
    private:
     World& w_;

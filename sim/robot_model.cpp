@@ -81,9 +81,13 @@ RobotModel RobotModel::load(const std::string& path) {
       l.joint.name = j->name;
       l.joint.origin = to_eigen(j->parent_to_joint_origin_transform);
       l.joint.axis = Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z);
-      if (j->type == urdf::Joint::REVOLUTE) {
-        l.joint.type = ModelJoint::Type::revolute;
-        if (!j->limits) throw std::invalid_argument(fmt::format("{}: joint '{}': a revolute joint needs <limit>", path, j->name));
+      if (j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::PRISMATIC) {
+        const bool revolute = j->type == urdf::Joint::REVOLUTE;
+        l.joint.type = revolute ? ModelJoint::Type::revolute : ModelJoint::Type::prismatic;
+        if (!j->limits)
+          throw std::invalid_argument(fmt::format("{}: joint '{}': a {} joint needs <limit>", path, j->name, revolute ? "revolute" : "prismatic"));
+        if (j->limits->lower > j->limits->upper)
+          throw std::invalid_argument(fmt::format("{}: joint '{}': <limit> lower {} is above upper {}", path, j->name, j->limits->lower, j->limits->upper));
         l.joint.lower = j->limits->lower;
         l.joint.upper = j->limits->upper;
         l.joint.velocity = j->limits->velocity;
@@ -91,7 +95,7 @@ RobotModel RobotModel::load(const std::string& path) {
         if (l.joint.axis.norm() < 1e-9) throw std::invalid_argument(fmt::format("{}: joint '{}': the axis is zero", path, j->name));
         l.joint.axis.normalize();
       } else if (j->type != urdf::Joint::FIXED) {
-        throw std::invalid_argument(fmt::format("{}: joint '{}': only revolute and fixed joints are simulated", path, j->name));
+        throw std::invalid_argument(fmt::format("{}: joint '{}': only revolute, prismatic and fixed joints are simulated", path, j->name));
       }
       if (j->mimic) {
         l.joint.mimic = j->mimic->joint_name;
@@ -161,7 +165,7 @@ void RobotModel::index() {
   actuated_.clear();
   for (std::size_t i = 0; i < links.size(); ++i) {
     const ModelJoint& j = links[i].joint;
-    if (links[i].parent >= 0 && j.type == ModelJoint::Type::revolute && j.mimic.empty()) actuated_.push_back(static_cast<int>(i));
+    if (links[i].parent >= 0 && j.moves() && j.mimic.empty()) actuated_.push_back(static_cast<int>(i));
   }
 }
 
@@ -191,7 +195,7 @@ int RobotModel::find(const std::string& link) const {
 
 double RobotModel::joint_value(int link, const std::vector<double>& q) const {
   const ModelJoint& j = links[link].joint;
-  if (j.type != ModelJoint::Type::revolute) return 0.0;
+  if (!j.moves()) return 0.0;
   int leader = link;
   double factor = 1.0;
   if (!j.mimic.empty()) {
@@ -212,6 +216,8 @@ std::vector<Eigen::Isometry3d> RobotModel::forward(const Eigen::Isometry3d& base
     Eigen::Isometry3d t = out[l.parent] * l.joint.origin;
     if (l.joint.type == ModelJoint::Type::revolute)
       t.rotate(Eigen::AngleAxisd(joint_value(static_cast<int>(i), q), l.joint.axis));
+    else if (l.joint.type == ModelJoint::Type::prismatic)
+      t.translate(joint_value(static_cast<int>(i), q) * l.joint.axis);
     out[i] = t;
   }
   return out;
@@ -242,9 +248,10 @@ KDL::Chain RobotModel::chain(const std::string& root, const std::string& tip, co
     const ModelLink& l = links[i];
     const KDL::Frame origin = to_kdl(l.joint.origin);
     KDL::Joint joint(l.joint.name, KDL::Joint::Fixed);
-    if (l.joint.type == ModelJoint::Type::revolute) {
+    if (l.joint.moves()) {
       const Eigen::Vector3d axis = l.joint.origin.linear() * l.joint.axis;
-      joint = KDL::Joint(l.joint.name, origin.p, KDL::Vector(axis.x(), axis.y(), axis.z()), KDL::Joint::RotAxis);
+      joint = KDL::Joint(l.joint.name, origin.p, KDL::Vector(axis.x(), axis.y(), axis.z()),
+                         l.joint.type == ModelJoint::Type::revolute ? KDL::Joint::RotAxis : KDL::Joint::TransAxis);
     }
     KDL::RigidBodyInertia inertia = kdl_inertia(l);
     if (i == t) inertia = inertia + below;

@@ -20,7 +20,8 @@ struct ModelGeometry {
 };
 
 struct ModelJoint {
-  enum class Type { fixed, revolute };
+  enum class Type { fixed, revolute, prismatic };
+  bool moves() const { return type != Type::fixed; }
   std::string name;
   Type type = Type::fixed;
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< the child frame in the parent frame at q = 0
@@ -57,7 +58,8 @@ class RobotModel {
   /// follow their leader).
   std::vector<Eigen::Isometry3d> forward(const Eigen::Isometry3d& base, const std::vector<double>& q) const;
 
-  /// The revolute joints that are not mimics, in tree order: the order of q for forward().
+  /// The moving (revolute or prismatic) joints that are not mimics, in tree order: the order of q
+  /// for forward(); radians for revolute joints, metres for prismatic ones.
   const std::vector<int>& actuated() const { return actuated_; }
   /// The value of a link's joint given the actuated joints' values.
   double joint_value(int link, const std::vector<double>& q) const;

@@ -57,7 +57,7 @@ std::string check_value(const ParamSpec& spec, const Value& v,
       return dimension_problem(v.quantity()->dimension);
     case ParamKind::vector: {
       if (!v.vector()) return fmt::format("'{}' must be a vector, not {}", spec.name, kind_name(v));
-      if (v.vector()->elements.size() != spec.size)
+      if (spec.size > 0 && v.vector()->elements.size() != spec.size)
         return fmt::format("'{}' must have {} elements, not {}", spec.name, spec.size,
                            v.vector()->elements.size());
       for (const Quantity& q : v.vector()->elements) {

@@ -21,8 +21,13 @@ std::span<const ParamSpec> robot_property_specs() {
         spec("hand", K::call, D::none, "the hand driver plugin and its settings: schunk_sdh2(…)"),
         spec("base", K::vector, D::length, "the arm base in the world frame"),
         spec("tcp", K::vector, D::length, "the tool centre point (the grasp centre) from the arm's flange, flange frame"),
-        spec("preshape", K::call, D::none, "a named hand configuration: power(q = (…) deg); repeatable"),
-        spec("grasp_threshold", K::quantity, D::force, "mean tactile force of all fingers for 'grasped'"),
+        spec("start", K::vector, D::length, "where the tool centre point starts and rests, from the base, the hand pointing down"),
+        spec("posture", K::vector, D::angle, "the arm's preferred joint angles: the search for the start posture begins here, "
+             "and the redundant elbow is held near the posture found", 0),
+        spec("reach", K::quantity, D::length, "how far from the base, horizontally, the hand can go"),
+        spec("preshape", K::call, D::none, "a grasp type's hand posture and closing: power(q = (…) deg, close = (…)); repeatable"),
+        spec("grasp_threshold", K::quantity, D::force, "for 'grasped': the mean tactile force of every finger, or on a "
+             "hand without tactile pads the force of its finger drives"),
         spec("contact_threshold", K::quantity, D::force, "external force along z for 'contact_z'"),
         spec("stiffness", K::vector, D::stiffness, "Cartesian translational stiffness k_c (eq. 2.9)"),
         spec("rotational_stiffness", K::vector, D::rotational_stiffness, "Cartesian rotational stiffness"),
@@ -93,6 +98,38 @@ std::optional<double> RobotDecl::preshape_height(std::string_view name) const {
   const Value* h = c ? c->arg("height") : nullptr;
   if (!h || !h->quantity()) return std::nullopt;
   return h->quantity()->value;
+}
+
+std::vector<double> RobotDecl::closing(std::string_view name, std::size_t joints) const {
+  std::vector<double> out = preshape_closing(name);
+  out.resize(joints, out.empty() ? 1.0 : 0.0);
+  return out;
+}
+
+namespace {
+const Value* hand_arg(const RobotDecl& r, std::string_view arg) {
+  const Value* hand = r.property("hand");
+  return hand && hand->call() ? hand->call()->arg(arg) : nullptr;
+}
+}  // namespace
+
+int RobotDecl::fingers() const {
+  const Value* v = hand_arg(*this, "fingers");
+  return v && v->quantity() ? static_cast<int>(v->quantity()->value) : 0;
+}
+
+std::optional<bool> RobotDecl::tactile() const {
+  const Value* v = hand_arg(*this, "tactile");
+  if (!v || !v->symbol()) return std::nullopt;
+  return v->symbol()->name == "pads";
+}
+
+std::vector<double> RobotDecl::posture() const {
+  const Value* v = property("posture");
+  std::vector<double> out;
+  if (v && v->vector())
+    for (const Quantity& x : v->vector()->elements) out.push_back(x.value);
+  return out;
 }
 
 std::vector<std::string> RobotDecl::preshapes() const {

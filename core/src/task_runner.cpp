@@ -87,9 +87,11 @@ class ActionWorld : public ExecutionWorld, public PrimitiveContext {
   void start_recovery(bool open_hand) override {
     backend_.arm().command_force(Eigen::Vector3d::Zero());
     if (open_hand) {
-      std::vector<double> qdot(backend_.hand().positions().size(), -0.8);
-      if (!qdot.empty()) qdot[0] = 0.0;
-      backend_.hand().command_velocities(qdot);
+      // Open the way the hand closed from its preshape (a joint that turns fingers about the
+      // palm keeps its place).
+      std::vector<double> qdot = in_.robot->closing(preshape_in_use_, backend_.hand().joints().size());
+      for (double& v : qdot) v *= -0.8;
+      backend_.hand().command_velocities(qdot, HandDriver::Motion::opening);
     }
     motion::Pose up = backend_.arm().pose();
     up.position.z() = std::max(up.position.z() + 0.15, 0.30);  // retract: up, out of the way
@@ -109,7 +111,7 @@ class ActionWorld : public ExecutionWorld, public PrimitiveContext {
     return recovery_time_ >= 2.0;
   }
   void reperceive() override {
-    backend_.hand().command_velocities(std::vector<double>(backend_.hand().positions().size(), 0.0));
+    backend_.hand().stop_fingers();
     snapshot_ = backend_.perception().perceive();
     relations_ = vision_relations();
     primitive_name_.clear();

@@ -266,6 +266,7 @@ class Lowerer {
       bool ok = true;
       Value v = ValueLowering{h, ok}(prop.value);
       if (!ok || !check_property(h, prop, *spec, v)) continue;
+      if ((prop.name.name == "arm" || prop.name.name == "hand") && !component_ok(h, prop, *v.call())) continue;
       if (prop.name.name == "preshape") {
         if (!preshape_ok(h, prop, *v.call())) continue;
         const std::vector<std::string> known = robot.preshapes();
@@ -282,7 +283,39 @@ class Lowerer {
     p_.robots.emplace(robot.name, std::move(robot));
   }
 
-  /// NAME(q = (joint angles)[, close = (relative joint speeds)][, height = length]).
+  /// arm = PLUGIN(urdf = "…"); hand = PLUGIN(urdf = "…"[, fingers = N][, tactile = pads | none]).
+  bool component_ok(ErrorHandler& h, const ast::Property& prop, const Call& c) {
+    const bool hand = prop.name.name == "hand";
+    const std::vector<std::string> known = hand ? std::vector<std::string>{"urdf", "fingers", "tactile"}
+                                                : std::vector<std::string>{"urdf"};
+    const auto& ast_call = boost::get<x3::forward_ast<ast::Call>>(prop.value.get()).get();
+    bool ok = true;
+    for (std::size_t i = 0; i < c.args.size(); ++i) {
+      const Argument& a = c.args[i];
+      const auto where = i < ast_call.args.size() ? h.where(ast_call.args[i]) : h.where(prop.value);
+      std::string problem;
+      if (a.name.empty()) {
+        problem = fmt::format("the {}'s settings are named: {} = …", prop.name.name, fmt::join(known, " = …, "));
+      } else if (std::find(known.begin(), known.end(), a.name) == known.end()) {
+        problem = fmt::format("unknown setting '{}' of the {}; it takes {}{}", a.name, prop.name.name, fmt::join(known, ", "),
+                              did_you_mean(a.name, known));
+      } else if (a.name == "urdf" && !a.value.text()) {
+        problem = "'urdf' must be a string: the model's path, relative to this file";
+      } else if (a.name == "fingers" && (!a.value.quantity() || a.value.quantity()->value < 1 ||
+                                         a.value.quantity()->value != std::floor(a.value.quantity()->value))) {
+        problem = "'fingers' must be a whole number of fingers, 1 or more";
+      } else if (a.name == "tactile" && (!a.value.symbol() || (a.value.symbol()->name != "pads" && a.value.symbol()->name != "none"))) {
+        problem = "'tactile' must be pads (the fingers have tactile pads) or none (the hand feels by its drives' force)";
+      }
+      if (!problem.empty()) {
+        h.error(where, problem);
+        ok = false;
+      }
+    }
+    return ok;
+  }
+
+  /// NAME(q = (joint positions)[, close = (relative joint speeds)][, height = length]).
   bool preshape_ok(ErrorHandler& h, const ast::Property& prop, const Call& c) {
     auto all = [](const Value* v, Dimension d) {
       return v && v->vector() && std::all_of(v->vector()->elements.begin(), v->vector()->elements.end(),
@@ -291,14 +324,17 @@ class Lowerer {
     const Value* q = c.arg("q");
     const Value* close = c.arg("close");
     const Value* height = c.arg("height");
-    bool ok = all(q, Dimension::angle);
+    // A revolute joint's position is an angle, a prismatic one's a length (a gripper's fingers).
+    bool ok = q && q->vector() && std::all_of(q->vector()->elements.begin(), q->vector()->elements.end(), [](const Quantity& x) {
+      return dimension_fits(Dimension::angle, x.dimension) || dimension_fits(Dimension::length, x.dimension);
+    });
     for (const Argument& a : c.args) ok = ok && (a.name == "q" || a.name == "close" || a.name == "height");
     if (close) ok = ok && all(close, Dimension::none) && close->vector()->elements.size() == q->vector()->elements.size();
     if (height) ok = ok && height->quantity() && dimension_fits(Dimension::length, height->quantity()->dimension);
     if (!ok)
       h.error(h.where(prop.value),
-              fmt::format("preshape '{}' needs q = (joint angles), and may have close = (a relative speed per joint) "
-                          "and height = (a length)",
+              fmt::format("preshape '{}' needs q = (joint positions: angles, or lengths for prismatic joints), and may "
+                          "have close = (a relative speed per joint) and height = (a length)",
                           c.name));
     return ok;
   }

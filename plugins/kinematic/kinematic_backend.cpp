@@ -1,5 +1,7 @@
 #include "kinematic_backend.hpp"
 
+#include "lam/core/grip.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -13,10 +15,14 @@ namespace {
 
 constexpr double kGraspReach = 0.015;    // m: an object this close to the fingers is between them
 constexpr double kFingerReach = 0.04;    // m: how far below the palm the fingers close
-constexpr double kSqueeze = 0.15;        // rad of closing on an object before the pads feel it
-constexpr double kLetGo = 0.10;          // rad of opening before the object is free
+// Per joint kind, a finger that turns (rad) and one that slides (m):
+constexpr double kSqueeze[2] = {0.15, 0.005};  // closing on an object before the grip holds
+constexpr double kLetGo[2] = {0.10, 0.005};    // opening before the object is free
 constexpr double kPadForce = 1.5;        // N on each pad of a gripping hand
 constexpr double kFlexionLimit = M_PI / 2;
+constexpr double kDriveForce = 20.0;     // N (or Nm) a gripping drive reports
+
+int kind_index(const HandJoint& j) { return j.kind == HandJoint::Kind::revolute ? 0 : 1; }
 
 double number(const Call& c, std::string_view arg) {
   const Value* v = c.arg(arg);
@@ -109,6 +115,7 @@ class KinematicBackend::Arm : public ArmDriver {
 class KinematicBackend::Hand : public HandDriver {
  public:
   explicit Hand(KinematicBackend& w) : w_(w) {}
+  std::vector<HandJoint> joints() const override { return w_.joints_; }
   std::vector<double> positions() const override { return w_.q_; }
   void command_positions(const std::vector<double>& q, double speed) override {
     w_.q_target_ = q;
@@ -116,15 +123,32 @@ class KinematicBackend::Hand : public HandDriver {
     w_.q_speed_ = speed;
     w_.velocity_mode_ = false;
   }
-  void command_velocities(const std::vector<double>& qdot) override {
+  void command_velocities(const std::vector<double>& qdot, Motion motion) override {
     w_.qdot_ = qdot;
     w_.qdot_.resize(w_.q_.size(), 0.0);
     w_.velocity_mode_ = true;
+    w_.closing_ = motion == Motion::closing;
+    if (w_.closing_) w_.lead_ = leading_joint(w_.qdot_);
+  }
+  void stop_fingers() override {
+    w_.qdot_.assign(w_.q_.size(), 0.0);
+    w_.velocity_mode_ = true;
+  }
+  std::vector<double> efforts() const override {
+    std::vector<double> out(w_.q_.size(), 0.0);
+    if (!w_.held_.empty() && w_.lead_ >= 0) out[w_.lead_] = std::copysign(kDriveForce, w_.grip_direction_);
+    return out;
   }
   std::vector<double> tactile() const override {
-    return std::vector<double>(6, w_.held_.empty() ? 0.0 : kPadForce);
+    if (!w_.tactile_) return {};
+    return std::vector<double>(2 * static_cast<std::size_t>(w_.fingers_), w_.held_.empty() ? 0.0 : kPadForce);
   }
-  std::vector<int> pad_fingers() const override { return {0, 0, 1, 1, 2, 2}; }
+  std::vector<int> pad_fingers() const override {
+    std::vector<int> out;
+    if (w_.tactile_)
+      for (int f = 0; f < w_.fingers_; ++f) out.insert(out.end(), {f, f});  // two pads a finger
+    return out;
+  }
 
  private:
   KinematicBackend& w_;
@@ -247,15 +271,40 @@ void KinematicBackend::load(const WorldSpec& spec) {
     bodies_.push_back(b);
   }
   // The arm starts above the table with the hand open and pointing down.
-  ee_.position = {0.40, 0.0, 0.45};
+  ee_.position = spec.robot->vector3("base", Eigen::Vector3d::Zero()) + spec.robot->start();
   ee_.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
   commanded_ = ee_;
   force_cmd_.setZero();
   external_.setZero();
   velocity_.setZero();
-  q_.assign(7, 0.0);
+  // The hand's joints, from the robot's preshapes: a joint whose position is a length slides
+  // between 0 and the widest preshape; one whose position is an angle turns ±90°.
+  joints_.clear();
+  for (const std::string& name : spec.robot->preshapes()) {
+    const Value* q = nullptr;
+    for (const auto& [n, v] : spec.robot->properties)
+      if (n == "preshape" && v.call() && v.call()->name == name) q = v.call()->arg("q");
+    if (!q || !q->vector()) continue;
+    const auto& e = q->vector()->elements;
+    if (joints_.empty()) {
+      for (std::size_t j = 0; j < e.size(); ++j) {
+        const bool slides = e[j].dimension == Dimension::length;
+        joints_.push_back({fmt::format("joint_{}", j), slides ? HandJoint::Kind::prismatic : HandJoint::Kind::revolute,
+                           slides ? 0.0 : -kFlexionLimit, slides ? 0.0 : kFlexionLimit, 0.0});
+      }
+    }
+    if (e.size() != joints_.size())
+      throw std::invalid_argument(fmt::format("robot {}: preshape {} has {} joint positions, the first one {}", spec.robot->name,
+                                              name, e.size(), joints_.size()));
+    for (std::size_t j = 0; j < e.size(); ++j)
+      if (joints_[j].kind == HandJoint::Kind::prismatic) joints_[j].upper = std::max(joints_[j].upper, e[j].value);
+  }
+  fingers_ = spec.robot->fingers() > 0 ? spec.robot->fingers() : 2;
+  tactile_ = spec.robot->tactile().value_or(true);
+  q_.assign(joints_.size(), 0.0);
   q_target_ = q_;
-  qdot_.assign(7, 0.0);
+  qdot_.assign(joints_.size(), 0.0);
+  lead_ = -1;
 }
 
 void KinematicBackend::move_arm(double dt) {
@@ -482,8 +531,7 @@ void KinematicBackend::fall(double dt) {
 }
 
 void KinematicBackend::move_hand(double dt) {
-  bool closing = false, opening = false;
-  const double flexion_before = q_[1];
+  const std::vector<double> before = q_;
   for (std::size_t j = 0; j < q_.size(); ++j) {
     double next;
     if (velocity_mode_) {
@@ -492,13 +540,13 @@ void KinematicBackend::move_hand(double dt) {
       const double step = std::clamp(q_target_[j] - q_[j], -q_speed_ * dt, q_speed_ * dt);
       next = q_[j] + step;
     }
-    next = std::clamp(next, -kFlexionLimit, kFlexionLimit);
-    if (j > 0) {  // joint 0 turns fingers; 1–6 flex them
-      closing = closing || next > q_[j] + 1e-12;
-      opening = opening || next < q_[j] - 1e-12;
-    }
-    q_[j] = next;
+    q_[j] = std::clamp(next, joints_[j].lower, joints_[j].upper);
   }
+  // How far the leading joint moved the way the hand closes (negative: it opened).
+  const bool leads = lead_ >= 0 && static_cast<std::size_t>(lead_) < q_.size();
+  const double direction = leads ? (held_.empty() ? qdot_[lead_] : grip_direction_) : 0.0;
+  const double closed = leads && direction != 0.0 ? std::copysign(1.0, direction) * (q_[lead_] - before[lead_]) : 0.0;
+  const int kind = leads ? kind_index(joints_[lead_]) : 0;
   if (held_.empty()) {
     // Closing on an object between the fingers grips it after a short squeeze. The fingers
     // reach kFingerReach below the palm.
@@ -518,27 +566,32 @@ void KinematicBackend::move_hand(double dt) {
     }
     // Only a grasp (closing by velocity) grips; a preshape that happens to close some joints
     // does not.
-    const bool grasping = closing && velocity_mode_ && qdot_.size() > 1 && qdot_[1] > 0.0;
+    const bool grasping = velocity_mode_ && closing_ && closed > 1e-12;
     if (grasping && candidate) {
-      closed_since_contact_ += std::max(0.0, q_[1] - flexion_before);
-      if (closed_since_contact_ >= kSqueeze) {
+      closed_since_contact_ += closed;
+      if (closed_since_contact_ >= kSqueeze[kind]) {
         held_ = candidate->name;
         held_offset_ = candidate->position - ee_.position;
         grip_orientation_ = ee_.orientation;
         grip_yaw_ = candidate->yaw;
-        grip_angle_ = q_[1];
+        grip_at_ = q_;
+        grip_direction_ = std::copysign(1.0, qdot_[lead_]);
+        grip_speeds_ = qdot_;
         qdot_.assign(q_.size(), 0.0);  // the fingers stop on the object
         q_target_ = q_;
       }
     } else if (!grasping) {
       closed_since_contact_ = 0.0;
     }
-  } else if (opening && q_[1] < grip_angle_ - kLetGo) {
+  } else if (leads && grip_direction_ * (q_[lead_] - grip_at_[lead_]) < -kLetGo[kind]) {
     release();
     closed_since_contact_ = 0.0;
-  } else if (!opening) {
+  } else {
     // A gripping hand does not close further.
-    for (std::size_t j = 1; j < q_.size(); ++j) q_[j] = std::min(q_[j], grip_angle_ + 1e-9);
+    for (std::size_t j = 0; j < q_.size(); ++j) {
+      if (grip_speeds_[j] > 0.0) q_[j] = std::min(q_[j], grip_at_[j] + 1e-9);
+      if (grip_speeds_[j] < 0.0) q_[j] = std::max(q_[j], grip_at_[j] - 1e-9);
+    }
   }
 }
 

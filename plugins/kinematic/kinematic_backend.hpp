@@ -133,16 +133,23 @@ class KinematicBackend : public Backend {
   Eigen::Vector3d force_cmd_ = Eigen::Vector3d::Zero(), external_ = Eigen::Vector3d::Zero(), velocity_ = Eigen::Vector3d::Zero();
   std::string pressed_;  ///< the body the hand presses on from the top, if any
 
-  // Hand
+  // Hand: its joints as the robot's preshapes give them (an angle: a finger that turns; a length:
+  // one that slides), `fingers` fingers with a pad each where the hand has tactile pads.
+  std::vector<HandJoint> joints_;
+  int fingers_ = 2;
+  bool tactile_ = true;
   std::vector<double> q_, q_target_, qdot_;
   double q_speed_ = 0.5;
-  bool velocity_mode_ = false;
+  bool velocity_mode_ = false, closing_ = false;
+  int lead_ = -1;  ///< the joint that leads the closing (lam/core/grip.hpp)
   std::string held_;
   std::vector<std::pair<std::string, double>> falling_;  ///< released objects and their speed
   Eigen::Quaterniond grip_orientation_ = Eigen::Quaterniond::Identity();
   double grip_yaw_ = 0.0;  ///< the held body's yaw when grasped
   Eigen::Vector3d held_offset_ = Eigen::Vector3d::Zero();
-  double closed_since_contact_ = 0.0, grip_angle_ = 0.0;
+  double closed_since_contact_ = 0.0;
+  std::vector<double> grip_at_, grip_speeds_;  ///< the joints where, and how, they closed on what they hold
+  double grip_direction_ = 1.0;                ///< the leading joint's closing direction, ±1
 
   std::unique_ptr<Arm> arm_;
   std::unique_ptr<Hand> hand_;

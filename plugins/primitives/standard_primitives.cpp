@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "lam/core/grip.hpp"
 #include "lam/core/motion/cartesian_dmp.hpp"
 #include "lam/core/motion/periodic.hpp"
 
@@ -101,7 +102,10 @@ class ArmMove : public Primitive {
     const std::optional<PrimitiveContext::Held> in_hand = ctx.held();
     const PerceivedObject* held =
         in_hand && (role_from_name(target) != in_hand->role || initial) ? &in_hand->now : nullptr;
-    Eigen::Vector3d point = kSafePosition;
+    // arm_move(free) goes back to where the hand starts, above the middle of the workspace.
+    const RobotDecl* robot = ctx.robot();
+    const Eigen::Vector3d base = robot ? robot->vector3("base", Eigen::Vector3d::Zero()) : Eigen::Vector3d::Zero();
+    Eigen::Vector3d point = base + (robot ? robot->start() : RobotDecl::kDefaultStart);
     double top = point.z();
     std::optional<double> yaw;  // an elongated target's major axis
     if (target == "goal") {
@@ -174,7 +178,6 @@ class ArmMove : public Primitive {
       double from_axis = 0.0;
       if (const std::string bearing = symbol(call, "bearing"); !bearing.empty()) {
         const PerceivedObject* o = ctx.object(*role_from_name(bearing), false);
-        const Eigen::Vector3d base = ctx.robot() ? ctx.robot()->vector3("base", Eigen::Vector3d::Zero()) : Eigen::Vector3d::Zero();
         if (o) from_axis = std::atan2(o->position.y() - base.y(), o->position.x() - base.x());
       }
       // What is turned: the hand's x axis, or a held object's way from its handle to its head.
@@ -203,11 +206,11 @@ class ArmMove : public Primitive {
     }
     if (const double extra = number(call, "yaw", 0.0); extra != 0.0)
       goal.orientation = turned(goal.orientation, extra);
-    if (goal.position.head<2>().norm() > kReach) {
+    const double reach = robot ? robot->reach() : RobotDecl::kDefaultReach;
+    if (const double from_base = (goal.position - base).head<2>().norm(); from_base > reach) {
       error_ = fmt::format("the goal ({:.2f}, {:.2f}, {:.2f}) m is out of reach: {:.2f} m from the base, the arm "
                            "reaches {:.2f} m",
-                           goal.position.x(), goal.position.y(), goal.position.z(), goal.position.head<2>().norm(),
-                           kReach);
+                           goal.position.x(), goal.position.y(), goal.position.z(), from_base, reach);
       return;
     }
     const double distance = (goal.position - ctx.arm().pose().position).norm();
@@ -361,34 +364,36 @@ class HandPreshape : public Primitive {
   double t_ = 0.0;
 };
 
-/// Closes (grasp) or opens (release) the fingers by velocity until the pads say so.
+/// Closes (grasp) or opens (release) the fingers by velocity until the sensors say so. Each joint
+/// moves as the preshape in use says it closes (the SDH-2's pinch turns its proximal joints in and
+/// its distal ones out, so the fingertips meet level; a parallel gripper's fingers slide together);
+/// the leading joint tells how far the hand has gone.
 class HandMove : public Primitive {
  public:
   explicit HandMove(bool close) : close_(close) {}
   void start(const PrimitiveCall& call, PrimitiveContext& ctx) override {
     const double speed = number(call, "speed", 0.5) * (close_ ? 1.0 : -1.0);
-    std::vector<double> qdot(ctx.hand().positions().size(), speed);
-    if (!qdot.empty()) qdot[0] = 0.0;  // joint 0 turns fingers about the palm; it keeps the preshape
-    // A preshape may say how its joints close (the SDH-2's pinch closes the proximal joints and
-    // opens the distal ones, so the fingertips meet level): then the joints move that way.
-    if (const RobotDecl* robot = ctx.robot()) {
-      const std::vector<double> closing = robot->preshape_closing(ctx.preshape_in_use());
-      for (std::size_t j = 0; j < qdot.size() && j < closing.size(); ++j) qdot[j] = speed * closing[j];
-    }
-    ctx.hand().command_velocities(qdot);
+    joints_ = ctx.hand().joints();
+    const std::vector<double> closing =
+        ctx.robot() ? ctx.robot()->closing(ctx.preshape_in_use(), joints_.size()) : std::vector<double>(joints_.size(), 1.0);
+    qdot_.clear();
+    for (double c : closing) qdot_.push_back(speed * c);
+    lead_ = leading_joint(closing);
+    ctx.hand().command_velocities(qdot_, close_ ? HandDriver::Motion::closing : HandDriver::Motion::opening);
     start_ = ctx.hand().positions();
     t_ = 0.0;
   }
   PrimitiveStatus tick(PrimitiveContext& ctx, double dt) override {
     t_ += dt;
-    const auto q = ctx.hand().positions();
-    const double moved = q.size() > 1 && start_.size() > 1 ? std::abs(q[1] - start_[1]) : 0.0;
     if (close_ && ctx.grasped()) return finish(ctx);
-    if (!close_ && !ctx.grasped() && moved > 0.3) return finish(ctx);
-    const bool at_limit = q.size() > 1 && std::abs(q[1]) >= M_PI / 2 - 1e-6;
-    return at_limit || t_ > 5.0 ? finish(ctx) : PrimitiveStatus::running();
+    const auto q = ctx.hand().positions();
+    const bool leads = lead_ >= 0 && static_cast<std::size_t>(lead_) < q.size() && static_cast<std::size_t>(lead_) < start_.size();
+    const double moved = leads ? std::abs(q[lead_] - start_[lead_]) : 0.0;
+    if (!close_ && !ctx.grasped() && leads && moved > release_travel(joints_[lead_].kind)) return finish(ctx);
+    const bool end = leads && at_limit(joints_[lead_], q[lead_], qdot_[lead_]);
+    return end || t_ > 5.0 ? finish(ctx) : PrimitiveStatus::running();
   }
-  void stop(PrimitiveContext& ctx) override { ctx.hand().command_velocities(std::vector<double>(ctx.hand().positions().size(), 0.0)); }
+  void stop(PrimitiveContext& ctx) override { ctx.hand().stop_fingers(); }
 
  private:
   PrimitiveStatus finish(PrimitiveContext& ctx) {
@@ -396,7 +401,9 @@ class HandMove : public Primitive {
     return PrimitiveStatus::done();
   }
   bool close_;
-  std::vector<double> start_;
+  std::vector<HandJoint> joints_;
+  std::vector<double> qdot_, start_;
+  int lead_ = -1;
   double t_ = 0.0;
 };
 

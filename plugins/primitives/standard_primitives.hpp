@@ -18,9 +18,4 @@ std::unique_ptr<Primitive> make(const std::string& name);
 /// Registers the seven with their signatures (PrimitiveCatalog::standard()).
 void register_all(PluginRegistrar& registrar);
 
-/// The arm's reach from its base, metres (the LWR IV: about 0.8 m at the wrist).
-inline constexpr double kReach = 0.85;
-/// The pose arm_move(free) goes to: above the middle of the workspace.
-inline const Eigen::Vector3d kSafePosition{0.40, 0.0, 0.45};
-
 }  // namespace lam::primitives

@@ -9,17 +9,25 @@ namespace lam::sensors {
 
 namespace {
 
-/// Every finger's mean pad force over the threshold: the hand holds something (thesis 2.1.2.2).
-/// Once on, it stays on while two fingers still press with kRelease of the threshold: a fingertip
-/// that bounces as the grip settles, or the one that lifts off as a held bottle is tipped and its
-/// weight comes onto the other two, does not let go of it; one finger alone holds nothing. (The
-/// same forces give the same answer, so reading twice in a tick is harmless.)
+/// The hand holds something (thesis 2.1.2.2). With tactile pads: every finger's mean pad force
+/// over the threshold. Once on, it stays on while two fingers still press with kRelease of the
+/// threshold: a fingertip that bounces as the grip settles, or the one that lifts off as a held
+/// bottle is tipped and its weight comes onto the other two, does not let go of it; one finger
+/// alone holds nothing. A hand without pads (a parallel gripper) feels by its drives: it holds
+/// something when a finger drive pushes with more than the threshold yet has stopped short of the
+/// end it pushes towards, as a gripper's width stalls on an object. (The same readings give the
+/// same answer, so reading twice in a tick is harmless.)
 class Grasped : public Sensor {
  public:
   static constexpr double kRelease = 0.1;
   void configure(const RobotDecl& robot) override { threshold_ = robot.number("grasp_threshold", 0.5); }
   bool read(const ArmDriver&, const HandDriver& hand) const override {
-    const std::vector<double> means = finger_means(hand);
+    const std::vector<double> pads = hand.tactile();
+    if (pads.empty()) {
+      on_ = drive_stalled(hand, on_ ? kRelease * threshold_ : threshold_);
+      return on_;
+    }
+    const std::vector<double> means = finger_means(pads, hand.pad_fingers());
     const auto over = [&](double threshold) {
       return static_cast<std::size_t>(std::count_if(means.begin(), means.end(), [&](double m) { return m > threshold; }));
     };
@@ -28,9 +36,7 @@ class Grasped : public Sensor {
   }
 
  private:
-  static std::vector<double> finger_means(const HandDriver& hand) {
-    const auto pads = hand.tactile();
-    const auto fingers = hand.pad_fingers();
+  static std::vector<double> finger_means(const std::vector<double>& pads, const std::vector<int>& fingers) {
     std::map<int, std::pair<double, int>> sum;
     for (std::size_t i = 0; i < pads.size() && i < fingers.size(); ++i) {
       sum[fingers[i]].first += pads[i];
@@ -39,6 +45,19 @@ class Grasped : public Sensor {
     std::vector<double> means;
     for (const auto& [finger, s] : sum) means.push_back(s.first / s.second);
     return means;
+  }
+  /// A drive pushing harder than `threshold` and short of the end it pushes towards by more than
+  /// 2 mm (a sliding finger) or 0.05 rad (a turning one).
+  static bool drive_stalled(const HandDriver& hand, double threshold) {
+    const std::vector<HandJoint> joints = hand.joints();
+    const std::vector<double> q = hand.positions(), effort = hand.efforts();
+    for (std::size_t j = 0; j < joints.size() && j < q.size() && j < effort.size(); ++j) {
+      if (std::abs(effort[j]) <= threshold) continue;
+      const double margin = joints[j].kind == HandJoint::Kind::prismatic ? 0.002 : 0.05;
+      const double room = effort[j] > 0.0 ? joints[j].upper - q[j] : q[j] - joints[j].lower;
+      if (room > margin) return true;
+    }
+    return false;
   }
   double threshold_ = 0.5;
   mutable bool on_ = false;
@@ -65,7 +84,8 @@ std::unique_ptr<Sensor> make(const std::string& name) {
 }
 
 void register_all(PluginRegistrar& registrar) {
-  registrar.add(ComponentKind::sensor, "grasped", "mean tactile force of every finger over grasp_threshold; off when fewer than two fingers press",
+  registrar.add(ComponentKind::sensor, "grasped", "mean tactile force of every finger over grasp_threshold, off when fewer than two fingers press; "
+                "without tactile pads, a finger drive pushing over grasp_threshold and stalled short of its end",
                 [] { return make("grasped"); });
   registrar.add(ComponentKind::sensor, "contact_z", "external force along z over contact_threshold",
                 [] { return make("contact_z"); });

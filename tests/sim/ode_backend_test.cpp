@@ -119,13 +119,11 @@ GraspResult grasp_and_lift(World& w, const std::string& object, const std::strin
     at.position.z() = std::max(at.position.z(), bottom + *height);
   }
   move_to(b, at, 2.0, 0.5);
-  std::vector<double> close(7, 0.5);
-  close[0] = 0.0;
-  const std::vector<double> closing = w.program.program.robots.at("lwr_sdh").preshape_closing(preshape);
-  for (std::size_t j = 0; j < closing.size(); ++j) close[j] = 0.5 * closing[j];
-  b.hand().command_velocities(close);
+  std::vector<double> close = w.program.program.robots.at("lwr_sdh").closing(preshape, 7);
+  for (double& v : close) v *= 0.5;
+  b.hand().command_velocities(close, HandDriver::Motion::closing);
   for (int k = 0; k < 5000 && b.attached().empty(); ++k) b.step(sim::OdeBackend::kStep);
-  b.hand().command_velocities(std::vector<double>(7, 0.0));
+  b.hand().stop_fingers();
   GraspResult r;
   r.grasped = b.attached() == object;
   r.tactile = b.hand().tactile();
@@ -184,9 +182,9 @@ TEST(OdeObjects, ACupSetDownStaysUpright) {
   motion::Pose down = b.arm().pose();
   down.position += Eigen::Vector3d(0.0, 0.15, -0.095);
   move_to(b, down, 3.0, 0.5);
-  std::vector<double> open(7, -0.5);
-  open[0] = 0.0;
-  b.hand().command_velocities(open);
+  std::vector<double> open = w->program.program.robots.at("lwr_sdh").closing("power", 7);
+  for (double& v : open) v *= -0.5;
+  b.hand().command_velocities(open, HandDriver::Motion::opening);
   run(b, 1.5);
   motion::Pose up = b.arm().pose();
   up.position.z() += 0.15;
@@ -308,12 +306,11 @@ TEST(OdeHand, LiftsACuttingBoardByItsHandle) {
   move_to(b, at, 2.0, 0.5);
   at.position.z() = 0.035;  // the precision pinch's grasp height over the table
   move_to(b, at, 2.0, 0.5);
-  std::vector<double> close(7, 0.0);
-  const std::vector<double> closing = robot.preshape_closing("precision");
-  for (std::size_t j = 0; j < closing.size(); ++j) close[j] = 0.5 * closing[j];
-  b.hand().command_velocities(close);
+  std::vector<double> close = robot.closing("precision", 7);
+  for (double& v : close) v *= 0.5;
+  b.hand().command_velocities(close, HandDriver::Motion::closing);
   for (int k = 0; k < 5000 && b.attached().empty(); ++k) b.step(sim::OdeBackend::kStep);
-  b.hand().command_velocities(std::vector<double>(7, 0.0));
+  b.hand().stop_fingers();
   ASSERT_EQ(b.attached(), "board");
   at.position.z() += 0.2;
   move_to(b, at, 2.0, 2.0);
@@ -466,9 +463,15 @@ std::string model_error(const std::string& urdf) {
 TEST(RobotModel, BrokenModelsAreRefusedWithThePathAndTheElement) {
   EXPECT_THAT(model_error("<robot name=\"r\"><link name=\"a\"/>"), ::testing::HasSubstr("broken.urdf: not a valid URDF model"));
   EXPECT_THAT(model_error("<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/>"
+                          "<joint name=\"j\" type=\"floating\"><parent link=\"a\"/><child link=\"b\"/></joint></robot>"),
+              ::testing::HasSubstr("joint 'j': only revolute, prismatic and fixed joints are simulated"));
+  EXPECT_THAT(model_error("<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/>"
+                          "<joint name=\"j\" type=\"prismatic\"><parent link=\"a\"/><child link=\"b\"/></joint></robot>"),
+              ::testing::HasSubstr("not a valid URDF model"));  // urdfdom itself wants a prismatic joint's <limit>
+  EXPECT_THAT(model_error("<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/>"
                           "<joint name=\"j\" type=\"prismatic\"><parent link=\"a\"/><child link=\"b\"/>"
-                          "<limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint></robot>"),
-              ::testing::HasSubstr("joint 'j': only revolute and fixed joints are simulated"));
+                          "<limit lower=\"0.04\" upper=\"0\" effort=\"1\" velocity=\"1\"/></joint></robot>"),
+              ::testing::HasSubstr("joint 'j': <limit> lower 0.04 is above upper 0"));
   EXPECT_THAT(model_error("<robot name=\"r\"><link name=\"a\"><collision><geometry><mesh filename=\"x.stl\"/></geometry>"
                           "</collision></link></robot>"),
               ::testing::HasSubstr("link 'a': a <collision> must be a box, cylinder or sphere"));

@@ -50,7 +50,7 @@ expect run_ode_again    0 "poke: success in" -- "$lamrun" --out "$tmp/ode_poke2"
 expect same_seed_same_trace 0 "" -- cmp "$tmp/ode_poke/trace.csv" "$tmp/ode_poke2/trace.csv"
 printf 'import "std.act"\nscene far { robot lwr_sdh\n  object a : red_apple at (1.2, 0.3) }\ntask reach in far { poke(main = a) }\n' > "$tmp/far.act"
 printf 'robot r {\n  preshape = pinch(q = (0, 10) deg, close = (1, 2, 3))\n}\n' > "$tmp/preshape.act"
-expect check_preshape   1 "preshape.act:2:14: error: preshape 'pinch' needs q = \\(joint angles\\), and may have close" -- "$lamrun" check "$tmp/preshape.act"
+expect check_preshape   1 "preshape.act:2:14: error: preshape 'pinch' needs q = \\(joint positions: angles, or lengths for prismatic joints\\)" -- "$lamrun" check "$tmp/preshape.act"
 expect run_out_of_reach 1 "is out of reach: 1.24 m from the base" -- "$lamrun" --out "$tmp/far" "$tmp/far.act"
 # Thesis Table 2.6's actions on the simulation: success, and the SEC observed is the library's.
 for name in pick_and_place push_with_grasp push_by_holding poke put_on_top take_down push_apart push_together cut stir; do

@@ -38,11 +38,11 @@ struct World {
     }
   }
   void close_hand(double seconds = 1.0) {
-    backend.hand().command_velocities(std::vector<double>(7, 0.8));
+    backend.hand().command_velocities(std::vector<double>(7, 0.8), HandDriver::Motion::closing);
     for (int k = 0; k < static_cast<int>(seconds / kDt); ++k) backend.step(kDt);
   }
   void open_hand(double seconds = 1.0) {
-    backend.hand().command_velocities(std::vector<double>(7, -0.8));
+    backend.hand().command_velocities(std::vector<double>(7, -0.8), HandDriver::Motion::opening);
     for (int k = 0; k < static_cast<int>(seconds / kDt); ++k) backend.step(kDt);
   }
 };

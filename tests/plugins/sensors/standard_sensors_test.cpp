@@ -19,12 +19,29 @@ class FakeArm : public ArmDriver {
 
 class FakeHand : public HandDriver {
  public:
+  std::vector<HandJoint> joints() const override { return std::vector<HandJoint>(7, {"j", HandJoint::Kind::revolute, -1.57, 1.57, 1.0}); }
   std::vector<double> positions() const override { return std::vector<double>(7, 0.0); }
   void command_positions(const std::vector<double>&, double) override {}
-  void command_velocities(const std::vector<double>&) override {}
+  void command_velocities(const std::vector<double>&, Motion) override {}
+  void stop_fingers() override {}
+  std::vector<double> efforts() const override { return std::vector<double>(7, 0.0); }
   std::vector<double> tactile() const override { return pads; }
   std::vector<int> pad_fingers() const override { return {0, 0, 1, 1, 2, 2}; }
   std::vector<double> pads = std::vector<double>(6, 0.0);
+};
+
+/// A parallel gripper without pads: one drive (a mimic moves the other finger), 0–4 cm a finger.
+class FakeGripper : public HandDriver {
+ public:
+  std::vector<HandJoint> joints() const override { return {{"finger", HandJoint::Kind::prismatic, 0.0, 0.04, 0.05}}; }
+  std::vector<double> positions() const override { return {width}; }
+  void command_positions(const std::vector<double>&, double) override {}
+  void command_velocities(const std::vector<double>&, Motion) override {}
+  void stop_fingers() override {}
+  std::vector<double> efforts() const override { return {effort}; }
+  std::vector<double> tactile() const override { return {}; }
+  std::vector<int> pad_fingers() const override { return {}; }
+  double width = 0.04, effort = 0.0;
 };
 
 RobotDecl robot(double grasp, double contact) {
@@ -76,6 +93,27 @@ TEST(Sensors, ContactZIsTheExternalForceAlongZOverTheThreshold) {
   arm.force = {0.0, 0.0, -4.0};
   EXPECT_TRUE(contact->read(arm, hand));
   EXPECT_EQ(make("no_such_flag"), nullptr);
+}
+
+
+// A gripper without tactile pads holds something when its drive pushes and its fingers stalled
+// short of closing: pushing while open is nothing held, and neither is pushing on its own end.
+TEST(Sensors, AGripperWithoutPadsFeelsByItsDriveStallingShortOfItsEnd) {
+  auto grasped = make("grasped");
+  grasped->configure(robot(5.0, 3.0));
+  FakeArm arm;
+  FakeGripper hand;
+  EXPECT_FALSE(grasped->read(arm, hand));  // open, no force
+  hand.width = 0.02;
+  hand.effort = -60.0;  // closing (towards 0) and held up at 2 cm a finger: a 4 cm object
+  EXPECT_TRUE(grasped->read(arm, hand));
+  hand.effort = -1.0;  // the squeeze eases, still over a tenth of the threshold
+  EXPECT_TRUE(grasped->read(arm, hand));
+  hand.effort = -0.2;
+  EXPECT_FALSE(grasped->read(arm, hand));
+  hand.width = 0.0005;
+  hand.effort = -60.0;  // closed on nothing: the drive pushes on its own stop
+  EXPECT_FALSE(grasped->read(arm, hand));
 }
 
 }  // namespace

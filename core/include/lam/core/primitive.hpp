@@ -27,7 +27,7 @@ struct ParamSpec {
   std::string name;
   ParamKind kind = ParamKind::quantity;
   Dimension dimension = Dimension::none;
-  std::size_t size = 3;              ///< for vectors
+  std::size_t size = 3;              ///< for vectors; 0: any length
   std::vector<std::string> choices;  ///< for symbols and roles
   std::optional<Value> default_value;
   bool required = false;

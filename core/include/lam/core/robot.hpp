@@ -1,6 +1,8 @@
 #pragma once
-// A robot declaration (`robot lwr_sdh { … }`): which arm and hand plugins, where the base is,
-// the preshapes, the detection thresholds D_ij of thesis Table 2.3 and the controller gains.
+// A robot declaration (`robot lwr_sdh { … }`): which arm and hand plugins and models, what the
+// hand is (fingers, tactile pads), where the base is, the grasp types' preshapes and closing, the
+// start pose and posture, the reach, the detection thresholds D_ij of thesis Table 2.3 and the
+// controller gains (docs/robots.md).
 
 #include <span>
 #include <optional>
@@ -35,9 +37,25 @@ struct RobotDecl {
   /// How the joints move when the hand grasps from that preshape: a relative speed per joint
   /// (`close = (…)`); empty when the preshape does not say (then every finger joint closes alike).
   std::vector<double> preshape_closing(std::string_view name) const;
+  /// The relative speed of each of `joints` hand joints when the hand closes from that preshape:
+  /// its `close = (…)`, joints it leaves out at 0; every joint at 1 when it does not say.
+  std::vector<double> closing(std::string_view name, std::size_t joints) const;
   /// The height above an object's bottom at which the grasp centre takes it from above
   /// (`height = …`): for flat objects, so that the fingertips clear what the object lies on.
   std::optional<double> preshape_height(std::string_view name) const;
+  /// Where the tool centre point starts and rests, from the base (`start = (…)`).
+  Eigen::Vector3d start() const { return vector3("start", kDefaultStart); }
+  /// How far from the base, horizontally, the hand can go (`reach = …`).
+  double reach() const { return number("reach", kDefaultReach); }
+  static inline const Eigen::Vector3d kDefaultStart{0.40, 0.0, 0.45};
+  static constexpr double kDefaultReach = 0.85;
+  /// The number of fingers the hand declares (`hand = NAME(…, fingers = 3)`); 0 when it does not.
+  int fingers() const;
+  /// Whether the hand declares tactile pads (`tactile = pads`) or none (`tactile = none`); unset
+  /// when it does not say.
+  std::optional<bool> tactile() const;
+  /// The arm's preferred joint angles (`posture = (…)`); empty when not set.
+  std::vector<double> posture() const;
   /// A text property naming a file (a URDF), resolved against source_dir; empty when not set.
   std::string model_path(std::string_view component) const;
 };
