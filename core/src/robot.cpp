@@ -17,8 +17,8 @@ std::span<const ParamSpec> robot_property_specs() {
   using D = Dimension;
   static const std::vector<ParamSpec> kProps = [] {
     std::vector<ParamSpec> p{
-        spec("arm", K::call, D::none, "the arm driver plugin and its settings: kuka_lwr4(…)"),
-        spec("hand", K::call, D::none, "the hand driver plugin and its settings: schunk_sdh2(…)"),
+        spec("arm", K::call, D::none, "the arm: its plugin name and model, NAME(urdf = \"…\")"),
+        spec("hand", K::call, D::none, "the hand: NAME(urdf = \"…\", fingers = N, tactile = pads | none)"),
         spec("base", K::vector, D::length, "the arm base in the world frame"),
         spec("tcp", K::vector, D::length, "the tool centre point (the grasp centre) from the arm's flange, flange frame"),
         spec("start", K::vector, D::length, "where the tool centre point starts and rests, from the base, the hand pointing down"),

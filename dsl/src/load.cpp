@@ -96,7 +96,7 @@ class Loader {
   LoadResult finish() {
     LoadResult result;
     for (ParsedFile* f : order_) result.program.files.push_back(f->source->path());
-    lower(order_, options_.primitives, result.program);
+    lower(order_, options_.primitives, result.program, options_.robot);
     result.diagnostics = sorted(std::move(diagnostics_));
     return result;
   }

@@ -138,7 +138,8 @@ bool uses_goal(const ActionDef& action) {
 
 class Lowerer {
  public:
-  Lowerer(const PrimitiveCatalog& primitives, Program& program) : primitives_(primitives), p_(program) {}
+  Lowerer(const PrimitiveCatalog& primitives, Program& program, std::string robot)
+      : primitives_(primitives), p_(program), robot_override_(std::move(robot)) {}
 
   void run(const std::vector<ParsedFile*>& files) {
     // Names of items that failed to parse: references to them are not reported again.
@@ -802,14 +803,16 @@ class Lowerer {
   /// hand_preshape() the `grasp` of the class of the object the hand takes.
   void check_preshapes(ErrorHandler& h, const ast::Invocation& inv, const ActionDef& action, const Scene& scene,
                        const Invocation& bound) {
-    if (!scene.robot) return;
-    const RobotDecl& robot = p_.robots.at(*scene.robot);
+    const std::string robot_name = !robot_override_.empty() && p_.robots.count(robot_override_) ? robot_override_ : scene.robot.value_or("");
+    if (robot_name.empty()) return;
+    const RobotDecl& robot = p_.robots.at(robot_name);
     const std::vector<std::string> shapes = robot.preshapes();
     std::set<std::string> reported;
     auto require = [&](const std::string& shape, const std::string& why) {
       if (std::find(shapes.begin(), shapes.end(), shape) != shapes.end() || !reported.insert(shape).second) return;
-      h.error(h.where(inv.action), fmt::format("{} {} preshape '{}', which robot {} does not declare{}", action.id,
-                                               why, shape, robot.name, did_you_mean(shape, shapes)));
+      h.error(h.where(inv.action), fmt::format("{} {} grasp type '{}', which robot {} does not declare (it has {}){}",
+                                               action.id, why, shape, robot.name, fmt::join(shapes, ", "),
+                                               did_you_mean(shape, shapes)));
     };
     for (const auto& step : action.steps) {
       for (const PrimitiveCall& c : step) {
@@ -958,6 +961,7 @@ class Lowerer {
 
   const PrimitiveCatalog& primitives_;
   Program& p_;
+  std::string robot_override_;  ///< --robot: tasks are checked against it, whatever their scene names
   std::map<std::string, Definition> classes_seen_, robots_seen_, actions_seen_, scenes_seen_, tasks_seen_, goals_seen_;
   std::set<std::string> broken_actions_, broken_classes_, broken_robots_, broken_scenes_;
   std::map<std::string, std::set<std::string>> broken_objects_;  // by scene
@@ -965,8 +969,9 @@ class Lowerer {
 
 }  // namespace
 
-void lower(const std::vector<ParsedFile*>& files, const PrimitiveCatalog& primitives, Program& program) {
-  Lowerer(primitives, program).run(files);
+void lower(const std::vector<ParsedFile*>& files, const PrimitiveCatalog& primitives, Program& program,
+           const std::string& robot) {
+  Lowerer(primitives, program, robot).run(files);
 }
 
 }  // namespace lam::dsl

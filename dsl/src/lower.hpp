@@ -21,6 +21,9 @@ struct ParsedFile {
 
 /// Lowers every file's items into `program`, in dependency order of kinds (classes, robots,
 /// actions, scenes, tasks, goals) so that a name may be used before the item that defines it.
-void lower(const std::vector<ParsedFile*>& files, const PrimitiveCatalog& primitives, Program& program);
+/// `robot`, when not empty, is the robot every task is checked against whatever its scene names
+/// (`--robot`).
+void lower(const std::vector<ParsedFile*>& files, const PrimitiveCatalog& primitives, Program& program,
+           const std::string& robot = {});
 
 }  // namespace lam::dsl

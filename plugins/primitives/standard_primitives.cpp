@@ -365,8 +365,9 @@ class HandPreshape : public Primitive {
 };
 
 /// Closes (grasp) or opens (release) the fingers by velocity until the sensors say so. Each joint
-/// moves as the preshape in use says it closes (the SDH-2's pinch turns its proximal joints in and
-/// its distal ones out, so the fingertips meet level; a parallel gripper's fingers slide together);
+/// moves as the preshape in use says it closes (a three-finger hand's pinch may turn its proximal
+/// joints in and its distal ones out, so the fingertips meet level; a parallel gripper's fingers
+/// slide together);
 /// the leading joint tells how far the hand has gone.
 class HandMove : public Primitive {
  public:

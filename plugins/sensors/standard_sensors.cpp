@@ -20,7 +20,16 @@ namespace {
 class Grasped : public Sensor {
  public:
   static constexpr double kRelease = 0.1;
-  void configure(const RobotDecl& robot) override { threshold_ = robot.number("grasp_threshold", 0.5); }
+  void configure(const RobotDecl& robot) override {
+    threshold_ = robot.number("grasp_threshold", 0.5);
+    // Which way each joint closes: the way most of the robot's grasp types close it.
+    closing_.clear();
+    for (const std::string& shape : robot.preshapes()) {
+      const std::vector<double> c = robot.preshape_closing(shape);
+      if (closing_.size() < c.size()) closing_.resize(c.size(), 0.0);
+      for (std::size_t j = 0; j < c.size(); ++j) closing_[j] += c[j];
+    }
+  }
   bool read(const ArmDriver&, const HandDriver& hand) const override {
     const std::vector<double> pads = hand.tactile();
     if (pads.empty()) {
@@ -46,13 +55,15 @@ class Grasped : public Sensor {
     for (const auto& [finger, s] : sum) means.push_back(s.first / s.second);
     return means;
   }
-  /// A drive pushing harder than `threshold` and short of the end it pushes towards by more than
-  /// 2 mm (a sliding finger) or 0.05 rad (a turning one).
-  static bool drive_stalled(const HandDriver& hand, double threshold) {
+  /// A drive pushing the way it closes, harder than `threshold`, and short of the end it pushes
+  /// towards by more than 2 mm (a sliding finger) or 0.05 rad (a turning one). (A drive that holds
+  /// a preshape against a push from outside pushes the other way: it holds nothing.)
+  bool drive_stalled(const HandDriver& hand, double threshold) const {
     const std::vector<HandJoint> joints = hand.joints();
     const std::vector<double> q = hand.positions(), effort = hand.efforts();
     for (std::size_t j = 0; j < joints.size() && j < q.size() && j < effort.size(); ++j) {
-      if (std::abs(effort[j]) <= threshold) continue;
+      const double closes = j < closing_.size() ? closing_[j] : 1.0;
+      if (std::abs(effort[j]) <= threshold || effort[j] * closes <= 0.0) continue;
       const double margin = joints[j].kind == HandJoint::Kind::prismatic ? 0.002 : 0.05;
       const double room = effort[j] > 0.0 ? joints[j].upper - q[j] : q[j] - joints[j].lower;
       if (room > margin) return true;
@@ -60,6 +71,7 @@ class Grasped : public Sensor {
     return false;
   }
   double threshold_ = 0.5;
+  std::vector<double> closing_;  ///< per joint: positive when it closes towards its upper end
   mutable bool on_ = false;
 };
 

@@ -27,7 +27,7 @@ expect() {  # expect NAME EXIT_CODE PATTERN -- COMMAND...
 printf 'action a {\n  roles manipulator, mian\n}\n' > "$tmp/bad.act"
 expect check_error      1 "^$tmp/bad.act:2:22: error: unknown role 'mian' \(did you mean 'main'\?\)" -- "$lamrun" check "$tmp/bad.act"
 expect check_caret      1 "^                     \^$" -- "$lamrun" check "$tmp/bad.act"
-expect check_library    0 "^ok: 6 files, 31 actions" -- "$lamrun" check actions/std.act
+expect check_library    0 "^ok: 7 files, 31 actions" -- "$lamrun" check actions/std.act
 expect check_examples   0 "^ok:" -- "$lamrun" check examples/chained.act
 expect check_missing    1 "nowhere.act: error: cannot open the file" -- "$lamrun" check "$tmp/nowhere.act"
 expect list             0 "put_on_top +Put on top" -- "$lamrun" list
@@ -111,6 +111,37 @@ for example in examples/benchmarks/*.act; do
   name=$(basename "$example" .act)
   expect "benchmark_$name" 0 ": success in" -- "$lamrun" --backend kinematic --out "$tmp/bench/$name" "$example"
 done
+# The second standard robot runs the same files with no edit (--robot panda). In the simulation,
+# the Table 2.6 actions its gripper can do succeed with their SECs (docs/robots.md has the table,
+# and why 8 cm apples do not fit an 8 cm gripper); on the kinematic backend all of them.
+for name in cut poke push_by_holding push_with_grasp put_on_top stir take_down; do
+  expect "panda_ode_$name" 0 "$name: success in" -- "$lamrun" --robot panda --out "$tmp/panda/$name" "examples/benchmarks/$name.act"
+done
+expect panda_ode_secs   0 "^7$" -- bash -c "grep -l '\"sec_match\": true' $tmp/panda/*/report.json | wc -l"
+expect panda_ode_trace  0 "^t,.*,hand_q0,grasped," -- head -1 "$tmp/panda/cut/trace.csv"
+for example in examples/benchmarks/*.act; do
+  name=$(basename "$example" .act)
+  expect "panda_kinematic_$name" 0 ": success in" -- "$lamrun" --backend kinematic --robot panda --out "$tmp/panda_k/$name" "$example"
+done
+# A robot that lacks a grasp type an action needs is refused by check and by a run, naming both.
+cat > "$tmp/clamp.act" <<EOF
+import "std.act"
+robot clamp {
+  arm  = franka_panda(urdf = "$PWD/robots/franka_panda/panda.urdf")
+  hand = franka_hand(urdf = "$PWD/robots/franka_hand/hand.urdf", fingers = 2, tactile = none)
+  preshape = power(q = (4 cm), close = (-1))
+}
+scene desk { robot lwr_sdh
+  object apple1 : red_apple at (0.5, 0.0) }
+task t in desk { poke(main = apple1) }
+EOF
+expect check_scene_robot 0 "^ok:" -- "$lamrun" check "$tmp/clamp.act"
+expect check_robot_lacks_grasp 1 "clamp.act:9:18: error: poke uses grasp type 'point', which robot clamp does not declare \(it has power\)" -- "$lamrun" check --robot clamp "$tmp/clamp.act"
+expect run_robot_lacks_grasp 2 "poke uses grasp type 'point', which robot clamp does not declare" -- "$lamrun" --robot clamp "$tmp/clamp.act"
+expect check_unknown_robot 2 "no robot 'nosuch' is declared" -- "$lamrun" check --robot nosuch "$tmp/clamp.act"
+printf 'import "std.act"\nrobot r { hand = h(urdf = "h.urdf", fingers = 2.5, touch = pads) }\n' > "$tmp/hand_settings.act"
+expect check_hand_settings 1 "hand_settings.act:2:37: error: 'fingers' must be a whole number" -- "$lamrun" check "$tmp/hand_settings.act"
+expect check_hand_unknown  1 "unknown setting 'touch' of the hand; it takes urdf, fingers, tactile" -- "$lamrun" check "$tmp/hand_settings.act"
 # Every library action has an example (the benchmarks, or examples/library/) that runs to Success
 # without a recovery and with the SEC it defines.
 for example in examples/library/*.act; do
@@ -125,7 +156,7 @@ else echo "ok   library_examples"; fi
 
 # The examples in the README and the language guide are real, checked files.
 sed -n '/^import "std.act"/,/^task tap_it/p' README.md > "$tmp/readme.act"
-expect readme_example   0 "^ok: 7 files, 32 actions" -- "$lamrun" check "$tmp/readme.act"
+expect readme_example   0 "^ok: 8 files, 32 actions" -- "$lamrun" check "$tmp/readme.act"
 sed -n '/^action put_on_top "Put on top" aka place_on/,/^}/p' docs/dsl.md > "$tmp/dsl_action.act"
 expect dsl_md_action    0 "^ok: 1 file, 1 actions" -- "$lamrun" check "$tmp/dsl_action.act"
 

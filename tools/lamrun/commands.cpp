@@ -18,6 +18,7 @@ dsl::LoadOptions load_options(const CommonOptions& options, bool with_std, const
   dsl::LoadOptions out;
   out.act_path.insert(out.act_path.begin(), options.act_path.begin(), options.act_path.end());
   out.with_std = with_std;
+  out.robot = options.robot;
   // Calls are checked against the standard seven and whatever the plugins found provide.
   const PrimitiveCatalog found = plugins.primitives();
   for (const std::string& name : found.names()) out.primitives.add(*found.find(name));
@@ -91,6 +92,10 @@ void print_category(const Ontology& ontology, const CategoryNode& node, std::vec
 int check(const std::vector<std::filesystem::path>& files, const CommonOptions& options) {
   const dsl::LoadResult result = dsl::load_files(files, load_options(options, false));
   print_diagnostics(result.diagnostics);
+  if (!options.robot.empty() && dsl::error_count(result.diagnostics) == 0 && !result.program.robots.count(options.robot)) {
+    std::cerr << fmt::format("lamrun check: no robot '{}' is declared (import \"std.act\" for the standard robots)\n", options.robot);
+    return 2;
+  }
   const std::size_t errors = dsl::error_count(result.diagnostics);
   if (errors) {
     std::cerr << fmt::format("lamrun check: {} error{}\n", errors, errors == 1 ? "" : "s");

@@ -15,6 +15,7 @@ struct CommonOptions {
   std::vector<std::filesystem::path> act_path;     ///< --act-path, searched before LAM_ACT_PATH
   std::vector<std::filesystem::path> plugin_path;  ///< --plugin-path, searched before LAM_PLUGIN_PATH
   bool quiet = false;
+  std::string robot;  ///< --robot: the robot a task runs on (and is checked against), whatever its scene names
 };
 
 /// How .act files are loaded: the --act-path folders first, and the primitives the plugins provide.
@@ -28,7 +29,6 @@ int fsm(const std::string& action, bool dot, const std::vector<std::filesystem::
 /// The options only a run uses.
 struct RunOptions {
   std::string backend = "ode";
-  std::string robot;  ///< --robot: the robot when the scene names none
   std::string out;    ///< --out; default lam-out/<task>-<timestamp>/
   unsigned seed = 1;
   bool seed_given = false;

@@ -41,7 +41,8 @@ int main(int argc, char** argv) {
     cmd.add_option("--seed", run_options.seed, "random seed of a run (default: the scene's seed, else 1)");
     cmd.add_option("--backend", run_options.backend, "the world a run acts in: ode, or kinematic for fast dry runs")
         ->capture_default_str();
-    cmd.add_option("--robot", run_options.robot, "the robot, when the scene names none")->type_name("NAME");
+    cmd.add_option("--robot", common.robot, "the robot a task runs on (and check checks it against), whatever the "
+                                            "scene names (std.act declares the standard robots: docs/robots.md)")->type_name("NAME");
     cmd.add_flag("--json", run_options.json, "progress of a run as JSON lines");
   };
   add_common(app);

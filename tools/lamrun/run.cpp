@@ -108,7 +108,7 @@ int run(const std::filesystem::path& file, const std::string& task_name, const C
     return 2;
   }
   const Scene& scene = program.scenes.at(task->scene);
-  const std::string robot_name = !run_options.robot.empty() ? run_options.robot : scene.robot.value_or("");
+  const std::string robot_name = !options.robot.empty() ? options.robot : scene.robot.value_or("");
   if (robot_name.empty()) {
     std::cerr << fmt::format("lamrun: scene {} has no robot; add `robot NAME` to it or pass --robot NAME\n", scene.name);
     return 2;

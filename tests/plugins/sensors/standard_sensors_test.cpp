@@ -100,7 +100,10 @@ TEST(Sensors, ContactZIsTheExternalForceAlongZOverTheThreshold) {
 // short of closing: pushing while open is nothing held, and neither is pushing on its own end.
 TEST(Sensors, AGripperWithoutPadsFeelsByItsDriveStallingShortOfItsEnd) {
   auto grasped = make("grasped");
-  grasped->configure(robot(5.0, 3.0));
+  RobotDecl gripper = robot(5.0, 3.0);
+  gripper.properties.emplace_back("preshape", Value{CallBox(Call{"power", {{"q", Value{Vector{{Quantity{0.04, Dimension::length}}}}},
+                                                                         {"close", Value{Vector{{Quantity{-1.0, Dimension::none}}}}}}})});
+  grasped->configure(gripper);
   FakeArm arm;
   FakeGripper hand;
   EXPECT_FALSE(grasped->read(arm, hand));  // open, no force
@@ -113,6 +116,9 @@ TEST(Sensors, AGripperWithoutPadsFeelsByItsDriveStallingShortOfItsEnd) {
   EXPECT_FALSE(grasped->read(arm, hand));
   hand.width = 0.0005;
   hand.effort = -60.0;  // closed on nothing: the drive pushes on its own stop
+  EXPECT_FALSE(grasped->read(arm, hand));
+  hand.width = 0.03;
+  hand.effort = 60.0;  // an open preshape held against an object pushing a finger in
   EXPECT_FALSE(grasped->read(arm, hand));
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// A robot declaration (`robot lwr_sdh { … }`): which arm and hand plugins and models, what the
+// A robot declaration (`robot NAME { … }`): which arm and hand plugins and models, what the
 // hand is (fingers, tactile pads), where the base is, the grasp types' preshapes and closing, the
 // start pose and posture, the reach, the detection thresholds D_ij of thesis Table 2.3 and the
 // controller gains (docs/robots.md).

@@ -11,7 +11,7 @@
 namespace lam {
 
 /// The distance thresholds D_ij of Table 2.3 (metres). They belong to the robot's configuration
-/// (robots/*.act: d11, d21, …); the defaults are lwr_sdh's.
+/// (robots/*.act: d11, d21, …); the defaults are the standard robots'.
 struct RuleThresholds {
   double d11 = 0.06, d21 = 0.08;
   double d51 = 0.01, d52 = 0.20;

@@ -20,6 +20,9 @@ struct LoadOptions {
   PrimitiveCatalog primitives = PrimitiveCatalog::standard();
   /// Also load `std.act` (the whole library) before the given files.
   bool with_std = false;
+  /// The robot every task is checked against (its grasp types), whatever its scene names
+  /// (`--robot`); empty: the scene's.
+  std::string robot;
   /// Follow `import` statements (off for fuzzing: an import then is an error).
   bool follow_imports = true;
 

@@ -1,0 +1,156 @@
+// The second standard robot, the Franka Emika Panda with the Franka Hand: its models say what the
+// published data say, it holds itself up and grips in the simulation through the same drivers and
+// sensors as any hand, and nothing outside robots/ knows it (docs/robots.md).
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "lam/dsl/load.hpp"
+#include "ode_backend.hpp"
+#include "robot_model.hpp"
+#include "standard_sensors.hpp"
+
+namespace lam {
+namespace {
+
+std::string source(const std::string& path) { return std::string(LAM_SOURCE_DIR) + "/" + path; }
+
+TEST(PandaModel, JointsHaveThePublishedLimitsAndTheFlangeIsWhereTheDhParametersPutIt) {
+  const sim::RobotModel m = sim::RobotModel::load(source("robots/franka_panda/panda.urdf"));
+  ASSERT_EQ(m.actuated().size(), 7u);
+  const double lower[7] = {-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973};
+  const double upper[7] = {2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973};
+  const double speed[7] = {2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61};
+  const double torque[7] = {87, 87, 87, 87, 12, 12, 12};
+  double mass = 0.0;
+  for (std::size_t k = 0; k < 7; ++k) {
+    const sim::ModelJoint& j = m.links[m.actuated()[k]].joint;
+    EXPECT_EQ(j.type, sim::ModelJoint::Type::revolute) << j.name;
+    EXPECT_DOUBLE_EQ(j.lower, lower[k]) << j.name;
+    EXPECT_DOUBLE_EQ(j.upper, upper[k]) << j.name;
+    EXPECT_DOUBLE_EQ(j.velocity, speed[k]) << j.name;
+    EXPECT_DOUBLE_EQ(j.effort, torque[k]) << j.name;
+  }
+  for (const sim::ModelLink& l : m.links) mass += l.mass;
+  EXPECT_NEAR(mass, 16.06, 0.01);  // links 1–7 as identified by Gaz et al. (2019)
+  // At q = 0 the flange stands at (a4 + a5 + a7, 0, d1 + d3 + d5 − d_F) = (0.088, 0, 0.926).
+  const auto pose = m.forward(Eigen::Isometry3d::Identity(), std::vector<double>(7, 0.0));
+  const Eigen::Vector3d flange = pose[m.find("panda_link8")].translation();
+  EXPECT_NEAR(flange.x(), 0.088, 1e-9);
+  EXPECT_NEAR(flange.y(), 0.0, 1e-9);
+  EXPECT_NEAR(flange.z(), 0.926, 1e-9);
+  // Joint 4 bent to -90° folds the forearm forward; the product of the modified DH transforms
+  // (Craig: Rx(α_{i-1}) Tx(a_{i-1}) Rz(θ_i) Tz(d_i)) puts the flange at (0.3595, 0, 0.6435).
+  std::vector<double> q(7, 0.0);
+  q[3] = -M_PI / 2;
+  const Eigen::Vector3d bent = m.forward(Eigen::Isometry3d::Identity(), q)[m.find("panda_link8")].translation();
+  EXPECT_NEAR(bent.x(), 0.3595, 1e-6);
+  EXPECT_NEAR(bent.y(), 0.0, 1e-6);
+  EXPECT_NEAR(bent.z(), 0.6435, 1e-6);
+}
+
+TEST(FrankaHand, TwoFingersSlideFromTheMiddleOnOneDrive) {
+  const sim::RobotModel m = sim::RobotModel::load(source("robots/franka_hand/hand.urdf"));
+  ASSERT_EQ(m.actuated().size(), 1u);  // the right finger mimics the left
+  const sim::ModelJoint& drive = m.links[m.actuated()[0]].joint;
+  EXPECT_EQ(drive.type, sim::ModelJoint::Type::prismatic);
+  EXPECT_DOUBLE_EQ(drive.lower, 0.0);
+  EXPECT_DOUBLE_EQ(drive.upper, 0.04);
+  EXPECT_DOUBLE_EQ(drive.effort, 70.0);
+  const auto pose = m.forward(Eigen::Isometry3d::Identity(), {0.03});
+  EXPECT_NEAR(pose[m.find("panda_leftfinger")].translation().y(), 0.03, 1e-12);
+  EXPECT_NEAR(pose[m.find("panda_rightfinger")].translation().y(), -0.03, 1e-12);
+  EXPECT_NEAR(pose[m.find("panda_leftfinger")].translation().z(), 0.0584, 1e-12);
+}
+
+struct PandaWorld {
+  dsl::LoadResult program;
+  sim::OdeBackend backend;
+  const RobotDecl* robot = nullptr;
+};
+
+std::unique_ptr<PandaWorld> panda_world(const std::string& items) {
+  auto w = std::make_unique<PandaWorld>();
+  dsl::LoadOptions options;
+  options.act_path = {source("actions"), source("robots")};
+  w->program = dsl::load_source("import \"std.act\"\nscene s {\n  robot panda\n" + items + "\n}\n", "panda.act", options);
+  if (!w->program.ok()) throw std::runtime_error("the scene does not load");
+  const dsl::Program& p = w->program.program;
+  w->robot = &p.robots.at("panda");
+  w->backend.load({&p.scenes.at("s"), &p.classes, w->robot, 1});
+  return w;
+}
+
+void move_to(sim::OdeBackend& b, const Eigen::Vector3d& to, double seconds) {
+  const motion::Pose from = b.arm().pose();
+  const int n = static_cast<int>(seconds / sim::OdeBackend::kStep);
+  for (int k = 1; k <= n; ++k) {
+    motion::Pose p = from;
+    p.position = from.position + (to - from.position) * std::min(1.0, 1.5 * k / n);
+    b.arm().command_pose(p);
+    b.step(sim::OdeBackend::kStep);
+  }
+}
+
+TEST(OdePanda, StartsWhereItsDeclarationSaysAndHoldsStill) {
+  auto w = panda_world("");
+  const motion::Pose start = w->backend.arm().pose();
+  EXPECT_LT((start.position - w->robot->start()).norm(), 0.005);
+  for (int k = 0; k < 3000; ++k) w->backend.step(sim::OdeBackend::kStep);
+  EXPECT_LT((w->backend.arm().pose().position - start.position).norm(), 0.005);
+  // The hand reports its one drive and no tactile pads.
+  ASSERT_EQ(w->backend.hand().joints().size(), 1u);
+  EXPECT_EQ(w->backend.hand().joints()[0].kind, HandJoint::Kind::prismatic);
+  EXPECT_TRUE(w->backend.hand().tactile().empty());
+}
+
+// The gripper closes on a 5 cm cube, stalls at 2.5 cm a finger, the drive pushes the way it
+// closes and 'grasped' (by the drive, not pads) turns on; the cube comes up with the hand.
+TEST(OdePanda, TheGripperStallsOnACubeFeelsItByItsDriveAndLiftsIt) {
+  auto w = panda_world("object c : small_cube at (0.5, 0.1)");
+  sim::OdeBackend& b = w->backend;
+  auto grasped = sensors::make("grasped");
+  grasped->configure(*w->robot);
+  b.hand().command_positions(w->robot->preshape("power"), 1.0);
+  move_to(b, {0.5, 0.1, 0.12}, 2.0);
+  move_to(b, {0.5, 0.1, 0.026}, 2.0);
+  EXPECT_FALSE(grasped->read(b.arm(), b.hand()));
+  std::vector<double> close = w->robot->closing("power", 1);
+  close[0] *= 0.5;
+  b.hand().command_velocities(close, HandDriver::Motion::closing);
+  for (int k = 0; k < 3000 && !grasped->read(b.arm(), b.hand()); ++k) b.step(sim::OdeBackend::kStep);
+  ASSERT_TRUE(grasped->read(b.arm(), b.hand()));
+  EXPECT_NEAR(b.hand().positions()[0], 0.025, 0.003);
+  EXPECT_LT(b.hand().efforts()[0], 0.0);
+  b.hand().stop_fingers();
+  move_to(b, {0.5, 0.1, 0.15}, 2.0);
+  EXPECT_EQ(b.attached(), "c");
+  EXPECT_GT(b.object_pose("c")->position.z(), 0.12);
+  EXPECT_TRUE(grasped->read(b.arm(), b.hand()));
+}
+
+// The robot is a drop-in: core, the language, the plugins and the tools name no robot, hand,
+// or robot part; everything a robot is lives in robots/ (its URDF and its declaration).
+TEST(Embodiment, CoreTheLanguageThePluginsAndTheToolsNameNoRobot) {
+  const std::regex robot_words("sdh|schunk|lwr|kuka|panda|franka", std::regex::icase);
+  int files = 0;
+  for (const char* dir : {"core", "dsl", "plugins", "tools"}) {
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(source(dir))) {
+      const std::string ext = entry.path().extension().string();
+      if (!entry.is_regular_file() || (ext != ".cpp" && ext != ".hpp" && ext != ".txt")) continue;
+      ++files;
+      std::ifstream in(entry.path());
+      std::string line;
+      for (int n = 1; std::getline(in, line); ++n)
+        EXPECT_FALSE(std::regex_search(line, robot_words)) << entry.path().string() << ":" << n << ": " << line;
+    }
+  }
+  EXPECT_GT(files, 50);
+}
+
+}  // namespace
+}  // namespace lam
