@@ -18,14 +18,14 @@ struct World {
   lam::sim::OdeBackend backend;
 };
 
-std::unique_ptr<World> world(const std::string& items) {
+std::unique_ptr<World> world(const std::string& items, const std::string& robot = "lwr_sdh") {
   auto w = std::make_unique<World>();
   lam::dsl::LoadOptions options;
   options.act_path = {std::string(LAM_SOURCE_DIR) + "/actions", std::string(LAM_SOURCE_DIR) + "/robots"};
-  w->program = lam::dsl::load_source("import \"std.act\"\nscene s {\n  robot lwr_sdh\n" + items + "\n}\n", "bench.act", options);
+  w->program = lam::dsl::load_source("import \"std.act\"\nscene s {\n  robot " + robot + "\n" + items + "\n}\n", "bench.act", options);
   if (!w->program.ok()) throw std::runtime_error("the benchmark scene does not load");
   const auto& p = w->program.program;
-  w->backend.load({&p.scenes.at("s"), &p.classes, &p.robots.at("lwr_sdh"), 1});
+  w->backend.load({&p.scenes.at("s"), &p.classes, &p.robots.at(robot), 1});
   return w;
 }
 
@@ -53,6 +53,13 @@ void BM_ArmAlone(benchmark::State& state) {
   simulate(state, *w);
 }
 BENCHMARK(BM_ArmAlone)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+// The second standard robot: the Panda and the Franka Hand (10 bodies, 7 hinges, 2 sliders).
+void BM_PandaArmAlone(benchmark::State& state) {
+  auto w = world("", "panda");
+  simulate(state, *w);
+}
+BENCHMARK(BM_PandaArmAlone)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
 // The salad's objects (thesis 2.4.3): cucumber on the table, cutting board, knife, bowl with a
 // cube in it, bottle, spoon, and the hand holding an apple.
