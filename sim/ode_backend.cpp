@@ -1096,6 +1096,35 @@ struct OdeBackend::World {
     return it == object_index.end() || objects[it->second].removed ? nullptr : &objects[it->second];
   }
 
+  /// What an object rests on: the object that holds it up hardest (from the contacts); for a
+  /// liquid, what most of its particles are in or rest on.
+  std::optional<std::string> support_of(const std::string& object) const {
+    const Object* o = find(object);
+    if (!o) return std::nullopt;
+    if (!o->particles.empty()) {
+      // A liquid is held by what most of its particles are in, or rest on past the other particles.
+      std::map<int, int> votes;
+      for (int p : o->particles) {
+        int holder = -1;
+        for (std::size_t v = 0; v < objects.size() && holder < 0; ++v)
+          if (inside(objects[v], vec(dBodyGetPosition(objects[p].body)))) holder = static_cast<int>(v);
+        for (int at = p, hops = 0; holder < 0 && hops < 64; ++hops) {
+          auto it = support.find(at);
+          if (it == support.end()) break;
+          if (objects[it->second].liquid < 0) holder = it->second;
+          at = it->second;
+        }
+        if (holder >= 0) ++votes[holder];
+      }
+      if (votes.empty()) return std::nullopt;
+      const auto most = std::max_element(votes.begin(), votes.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+      return objects[most->first].name;
+    }
+    auto it = support.find(static_cast<int>(o - objects.data()));
+    if (it == support.end()) return std::nullopt;
+    return objects[it->second].name;
+  }
+
   // ---- drivers
 
   class Arm : public ArmDriver {
@@ -1193,6 +1222,7 @@ struct OdeBackend::World {
       }
       return out;
     }
+    std::optional<std::string> support_of(const std::string& object) const override { return w_.support_of(object); }
     double surface_distance(const std::string& a, const std::string& b) const override {
       const Object* x = w_.find(a);
       const Object* y = w_.find(b);
@@ -1295,32 +1325,7 @@ std::vector<std::string> OdeBackend::objects() const {
   return out;
 }
 
-std::optional<std::string> OdeBackend::support_of(const std::string& object) const {
-  const World::Object* o = world_->find(object);
-  if (!o) return std::nullopt;
-  if (!o->particles.empty()) {
-    // A liquid is held by what most of its particles are in, or rest on past the other particles.
-    std::map<int, int> votes;
-    for (int p : o->particles) {
-      int holder = -1;
-      for (std::size_t v = 0; v < world_->objects.size() && holder < 0; ++v)
-        if (world_->inside(world_->objects[v], vec(dBodyGetPosition(world_->objects[p].body)))) holder = static_cast<int>(v);
-      for (int at = p, hops = 0; holder < 0 && hops < 64; ++hops) {
-        auto it = world_->support.find(at);
-        if (it == world_->support.end()) break;
-        if (world_->objects[it->second].liquid < 0) holder = it->second;
-        at = it->second;
-      }
-      if (holder >= 0) ++votes[holder];
-    }
-    if (votes.empty()) return std::nullopt;
-    const auto most = std::max_element(votes.begin(), votes.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
-    return world_->objects[most->first].name;
-  }
-  auto it = world_->support.find(static_cast<int>(o - world_->objects.data()));
-  if (it == world_->support.end()) return std::nullopt;
-  return world_->objects[it->second].name;
-}
+std::optional<std::string> OdeBackend::support_of(const std::string& object) const { return world_->support_of(object); }
 
 void OdeBackend::apply_fault(const Call& op) {
   World& w = *world_;

@@ -17,7 +17,7 @@
 
 namespace lam::sim {
 
-class OdeBackend : public Backend {
+class OdeBackend : public Backend, public SimulationControl {
  public:
   OdeBackend();
   ~OdeBackend() override;
@@ -28,9 +28,14 @@ class OdeBackend : public Backend {
   ArmDriver& arm() override;
   HandDriver& hand() override;
   Perception& perception() override;
+  SimulationControl* simulation() override { return this; }
+
+  // SimulationControl
   std::vector<std::string> objects() const override;
-  std::optional<std::string> support_of(const std::string& object) const override;
   void apply_fault(const Call& operation) override;
+
+  /// What an object rests on (or is in), from the contacts: what the perception reports.
+  std::optional<std::string> support_of(const std::string& object) const;
 
   // For tests and benchmarks: the true state.
   static constexpr double kStep = 0.001;  ///< s, the fixed physics step

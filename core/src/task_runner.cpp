@@ -257,8 +257,8 @@ class ActionWorld : public ExecutionWorld, public PrimitiveContext {
 
   /// The relations after this tick, from this tick's picture `now`.
   void update_relations(const std::vector<PerceivedObject>& now) {
-    const std::vector<std::string> exist = backend_.objects();
-    auto exists = [&](const std::string& o) { return o == kHand || std::find(exist.begin(), exist.end(), o) != exist.end(); };
+    // An object out of the picture (removed, or cut into pieces) is absent (A).
+    auto exists = [&](const std::string& o) { return o == kHand || find(now, o) != nullptr; };
     const Eigen::Vector3d ee = backend_.arm().pose().position;
     const SensorFlags flags{grasped(), contact_z()};
     for (std::size_t i = 0; i < rows_.size(); ++i) {
@@ -360,7 +360,7 @@ class ActionWorld : public ExecutionWorld, public PrimitiveContext {
 };
 
 /// The objects bound to every role: as bound, same-object roles shared, supports inferred.
-std::map<Role, std::string> bind(const ActionDef& action, const Invocation& inv, const Backend& backend) {
+std::map<Role, std::string> bind(const ActionDef& action, const Invocation& inv, Perception& perception) {
   std::map<Role, std::string> out = inv.roles;
   for (const RoleDecl& d : action.roles) {
     if (d.role == Role::manipulator || out.count(d.role)) continue;
@@ -370,7 +370,7 @@ std::map<Role, std::string> bind(const ActionDef& action, const Invocation& inv,
     } else if (is_support(d.role)) {
       auto object = out.find(*supported_by(d.role));
       if (object == out.end()) continue;
-      if (auto support = backend.support_of(object->second)) out[d.role] = *support;
+      if (auto support = perception.support_of(object->second)) out[d.role] = *support;
     }
   }
   // A role declared the same as a support that was inferred afterwards.
@@ -389,6 +389,9 @@ constexpr double kRetractDuration = 1.5;  // s
 TaskResult run_task(const RunInputs& in, Backend& backend, const PrimitiveFactory& primitives,
                     const SensorSet& sensors, const RunSettings& settings, Trace* trace) {
   if (!sensors.grasped || !sensors.contact_z) throw std::invalid_argument("the run needs the grasped and contact_z sensors");
+  SimulationControl* simulation = backend.simulation();
+  if (!in.task->faults.empty() && !simulation)
+    throw std::invalid_argument(fmt::format("task {} has faults, which only a simulated world can apply", in.task->name));
   TaskResult result;
   result.task = in.task->name;
   const int count = static_cast<int>(in.task->invocations.size());
@@ -407,7 +410,7 @@ TaskResult run_task(const RunInputs& in, Backend& backend, const PrimitiveFactor
                                        : fault.when.action == action && (!fault.when.column || *fault.when.column == column);
       if (!due) continue;
       fired.insert(f);
-      backend.apply_fault(fault.operation);
+      simulation->apply_fault(fault.operation);
     }
   };
 
@@ -418,7 +421,7 @@ TaskResult run_task(const RunInputs& in, Backend& backend, const PrimitiveFactor
     const ActionDef* action = in.ontology->find(inv.action);
     if (!action) throw std::invalid_argument(fmt::format("task {}: no action '{}'", in.task->name, inv.action));
     ActionResult& r = result.actions[i];
-    const std::map<Role, std::string> objects = bind(*action, inv, backend);
+    const std::map<Role, std::string> objects = bind(*action, inv, backend.perception());
     for (const auto& [role, object] : objects) r.bindings[std::string(role_name(role))] = object;
     r.columns = static_cast<int>(action->sec.columns());
     r.t_start = backend.time();

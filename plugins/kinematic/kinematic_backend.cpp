@@ -169,6 +169,7 @@ class KinematicBackend::Vision : public Perception {
     }
     return out;
   }
+  std::optional<std::string> support_of(const std::string& object) const override { return w_.support_of(object); }
   double surface_distance(const std::string& a, const std::string& b) const override {
     const Body* x = w_.body(a);
     const Body* y = w_.body(b);

@@ -65,7 +65,7 @@ struct Body {
 /// The distance between the surfaces of two bodies' boxes (0 when they touch or overlap).
 double surface_distance(const Body& a, const Body& b);
 
-class KinematicBackend : public Backend {
+class KinematicBackend : public Backend, public SimulationControl {
  public:
   KinematicBackend();
   ~KinematicBackend() override;
@@ -76,9 +76,14 @@ class KinematicBackend : public Backend {
   ArmDriver& arm() override;
   HandDriver& hand() override;
   Perception& perception() override;
+  SimulationControl* simulation() override { return this; }
+
+  // SimulationControl
   std::vector<std::string> objects() const override;
-  std::optional<std::string> support_of(const std::string& object) const override;
   void apply_fault(const Call& operation) override;
+
+  /// What an object rests on (or is in), from the contacts: what the perception reports.
+  std::optional<std::string> support_of(const std::string& object) const;
 
   /// For tests: the true state.
   const Body* body(const std::string& name) const;

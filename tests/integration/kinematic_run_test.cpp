@@ -283,5 +283,50 @@ TEST(KinematicRunLibrary, AHardObjectResistsCuttingAway) {
   EXPECT_EQ(r->result.actions[0].outcome, "failure");
 }
 
+/// A world as a real robot cell is one: hardware and perception, no simulation control.
+class Cell : public Backend {
+ public:
+  void load(const WorldSpec& spec) override { world_.load(spec); }
+  void step(double dt) override { world_.step(dt); }
+  double time() const override { return world_.time(); }
+  ArmDriver& arm() override { return world_.arm(); }
+  HandDriver& hand() override { return world_.hand(); }
+  Perception& perception() override { return world_.perception(); }
+
+ private:
+  kinematic::KinematicBackend world_;
+};
+
+// The engine and the primitives need only hardware and perception: a task runs on a cell, with
+// its support roles inferred from what vision sees; faults need a simulated world and are refused.
+TEST(KinematicRun, ACellWithoutSimulationControlRunsTasksAndRefusesFaults) {
+  for (const bool with_fault : {false, true}) {
+    dsl::LoadOptions options;
+    options.act_path = {"actions", "robots"};
+    const auto loaded = dsl::load_source(std::string("import \"std.act\"\nscene s {\n  robot lwr_sdh\n"
+                                                     "  object b : box at (0.55, 0.25)\n  object a : red_apple at (0.55, 0.25)\n}\n"
+                                                     "task t in s {\n  poke(main = a)\n") +
+                                             (with_fault ? "  fault when action 1 column 2 : move(b, by = (0, 5 cm, 0))\n" : "") + "}\n",
+                                         "cell.act", options);
+    ASSERT_TRUE(loaded.ok());
+    const dsl::Program& p = loaded.program;
+    Cell cell;
+    cell.load({&p.scenes.at("s"), &p.classes, &p.robots.at("lwr_sdh"), 3});
+    EXPECT_EQ(cell.simulation(), nullptr);
+    SensorSet sensors{sensors::make("grasped"), sensors::make("contact_z")};
+    sensors.grasped->configure(p.robots.at("lwr_sdh"));
+    sensors.contact_z->configure(p.robots.at("lwr_sdh"));
+    const RunInputs in{&p.tasks.front(), &p.ontology, &p.classes, &p.scenes.at("s"), &p.robots.at("lwr_sdh")};
+    const PrimitiveFactory make = [](const std::string& name) { return std::shared_ptr<Primitive>(primitives::make(name)); };
+    if (with_fault) {
+      EXPECT_THROW(run_task(in, cell, make, sensors, RunSettings{}), std::invalid_argument);
+      continue;
+    }
+    const TaskResult r = run_task(in, cell, make, sensors, RunSettings{});
+    EXPECT_TRUE(r.success) << describe(r);
+    EXPECT_EQ(r.actions[0].bindings.at("main_support"), "b");  // inferred from what vision sees a rest on
+  }
+}
+
 }  // namespace
 }  // namespace lam

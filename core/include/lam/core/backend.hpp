@@ -1,7 +1,9 @@
 #pragma once
-// A backend is a world the robot acts in (DESIGN §5): it owns the arm and hand drivers and the
-// perception, advances time, and applies the fault operations of a task. The ODE simulation is
-// one; the kinematic backend for fast tests another; a real robot cell would be a third.
+// A backend is a world the robot acts in (docs/plugins.md): it owns the hardware (the arm and hand
+// drivers) and the perception, and advances time; a simulated one also offers simulation-only
+// control (faults, the true state). The ODE simulation is one; the kinematic backend for fast
+// tests another; a real robot cell would be a third, with no simulation(). The engine and the
+// primitives use only the hardware and the perception.
 
 #include <optional>
 #include <string>
@@ -12,6 +14,7 @@
 #include "lam/core/perception.hpp"
 #include "lam/core/robot.hpp"
 #include "lam/core/scene.hpp"
+#include "lam/core/simulation_control.hpp"
 
 namespace lam {
 
@@ -32,16 +35,14 @@ class BOOST_SYMBOL_VISIBLE Backend : public Component {
   virtual void step(double dt) = 0;
   virtual double time() const = 0;
 
+  // Hardware and perception: all the engine and the primitives see.
   virtual ArmDriver& arm() = 0;
   virtual HandDriver& hand() = 0;
   virtual Perception& perception() = 0;
 
-  /// The objects that exist now (a removed object does not; cut pieces appear).
-  virtual std::vector<std::string> objects() const = 0;
-  /// What an object rests on, if anything (for inferring support roles).
-  virtual std::optional<std::string> support_of(const std::string& object) const = 0;
-  /// move(OBJECT, by = V), move(OBJECT, to = V), remove(OBJECT), snatch() (DESIGN §7.1).
-  virtual void apply_fault(const Call& operation) = 0;
+  /// The simulation-only control of a simulated world (faults, the true state); nullptr for a
+  /// real cell, where a task's faults cannot be applied.
+  virtual SimulationControl* simulation() { return nullptr; }
 };
 
 }  // namespace lam

@@ -1,7 +1,7 @@
 #pragma once
 // What vision reports (thesis 2.1.2.1–2.1.2.2): object positions (centre of mass), a yaw for
-// elongated objects from their major axis, and how far apart two objects' surfaces are, from
-// which touching relations follow (Figure 2.4).
+// elongated objects from their major axis, how far apart two objects' surfaces are, from which
+// touching relations follow (Figure 2.4), and what an object rests on.
 
 #include <optional>
 #include <string>
@@ -29,6 +29,9 @@ class BOOST_SYMBOL_VISIBLE Perception : public Component {
   virtual std::vector<PerceivedObject> perceive() = 0;
   /// The distance between the surfaces of two objects in the last picture (0 when touching).
   virtual double surface_distance(const std::string& a, const std::string& b) const = 0;
+  /// What an object is seen resting on (or in), if anything: how support roles left unbound are
+  /// inferred.
+  virtual std::optional<std::string> support_of(const std::string& object) const = 0;
 };
 
 }  // namespace lam

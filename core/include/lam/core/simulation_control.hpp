@@ -1,0 +1,24 @@
+#pragma once
+// What only a simulated world offers beyond the hardware and perception a real robot cell has:
+// the fault operations of a task (thesis chapter 4's disturbances) and the true state, for the
+// fault scheduler, tests and benchmarks. The engine and the primitives never use it.
+
+#include <string>
+#include <vector>
+
+#include "lam/core/plugin.hpp"
+#include "lam/core/value.hpp"
+
+namespace lam {
+
+class BOOST_SYMBOL_VISIBLE SimulationControl {
+ public:
+  virtual ~SimulationControl() = default;
+  /// move(OBJECT, by = V), move(OBJECT, to = V), remove(OBJECT), snatch() (docs/dsl.md, faults);
+  /// throws std::invalid_argument with a sentence when the operation names no such object.
+  virtual void apply_fault(const Call& operation) = 0;
+  /// The objects that truly exist now (a removed object does not; cut pieces appear).
+  virtual std::vector<std::string> objects() const = 0;
+};
+
+}  // namespace lam
