@@ -24,6 +24,13 @@ add_library(lam_core
   src/sec.cpp
   src/sec_extraction.cpp
   src/task_runner.cpp
+  src/run/action_context.cpp
+  src/run/action_world.cpp
+  src/run/fault_scheduler.cpp
+  src/run/recovery_motion.cpp
+  src/run/relation_monitor.cpp
+  src/run/role_binder.cpp
+  src/run/trace_recorder.cpp
   src/trace.cpp
   src/units.cpp
   src/validation.cpp

@@ -1,0 +1,64 @@
+#pragma once
+// What the primitives of one invocation see while they run (lam/core/primitive_runtime.hpp): the
+// robot's arm and hand, the bound objects as last pictured (at the start, or after a recovery:
+// as in the thesis, an object moved meanwhile is missed until the error handling takes a new
+// picture) and as they are this tick, the goal place, the robot's grasp types and what the hand
+// holds.
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lam/core/action.hpp"
+#include "lam/core/backend.hpp"
+#include "lam/core/primitive_runtime.hpp"
+#include "lam/core/sensor.hpp"
+#include "lam/core/task.hpp"
+
+namespace lam::run {
+
+struct Bindings {
+  const ActionDef& action;
+  std::map<Role, std::string> objects;  ///< role → object, supports inferred
+  const Invocation& invocation;
+  const Scene& scene;
+  const ClassLibrary& classes;
+  const RobotDecl& robot;
+};
+
+class ActionContext : public PrimitiveContext {
+ public:
+  ActionContext(Bindings bindings, Backend& backend, const Sensor& grasped);
+
+  /// A new picture to aim by (the action's first is also its start picture).
+  void aim_by(std::vector<PerceivedObject> picture, bool first);
+  /// This tick's picture; the hand's orientation as it took hold follows the grasp.
+  void see(std::vector<PerceivedObject> picture);
+  const std::vector<PerceivedObject>& aimed() const { return snapshot_; }
+  const std::vector<PerceivedObject>& latest() const { return latest_; }
+  const Bindings& bindings() const { return b_; }
+
+  // PrimitiveContext
+  ArmDriver& arm() override { return backend_.arm(); }
+  HandDriver& hand() override { return backend_.hand(); }
+  const PerceivedObject* object(Role role, bool at_start) const override;
+  std::vector<double> preshape(const std::string& name) const override { return b_.robot.preshape(name); }
+  std::optional<Eigen::Vector3d> goal() const override;
+  std::string default_preshape() const override;
+  bool grasped() const override { return grasped_.read(backend_.arm(), backend_.hand()); }
+  const RobotDecl* robot() const override { return &b_.robot; }
+  std::string preshape_in_use() const override { return preshape_in_use_; }
+  void use_preshape(const std::string& name) override { preshape_in_use_ = name; }
+  std::optional<Held> held() const override;
+
+ private:
+  Bindings b_;
+  Backend& backend_;
+  const Sensor& grasped_;
+  std::vector<PerceivedObject> snapshot_, initial_, latest_;  ///< as aimed at, at the start, this tick
+  std::string preshape_in_use_;
+  std::optional<Eigen::Quaterniond> grip_orientation_;  ///< the hand's, as it took hold of what it holds
+};
+
+}  // namespace lam::run

@@ -1,0 +1,143 @@
+#include "action_world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "trace_recorder.hpp"
+
+namespace lam::run {
+
+namespace {
+
+RuleThresholds thresholds(const RobotDecl& robot) {
+  RuleThresholds d;
+  d.d11 = robot.number("d11", d.d11);
+  d.d21 = robot.number("d21", d.d21);
+  d.d51 = robot.number("d51", d.d51);
+  d.d52 = robot.number("d52", d.d52);
+  d.d61 = robot.number("d61", d.d61);
+  d.d62 = robot.number("d62", d.d62);
+  d.d71 = robot.number("d71", d.d71);
+  d.d72 = robot.number("d72", d.d72);
+  d.d81 = robot.number("d81", d.d81);
+  d.d91 = robot.number("d91", d.d91);
+  return d;
+}
+
+}  // namespace
+
+ActionWorld::ActionWorld(Bindings bindings, Backend& backend, const PrimitiveFactory& primitives, const SensorSet& sensors,
+                         const RunSettings& settings, Trace* trace, int index, double& next_sample)
+    : context_(bindings, backend, *sensors.grasped), backend_(backend), primitives_(primitives), sensors_(sensors),
+      settings_(settings), trace_(trace), index_(index), next_sample_(next_sample),
+      monitor_(bindings.action, bindings.objects, thresholds(bindings.robot)) {
+  context_.aim_by(backend_.perception().perceive(), true);
+  start_orientation_ = backend_.arm().pose().orientation;
+  monitor_.from_vision(context_.aimed(), backend_.perception(), backend_.arm().pose().position,
+                       [this] { return context_.grasped(); });
+}
+
+void ActionWorld::start_primitive(const PrimitiveCall& call) {
+  // Primitives aim at the objects as last pictured (at the start, or after a recovery): as in
+  // the thesis, an object moved meanwhile is missed, and the error handling takes a new picture.
+  running_ = primitive(call.name);
+  primitive_name_ = call.name;
+  running_->start(call, context_);
+}
+
+PrimitiveStatus ActionWorld::tick_primitive(double dt) {
+  const PrimitiveStatus status = running_ ? running_->tick(context_, dt) : PrimitiveStatus::done();
+  advance(dt);
+  return status;
+}
+
+void ActionWorld::stop_primitive() {
+  if (running_) running_->stop(context_);
+  running_.reset();
+  primitive_name_.clear();
+}
+
+void ActionWorld::start_recovery(bool open_hand) {
+  const std::vector<double> closing =
+      context_.bindings().robot.closing(context_.preshape_in_use(), backend_.hand().joints().size());
+  recovery_.start(backend_.arm(), backend_.hand(), open_hand, closing, start_orientation_);
+  primitive_name_ = "(recovery)";
+}
+
+bool ActionWorld::tick_recovery(double dt) {
+  const bool done = recovery_.tick(backend_.arm(), dt);
+  advance(dt);
+  return done;
+}
+
+void ActionWorld::reperceive() {
+  backend_.hand().stop_fingers();
+  context_.aim_by(backend_.perception().perceive(), false);
+  monitor_.from_vision(context_.aimed(), backend_.perception(), backend_.arm().pose().position,
+                       [this] { return context_.grasped(); });
+  primitive_name_.clear();
+}
+
+void ActionWorld::enter_column(int column) {
+  column_ = column;
+  backend_.arm().command_force(Eigen::Vector3d::Zero());  // a force lasts for its transition
+}
+
+void ActionWorld::retract(double height, double clearance, double duration) {
+  primitive_name_ = "(retract)";
+  const motion::Pose from = backend_.arm().pose();
+  motion::Pose to = from;
+  double tallest = 0.0;
+  for (const PerceivedObject& o : context_.latest()) tallest = std::max(tallest, o.top);
+  to.position.z() = std::max(from.position.z() + height, tallest + clearance);
+  motion::CartesianDmp dmp(from, to, duration, {});
+  const int ticks = static_cast<int>(std::lround(duration / settings_.dt));
+  for (int k = 0; k < ticks; ++k) {
+    if (settings_.stop && settings_.stop->load()) return;
+    backend_.arm().command_pose(dmp.step(settings_.dt));
+    advance(settings_.dt);
+  }
+}
+
+std::shared_ptr<Primitive> ActionWorld::primitive(const std::string& name) {
+  auto it = cache_.find(name);
+  if (it != cache_.end()) return it->second;
+  auto made = primitives_(name);
+  if (!made) throw std::invalid_argument(fmt::format("no plugin provides the primitive '{}'", name));
+  cache_[name] = made;
+  return made;
+}
+
+void ActionWorld::advance(double dt) {
+  backend_.step(dt);
+  context_.see(backend_.perception().perceive());  // one picture a tick
+  const std::vector<PerceivedObject>& now = context_.latest();
+  monitor_.update(now, backend_.perception(), backend_.arm().pose().position, SensorFlags{context_.grasped(), contact_z()});
+  if (backend_.time() + 1e-9 >= next_sample_) {
+    record(now);
+    next_sample_ += settings_.sample_period;
+  }
+}
+
+void ActionWorld::record(const std::vector<PerceivedObject>& now) {
+  if (!trace_) return;
+  TraceSample s;
+  s.t = backend_.time();
+  s.action = index_;
+  s.column = column_;
+  s.primitive = primitive_name_;
+  s.ee = backend_.arm().pose();
+  if (running_) s.goal = running_->goal();
+  s.hand_q = backend_.hand().positions();
+  s.tactile = backend_.hand().tactile();
+  s.grasped = context_.grasped();
+  s.force = backend_.arm().external_force();
+  s.contact_z = contact_z();
+  record_scene(s, now, backend_.perception(), monitor_);
+  trace_->add(std::move(s));
+}
+
+}  // namespace lam::run
