@@ -42,7 +42,7 @@ target_include_directories(lam_core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(lam_core PUBLIC Eigen3::Eigen Boost::headers PRIVATE fmt::fmt ${CMAKE_DL_LIBS}
                       $<BUILD_INTERFACE:lam_warnings>)
-# Where plugins are looked for after --plugin-path and LAM_PLUGIN_PATH (DESIGN §5).
+# Where plugins are looked for after --plugin-path and LAM_PLUGIN_PATH (docs/plugins.md).
 set(LAM_BUILD_PLUGIN_DIR ${PROJECT_BINARY_DIR}/plugins PARENT_SCOPE)
 set(LAM_BUILD_PLUGIN_DIR ${PROJECT_BINARY_DIR}/plugins)
 set(LAM_INSTALL_PLUGIN_DIR ${CMAKE_INSTALL_FULL_LIBDIR}/lam/plugins)

@@ -1,5 +1,5 @@
 #pragma once
-// The ODE simulation (`--backend ode`, the default; DESIGN §6, docs/simulation.md): the robot
+// The ODE simulation (`--backend ode`, the default; docs/simulation.md): the robot
 // from its URDF models (bodies at their links' inertial frames, hinges built at q = 0), the arm
 // torque-controlled by the Cartesian impedance law with gravity compensation, the hand's joints
 // driven by force-limited velocity motors, six tactile pads and a wrist force sensor from contact
@@ -16,6 +16,8 @@
 #include "lam/core/backend.hpp"
 
 namespace lam::sim {
+
+struct World;
 
 class OdeBackend : public Backend, public SimulationControl {
  public:
@@ -46,8 +48,7 @@ class OdeBackend : public Backend, public SimulationControl {
   std::size_t contacts() const;
 
  private:
-  struct World;
-  std::unique_ptr<World> world_;
+  std::unique_ptr<World> world_;  ///< sim/world.hpp
 };
 
 }  // namespace lam::sim

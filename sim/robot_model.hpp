@@ -2,7 +2,7 @@
 // A robot's links and joints as urdfdom reads them from URDF, flattened in tree order (every
 // link after its parent): what the simulation builds bodies and hinges from, forward kinematics
 // over the whole tree, and the arm's KDL chain for the controller (kdl_parser would pull in ROS 1,
-// DESIGN §6).
+// docs/simulation.md).
 
 #include <string>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// The `.act` grammar's entry point (DESIGN §7): one top-level item at a time, so the driver can
+// The `.act` grammar's entry point (docs/dsl.md): one top-level item at a time, so the driver can
 // resume after an error. The rules are defined in grammar_def.hpp and instantiated in grammar.cpp.
 
 #include <boost/spirit/home/x3.hpp>

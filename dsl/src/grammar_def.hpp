@@ -1,5 +1,5 @@
 #pragma once
-// The `.act` grammar (DESIGN §7, a contract). Expectation points (`>`) turn a wrong token into
+// The `.act` grammar (docs/dsl.md, a contract). Expectation points (`>`) turn a wrong token into
 // an error naming what was expected; the rules of whole items resynchronise after an error so one
 // file can report many. Newlines are whitespace like any other: a row ends where the next begins.
 

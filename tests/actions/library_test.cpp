@@ -1,4 +1,4 @@
-// The action library (actions/): every action of DESIGN §7.1, valid, with the thesis's SECs.
+// The action library (actions/): every standard action (docs/dsl.md), valid, with the thesis's SECs.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The object classes of actions/objects.act (DESIGN §7.1).
+// The object classes of actions/objects.act (docs/dsl.md).
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Every construct of the .act grammar (DESIGN §7), parsed and lowered to the core model.
+// Every construct of the .act grammar (docs/dsl.md), parsed and lowered to the core model.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

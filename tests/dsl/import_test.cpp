@@ -1,4 +1,4 @@
-// Imports (DESIGN §7.1): relative to the importing file, then along the library path; cycles are
+// Imports (docs/dsl.md): relative to the importing file, then along the library path; cycles are
 // errors; a file imported twice is loaded once; errors name the file they are in.
 
 #include <filesystem>

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# lamrun's commands, output and exit codes (DESIGN §8), as a user runs them.
+# lamrun's commands, output and exit codes (docs/architecture.md), as a user runs them.
 set -u
 lamrun=$1
 test_plugins=$2   # the test plugins, good and broken (tests/plugins/)

@@ -1,5 +1,5 @@
 #pragma once
-// The lamrun commands (DESIGN §8). Each returns the process exit code:
+// The lamrun commands (docs/architecture.md). Each returns the process exit code:
 // 0 success, 1 an action failed or a checked file has errors, 2 the input or the set-up is wrong.
 
 #include <filesystem>

@@ -1,4 +1,4 @@
-// lamrun: define, check and run robot manipulation actions (DESIGN §8).
+// lamrun: define, check and run robot manipulation actions (docs/architecture.md).
 
 #include <iostream>
 

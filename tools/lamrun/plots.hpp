@@ -1,5 +1,5 @@
 #pragma once
-// The plots a run leaves (DESIGN §8.1, issue "what the run leaves"), as SVG that any browser shows:
+// The plots a run leaves (docs/output.md), as SVG that any browser shows:
 //
 // - timeline.svg, the layout of thesis Figures 2.18 and 2.23: end-effector position with the
 //   running primitive's goal as markers; tactile pads; the external force along z with the

@@ -1,5 +1,5 @@
 #pragma once
-// Object classes (DESIGN §7.1): shapes, masses, friction, grasp type and the properties the
+// Object classes (docs/dsl.md): shapes, masses, friction, grasp type and the properties the
 // physics of later parts needs. A class may extend another and override its properties.
 
 #include <map>

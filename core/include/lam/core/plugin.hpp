@@ -1,5 +1,5 @@
 #pragma once
-// What a plugin library sees (DESIGN §5): the API version it was built for and the registrar it
+// What a plugin library sees (docs/plugins.md): the API version it was built for and the registrar it
 // adds its components to. A plugin is one shared library whose .cpp ends with
 //
 //   LAM_PLUGIN(registrar) {

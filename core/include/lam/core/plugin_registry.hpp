@@ -1,5 +1,5 @@
 #pragma once
-// The host side of plugins (DESIGN §5): finds plugin libraries along the search path, loads them
+// The host side of plugins (docs/plugins.md): finds plugin libraries along the search path, loads them
 // with Boost.DLL, checks their API version, collects their components, and makes components that
 // keep their library loaded as long as they live.
 

@@ -1,5 +1,5 @@
 #pragma once
-// The trace of a run (DESIGN §8.1, trace.csv): one row per sampled tick, the columns in the
+// The trace of a run (docs/output.md, trace.csv): one row per sampled tick, the columns in the
 // contract's order; objects and relations that appear later (cut pieces) get their columns too.
 
 #include <map>

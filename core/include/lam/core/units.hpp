@@ -1,5 +1,5 @@
 #pragma once
-// Physical dimensions and the units the `.act` language knows (DESIGN §7).
+// Physical dimensions and the units the `.act` language knows (docs/dsl.md).
 
 #include <optional>
 #include <span>

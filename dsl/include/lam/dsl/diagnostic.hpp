@@ -1,5 +1,5 @@
 #pragma once
-// Diagnostics of `.act` files in the contract format (DESIGN §7):
+// Diagnostics of `.act` files in the contract format (docs/dsl.md):
 //   PATH:LINE:COL: error: MESSAGE
 //   the source line
 //   a caret under the column

@@ -14,7 +14,7 @@
 namespace lam::dsl {
 
 struct LoadOptions {
-  /// Folders searched for imports not found beside the importing file (DESIGN §7.1).
+  /// Folders searched for imports not found beside the importing file (docs/dsl.md).
   std::vector<std::filesystem::path> act_path = default_act_path();
   /// The primitives calls are checked against.
   PrimitiveCatalog primitives = PrimitiveCatalog::standard();

@@ -1,0 +1,78 @@
+// The control step: the arm's impedance law (thesis eq. 2.9) with eq. 2.14's force loop, the
+// hand's drives (positions, closing and opening speeds, a held squeeze), one physics step.
+
+#include "world.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lam::sim {
+
+void World::read_arm() {
+  q_arm.resize(arm_links.size());
+  qd_arm.resize(arm_links.size());
+  for (std::size_t k = 0; k < arm_links.size(); ++k) {
+    q_arm[k] = joint_position(hinge[arm_links[k]]);
+    qd_arm[k] = joint_rate(hinge[arm_links[k]]);
+  }
+  arm_state = controller->state(q_arm, qd_arm);
+  tcp = arm_state.tcp;
+  tcp_velocity = arm_state.twist.head<3>();
+}
+
+std::vector<double> World::hand_positions() const {
+  std::vector<double> q;
+  for (int l : hand_links) q.push_back(joint_position(hinge[l]));
+  return q;
+}
+
+void World::drive_hand() {
+  const std::vector<double> q = hand_positions();
+  std::vector<double> vel(hand_links.size(), 0.0);
+  for (std::size_t k = 0; k < hand_links.size(); ++k) {
+    const int kind = hand_joints[k].kind == HandJoint::Kind::revolute ? 0 : 1;
+    const double top = hand_joints[k].velocity > 0.0 ? hand_joints[k].velocity : 1e9;  // the drive's own top speed
+    switch (hand_mode) {
+      case HandMode::position: vel[k] = std::clamp(10.0 * (hand_target[k] - q[k]), -std::min(hand_speed, top), std::min(hand_speed, top)); break;
+      case HandMode::velocity: vel[k] = std::clamp(hand_speed_cmd[k], -top, top); break;
+      case HandMode::hold:  // a holding hand keeps squeezing what it closed on, where it closed
+        vel[k] = std::clamp(10.0 * (hand_target[k] + hold_squeeze[k] - q[k]), -kHoldSpeed[kind], kHoldSpeed[kind]);
+        break;
+    }
+    set_joint_param(hinge[hand_links[k]], dParamVel, vel[k]);
+    set_joint_param(hinge[hand_links[k]], dParamFMax, hand_effort[k]);
+  }
+  for (int l : mimic_links) {
+    const ModelJoint& j = model.links[l].joint;
+    const int leader = model.find_joint_link(j.mimic);
+    const double q_leader = joint_position(hinge[leader]);
+    const double q_self = joint_position(hinge[l]);
+    double v_leader = 0.0;
+    for (std::size_t k = 0; k < hand_links.size(); ++k)
+      if (hand_links[k] == leader) v_leader = vel[k];
+    set_joint_param(hinge[l], dParamVel, j.multiplier * v_leader + 20.0 * (j.multiplier * q_leader - q_self));
+    set_joint_param(hinge[l], dParamFMax, j.effort);
+  }
+}
+
+void World::step_once() {
+  read_arm();
+  const Eigen::Vector3d force = force_control->command(force_cmd, -wrist, kStep);
+  const std::vector<double> tau = controller->torques(arm_state, q_arm, qd_arm, desired, force);
+  for (std::size_t k = 0; k < arm_links.size(); ++k) {
+    dJointID j = hinge[arm_links[k]];
+    if (slider(j)) dJointAddSliderForce(j, tau[k]);
+    else dJointAddHingeTorque(j, tau[k]);
+  }
+  drive_hand();
+  contacts.clear();
+  dSpaceCollide(space, this, &near_callback);
+  dWorldQuickStep(world, kStep);
+  sense();
+  cut();
+  update_attachment();
+  dJointGroupEmpty(contact_group);
+  time += kStep;
+}
+
+}  // namespace lam::sim

@@ -1,0 +1,80 @@
+// The arm and hand drivers of the simulated robot: what the engine and the primitives command.
+
+#include "world.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lam::sim {
+
+namespace {
+
+class OdeArm final : public ArmDriver {
+ public:
+  explicit OdeArm(World& w) : w_(w) {}
+  motion::Pose pose() const override { return w_.tcp; }
+  Eigen::Vector3d velocity() const override { return w_.tcp_velocity; }
+  void command_pose(const motion::Pose& desired) override { w_.desired = desired; }
+  void command_force(const Eigen::Vector3d& force) override { w_.force_cmd = force; }
+  Eigen::Vector3d external_force() const override { return w_.wrist; }
+
+ private:
+  World& w_;
+};
+
+class OdeHand final : public HandDriver {
+ public:
+  explicit OdeHand(World& w) : w_(w) {}
+  std::vector<double> positions() const override { return w_.hand_positions(); }
+  void command_positions(const std::vector<double>& q, double speed) override {
+    w_.hand_target = q;
+    w_.hand_target.resize(w_.hand_links.size(), 0.0);
+    w_.hand_speed = speed;
+    w_.hand_mode = World::HandMode::position;
+  }
+  void command_velocities(const std::vector<double>& qdot, Motion motion) override {
+    w_.hand_speed_cmd = qdot;
+    w_.hand_speed_cmd.resize(w_.hand_links.size(), 0.0);
+    w_.hand_mode = World::HandMode::velocity;
+    w_.closing = motion == Motion::closing;
+    w_.hand_target = w_.hand_positions();
+  }
+  void stop_fingers() override {
+    if (w_.hand_mode == World::HandMode::velocity && w_.closing) {
+      // A hand that closed on something keeps its grip (as the SDH-2 keeps its motor current):
+      // each joint keeps pushing the way it was closing (a pinch opens its distal joints).
+      w_.hold_squeeze.assign(w_.hand_links.size(), 0.0);
+      for (std::size_t k = 0; k < w_.hold_squeeze.size(); ++k) {
+        const int kind = w_.hand_joints[k].kind == HandJoint::Kind::revolute ? 0 : 1;
+        if (w_.hand_speed_cmd[k] != 0.0) w_.hold_squeeze[k] = std::copysign(kHoldSqueeze[kind], w_.hand_speed_cmd[k]);
+      }
+      w_.hand_mode = World::HandMode::hold;
+    }
+    if (w_.hand_mode == World::HandMode::hold) {
+      w_.hand_target = w_.hand_positions();
+      return;
+    }
+    w_.hand_speed_cmd.assign(w_.hand_links.size(), 0.0);
+    w_.hand_mode = World::HandMode::velocity;
+    w_.closing = false;
+    w_.hand_target = w_.hand_positions();
+  }
+  std::vector<HandJoint> joints() const override { return w_.hand_joints; }
+  std::vector<double> efforts() const override {
+    std::vector<double> out;
+    for (std::size_t k = 0; k < w_.hand_links.size(); ++k) out.push_back(joint_effort(w_.hinge[w_.hand_links[k]], w_.hand_feedback[k]));
+    return out;
+  }
+  std::vector<double> tactile() const override { return w_.tactile ? w_.pad_force : std::vector<double>{}; }
+  std::vector<int> pad_fingers() const override { return w_.tactile ? w_.pad_fingers : std::vector<int>{}; }
+
+ private:
+  World& w_;
+};
+
+}  // namespace
+
+std::unique_ptr<ArmDriver> make_arm(World& w) { return std::make_unique<OdeArm>(w); }
+std::unique_ptr<HandDriver> make_hand(World& w) { return std::make_unique<OdeHand>(w); }
+
+}  // namespace lam::sim

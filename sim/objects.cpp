@@ -1,0 +1,240 @@
+// Objects in the ODE world from their classes' shapes, and the geometry vision and the faults use:
+// resting heights, bounding boxes, vessels, surface gaps and supports.
+
+#include "world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <fmt/format.h>
+
+namespace lam::sim {
+
+int World::add_object(const SceneObject& o, const ClassLibrary& classes, const Eigen::Vector3d& at, bool rest) {
+  Object ob;
+  ob.name = o.name;
+  ob.cls = o.cls;
+  const Value* shape = object_property(o, classes, "shape");
+  if (!shape || !shape->call()) throw std::invalid_argument(fmt::format("object {}: its class {} has no shape", o.name, o.cls));
+  const Value* f = object_property(o, classes, "friction");
+  ob.friction = f && f->quantity() ? f->quantity()->value : 0.5;
+  const Value* m = object_property(o, classes, "mass");
+  const double mass = m && m->quantity() ? m->quantity()->value : 0.1;
+  ob.spec = o;
+  ob.root = o.name;
+  ob.mass = mass;
+  ob.blade = classes.is_a(o.cls, "knife");
+  if (const Value* r = object_property(o, classes, "cut_resistance"); r && r->quantity()) ob.cut_resistance = r->quantity()->value;
+  const bool is_table = o.name == "table";
+  const int index = static_cast<int>(objects.size());
+  GeomInfo& info = infos.emplace_back();
+  info.kind = is_table ? GeomInfo::Kind::table : GeomInfo::Kind::object;
+  info.object = index;
+  info.friction = ob.friction;
+  const Call& s = *shape->call();
+  dMass dm;
+  dMassSetZero(&dm);
+  auto add = [&](dGeomID g, const Eigen::Vector3d& offset = Eigen::Vector3d::Zero(),
+                 const Eigen::Matrix3d& rot = Eigen::Matrix3d::Identity()) {
+    dGeomSetData(g, &info);
+    dGeomSetCategoryBits(g, is_table ? kTableBits : kObjectBits);
+    dGeomSetCollideBits(g, is_table ? (kRobotBits | kObjectBits) : (kRobotBits | kObjectBits | kTableBits));
+    ob.geoms.push_back(g);
+    pending_offsets_.push_back({offset, rot});
+  };
+  pending_offsets_.clear();
+  if (s.name == "box") {
+    const auto& e = s.arg("size")->vector()->elements;
+    ob.half = {e[0].value / 2, e[1].value / 2, e[2].value / 2};
+    ob.elongated = e[0].value > 2.5 * e[1].value;
+    add(dCreateBox(space, e[0].value, e[1].value, e[2].value));
+    dMassSetBoxTotal(&dm, mass, e[0].value, e[1].value, e[2].value);
+    if (const Value* h = s.arg("handle"); h && h->vector()) {
+      // A handle out of the -x end, its bottom 2 mm over the box's (it does not bear on what the
+      // box stands on: fewer contacts); the mass stays the box's.
+      const auto& g = h->vector()->elements;
+      ob.handle = Eigen::Vector3d(-e[0].value / 2 - g[0].value / 2, 0.0, -e[2].value / 2 + g[2].value / 2 + kHandleClearance);
+      add(dCreateBox(space, g[0].value, g[1].value, g[2].value), *ob.handle);
+      ob.elongated = true;  // the handle says which way it lies
+    }
+  } else if (s.name == "sphere") {
+    const double r = number(s, "radius");
+    ob.half = Eigen::Vector3d::Constant(r);
+    add(dCreateSphere(space, r));
+    dMassSetSphereTotal(&dm, mass, r);
+  } else if (s.name == "cylinder") {
+    const double r = number(s, "radius"), l = number(s, "length");
+    ob.half = {r, r, l / 2};
+    add(dCreateCylinder(space, r, l));
+    dMassSetCylinderTotal(&dm, mass, 3, r, l);
+  } else if (s.name == "capsule") {
+    // Lying along x (docs/dsl.md); ODE's capsule runs along z.
+    const double r = number(s, "radius"), l = number(s, "length");
+    ob.half = {l / 2 + r, r, r};
+    ob.elongated = true;
+    ob.capsule_radius = r;
+    ob.capsule_length = l;
+    add(dCreateCapsule(space, r, l), Eigen::Vector3d::Zero(), Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix());
+    dMassSetCapsuleTotal(&dm, mass, 1, r, l);
+  } else if (s.name == "vessel") {
+    // A bottom and a ring of sixteen wall boxes standing on it (so that only the bottom meets
+    // what the vessel stands on: fewer contacts).
+    const double r = number(s, "radius"), h = number(s, "height"), w = number(s, "wall");
+    ob.half = {r, r, h / 2};
+    ob.vessel = true;
+    ob.inner_radius = r - w;
+    ob.wall = w;
+    add(dCreateCylinder(space, r, w), Eigen::Vector3d(0, 0, -h / 2 + w / 2));
+    constexpr int kWalls = 16;
+    const double chord = 2 * r * std::tan(M_PI / kWalls) + 1e-4;
+    for (int k = 0; k < kWalls; ++k) {
+      const double a = 2 * M_PI * k / kWalls;
+      add(dCreateBox(space, w, chord, h - w), Eigen::Vector3d((r - w / 2) * std::cos(a), (r - w / 2) * std::sin(a), w / 2),
+          Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix());
+    }
+    dMassSetCylinderTotal(&dm, mass, 3, r, h);
+  } else {
+    throw std::invalid_argument(fmt::format("object {}: the simulation has no shape '{}'", o.name, s.name));
+  }
+  Eigen::Vector3d position = at;
+  if (rest) position.z() = rest_height(ob, at) + ob.half.z() + 5e-4;
+  const double yaw = o.yaw.value_or(0.0);
+  const Eigen::Matrix3d r = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  if (!is_table) {
+    ob.body = dBodyCreate(world);
+    dBodySetMass(ob.body, &dm);
+    dBodySetAngularDamping(ob.body, 0.002);
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = position;
+    pose.linear() = r;
+    set_body_pose(ob.body, pose);
+  }
+  for (std::size_t k = 0; k < ob.geoms.size(); ++k) {
+    const auto& [offset, rot] = pending_offsets_[k];
+    dGeomID g = ob.geoms[k];
+    if (ob.body) {
+      dGeomSetBody(g, ob.body);
+      dGeomSetOffsetPosition(g, offset.x(), offset.y(), offset.z());
+      set_rotation(g, rot, true);
+    } else {
+      const Eigen::Vector3d p = position + r * offset;
+      dGeomSetPosition(g, p.x(), p.y(), p.z());
+      set_rotation(g, r * rot, false);
+    }
+  }
+  objects.push_back(std::move(ob));
+  object_index[o.name] = index;
+  return index;
+}
+
+bool World::inside(const Object& vessel, const Eigen::Vector3d& point, double margin) const {
+  if (!vessel.vessel || !vessel.body) return false;
+  const Eigen::Vector3d local = body_pose(vessel.body).inverse() * point;
+  return local.head<2>().norm() < vessel.inner_radius + margin && local.z() > -vessel.half.z() &&
+         local.z() < vessel.half.z() + margin;
+}
+
+bool World::in_vessel(int vessel, int object) const {
+  const Object& v = objects[vessel];
+  const Object& o = objects[object];
+  if (!o.body || !v.vessel) return false;
+  const bool was = in_vessel_.count({vessel, object}) > 0;
+  const bool now = inside(v, vec(dBodyGetPosition(o.body)), was ? kLeaveVessel : 0.0);
+  if (now != was) now ? (void)in_vessel_.insert({vessel, object}) : (void)in_vessel_.erase({vessel, object});
+  return now;
+}
+
+double World::distance(int i, int j) const {
+  if (touching.count({std::min(i, j), std::max(i, j)})) return 0.0;
+  const Object& a = objects[i];
+  const Object& b = objects[j];
+  if (in_vessel(j, i) || in_vessel(i, j)) return 0.0;
+  const auto [la, ha] = aabb(a);
+  const auto [lb, hb] = aabb(b);
+  const double boxes = (la - hb).cwiseMax(lb - ha).cwiseMax(0.0).norm();
+  if (boxes > kNearGap) return boxes;
+  double nearest = 1e9;
+  for (dGeomID ga : a.geoms)
+    for (dGeomID gb : b.geoms) nearest = std::min(nearest, geom_gap(ga, gb));
+  return std::max(boxes, nearest);
+}
+
+double World::rest_height(const Object& ob, const Eigen::Vector3d& at) const {
+  double surface = -1e9;
+  for (const Object& other : objects) {
+    if (other.removed || &other == &ob) continue;
+    const auto [lo, hi] = aabb(other);
+    if (at.x() + ob.half.x() <= lo.x() || at.x() - ob.half.x() >= hi.x() || at.y() + ob.half.y() <= lo.y() ||
+        at.y() - ob.half.y() >= hi.y())
+      continue;
+    double top = hi.z();
+    if (other.vessel) {
+      const Eigen::Vector3d c = (lo + hi) / 2;
+      if (std::hypot(at.x() - c.x(), at.y() - c.y()) + std::hypot(ob.half.x(), ob.half.y()) <= other.inner_radius)
+        top = lo.z() + other.wall;
+    }
+    surface = std::max(surface, top);
+  }
+  return surface > -1e8 ? surface : 0.0;
+}
+
+bool World::free_on_table(const Object& ob, const Eigen::Vector3d& at, int self) const {
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    const Object& other = objects[i];
+    if (other.removed || static_cast<int>(i) == self) continue;
+    const auto [lo, hi] = aabb(other);
+    const bool over = at.x() + ob.half.x() > lo.x() - 0.02 && at.x() - ob.half.x() < hi.x() + 0.02 &&
+                      at.y() + ob.half.y() > lo.y() - 0.02 && at.y() - ob.half.y() < hi.y() + 0.02;
+    if (other.body == nullptr) {  // the table: it must be under the object
+      if (at.x() < lo.x() || at.x() > hi.x() || at.y() < lo.y() || at.y() > hi.y()) return false;
+    } else if (over) {
+      return false;
+    }
+  }
+  return true;
+}
+
+std::pair<Eigen::Vector3d, Eigen::Vector3d> World::aabb(const Object& ob) const {
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = Eigen::Vector3d::Constant(-1e9);
+  for (dGeomID g : ob.geoms) {
+    dReal box[6];
+    dGeomGetAABB(g, box);
+    lo = lo.cwiseMin(Eigen::Vector3d(box[0], box[2], box[4]));
+    hi = hi.cwiseMax(Eigen::Vector3d(box[1], box[3], box[5]));
+  }
+  return {lo, hi};
+}
+
+const World::Object* World::find(const std::string& name) const {
+  auto it = object_index.find(name);
+  return it == object_index.end() || objects[it->second].removed ? nullptr : &objects[it->second];
+}
+
+std::optional<std::string> World::support_of(const std::string& object) const {
+  const Object* o = find(object);
+  if (!o) return std::nullopt;
+  if (!o->particles.empty()) {
+    // A liquid is held by what most of its particles are in, or rest on past the other particles.
+    std::map<int, int> votes;
+    for (int p : o->particles) {
+      int holder = -1;
+      for (std::size_t v = 0; v < objects.size() && holder < 0; ++v)
+        if (inside(objects[v], vec(dBodyGetPosition(objects[p].body)))) holder = static_cast<int>(v);
+      for (int at = p, hops = 0; holder < 0 && hops < 64; ++hops) {
+        auto it = support.find(at);
+        if (it == support.end()) break;
+        if (objects[it->second].liquid < 0) holder = it->second;
+        at = it->second;
+      }
+      if (holder >= 0) ++votes[holder];
+    }
+    if (votes.empty()) return std::nullopt;
+    const auto most = std::max_element(votes.begin(), votes.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+    return objects[most->first].name;
+  }
+  auto it = support.find(static_cast<int>(o - objects.data()));
+  if (it == support.end()) return std::nullopt;
+  return objects[it->second].name;
+}
+
+}  // namespace lam::sim

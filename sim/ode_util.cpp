@@ -1,0 +1,112 @@
+#include "ode_util.hpp"
+
+#include <algorithm>
+#include <mutex>
+
+namespace lam::sim {
+
+void init_ode() {
+  static std::once_flag once;
+  std::call_once(once, [] { dInitODE2(0); });
+}
+
+void set_rotation(dGeomID g, const Eigen::Matrix3d& r, bool offset) {
+  dMatrix3 m;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) m[i * 4 + j] = r(i, j);
+    m[i * 4 + 3] = 0.0;
+  }
+  if (offset) dGeomSetOffsetRotation(g, m);
+  else dGeomSetRotation(g, m);
+}
+
+void set_body_pose(dBodyID b, const Eigen::Isometry3d& t) {
+  dBodySetPosition(b, t.translation().x(), t.translation().y(), t.translation().z());
+  const Eigen::Quaterniond q(t.linear());
+  const dQuaternion dq = {q.w(), q.x(), q.y(), q.z()};
+  dBodySetQuaternion(b, dq);
+  dBodySetLinearVel(b, 0, 0, 0);
+  dBodySetAngularVel(b, 0, 0, 0);
+}
+
+double geom_gap(dGeomID a, dGeomID b) {
+  dReal ba[6], bb[6];
+  dGeomGetAABB(a, ba);
+  dGeomGetAABB(b, bb);
+  const Eigen::Vector3d lo_a(ba[0], ba[2], ba[4]), hi_a(ba[1], ba[3], ba[5]);
+  const Eigen::Vector3d lo_b(bb[0], bb[2], bb[4]), hi_b(bb[1], bb[3], bb[5]);
+  const double boxes = (lo_a - hi_b).cwiseMax(lo_b - hi_a).cwiseMax(0.0).norm();
+  if (dGeomGetClass(a) != dBoxClass || dGeomGetClass(b) != dBoxClass) return boxes;
+  struct Box {
+    Eigen::Matrix3d r;
+    Eigen::Vector3d c, h;
+  };
+  auto box = [](dGeomID g) {
+    Box out;
+    const dReal* p = dGeomGetPosition(g);
+    const dReal* m = dGeomGetRotation(g);  // row-major 3 × 4
+    dVector3 size;
+    dGeomBoxGetLengths(g, size);
+    out.c = Eigen::Vector3d(p[0], p[1], p[2]);
+    for (int row = 0; row < 3; ++row)
+      for (int col = 0; col < 3; ++col) out.r(row, col) = m[4 * row + col];
+    out.h = Eigen::Vector3d(size[0], size[1], size[2]) / 2;
+    return out;
+  };
+  auto to_box = [](const Box& x, const Eigen::Vector3d& p) {  // a point's distance to a box
+    const Eigen::Vector3d local = x.r.transpose() * (p - x.c);
+    return (local.cwiseAbs() - x.h).cwiseMax(0.0).norm();
+  };
+  auto nearest = [&](const Box& from, const Box& to) {  // over 9 points on each of from's 12 edges
+    constexpr int kPerEdge = 9;
+    double best = 1e9;
+    for (int axis = 0; axis < 3; ++axis) {
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      for (int su = -1; su <= 1; su += 2)
+        for (int sv = -1; sv <= 1; sv += 2)
+          for (int k = 0; k < kPerEdge; ++k) {
+            Eigen::Vector3d local;
+            local[axis] = from.h[axis] * (2.0 * k / (kPerEdge - 1) - 1.0);
+            local[u] = su * from.h[u];
+            local[v] = sv * from.h[v];
+            best = std::min(best, to_box(to, from.c + from.r * local));
+          }
+    }
+    return best;
+  };
+  const Box x = box(a), y = box(b);
+  return std::max(boxes, std::min(nearest(x, y), nearest(y, x)));
+}
+
+bool slider(dJointID j) { return dJointGetType(j) == dJointTypeSlider; }
+double joint_position(dJointID j) { return slider(j) ? dJointGetSliderPosition(j) : dJointGetHingeAngle(j); }
+double joint_rate(dJointID j) { return slider(j) ? dJointGetSliderPositionRate(j) : dJointGetHingeAngleRate(j); }
+void set_joint_param(dJointID j, int parameter, double value) {
+  if (slider(j)) dJointSetSliderParam(j, parameter, value);
+  else dJointSetHingeParam(j, parameter, value);
+}
+double joint_effort(dJointID j, const dJointFeedback& f) {
+  dVector3 axis;
+  if (slider(j)) {
+    dJointGetSliderAxis(j, axis);
+    return f.f1[0] * axis[0] + f.f1[1] * axis[1] + f.f1[2] * axis[2];
+  }
+  dJointGetHingeAxis(j, axis);
+  return f.t1[0] * axis[0] + f.t1[1] * axis[1] + f.t1[2] * axis[2];
+}
+
+Eigen::Isometry3d body_pose(dBodyID b) {
+  const dReal* p = dBodyGetPosition(b);
+  const dReal* q = dBodyGetQuaternion(b);
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = vec(p);
+  t.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+  return t;
+}
+
+double number(const Call& c, std::string_view arg) {
+  const Value* v = c.arg(arg);
+  return v && v->quantity() ? v->quantity()->value : 0.0;
+}
+
+}  // namespace lam::sim

@@ -1,0 +1,41 @@
+#pragma once
+// Small helpers over ODE's C API for the simulation: vectors, poses and rotations of bodies and
+// geoms, a conservative gap between two shapes, and the joints of a robot (a hinge for a revolute
+// joint, a slider for a prismatic one) read and driven alike.
+
+#include <string_view>
+
+#include <Eigen/Geometry>
+#include <ode/ode.h>
+
+#include "lam/core/value.hpp"
+
+namespace lam::sim {
+
+/// dInitODE2, once per process.
+void init_ode();
+inline Eigen::Vector3d vec(const dReal* v) { return {v[0], v[1], v[2]}; }
+/// A geom's rotation (`offset`: relative to its body).
+void set_rotation(dGeomID g, const Eigen::Matrix3d& r, bool offset);
+/// A body's pose, at rest.
+void set_body_pose(dBodyID b, const Eigen::Isometry3d& t);
+Eigen::Isometry3d body_pose(dBodyID b);
+/// The distance between two shapes, from above: the gap between their bounding boxes, and for two
+/// boxes the nearest of points spread over each one's edges to the other box (exact where a
+/// corner or an edge is nearest, as for a tilted spoon's tip over a rim; never less than the truth,
+/// so near shapes are not taken for touching ones).
+double geom_gap(dGeomID a, dGeomID b);
+
+// A robot joint is an ODE hinge (revolute) or slider (prismatic); these read and set either.
+bool slider(dJointID j);
+double joint_position(dJointID j);
+double joint_rate(dJointID j);
+void set_joint_param(dJointID j, int parameter, double value);
+/// What a joint's drive and stops exert on its child, along (or about) its axis: from the joint's
+/// force feedback.
+double joint_effort(dJointID j, const dJointFeedback& f);
+
+/// A numeric argument of a call in SI units, 0 when absent.
+double number(const Call& c, std::string_view arg);
+
+}  // namespace lam::sim

@@ -1,0 +1,245 @@
+#pragma once
+// The ODE world behind the simulation backend (docs/simulation.md): its state, and the parts that
+// act on it, one file each —
+//   robot_builder.cpp  bodies, hinges and sliders from the URDF models; the start posture
+//   objects.cpp        objects from their classes; resting heights, bounding boxes, vessels, gaps, supports
+//   liquids.cpp        liquids as particles
+//   control.cpp        the control step: the arm's impedance law, the hand's drives, one physics step
+//   contacts.cpp       collisions and what they are felt as: pads, the wrist sensor, touching, support
+//   grasp.cpp          the grasp attachment that holds what two fingers press from opposite sides
+//   cutting.cpp        a held blade sawing through a cuttable object
+//   drivers.cpp        the arm and hand drivers the engine commands
+//   vision.cpp         what the simulated camera reports
+//   faults.cpp         the fault operations of a task (ode_backend.cpp's apply_fault)
+
+#include <deque>
+#include <map>
+#include <memory>
+#include <optional>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <ode/ode.h>
+
+#include "arm_controller.hpp"
+#include "lam/core/backend.hpp"
+#include "lam/core/motion/force_control.hpp"
+#include "ode_backend.hpp"
+#include "ode_util.hpp"
+#include "robot_model.hpp"
+
+namespace lam::sim {
+
+inline constexpr double kStep = OdeBackend::kStep;
+inline constexpr unsigned kRobotBits = 1, kObjectBits = 2, kTableBits = 4;
+inline constexpr std::size_t kMaxContacts = 4096;  // contact joints with force feedback per step
+inline constexpr int kContactsPerPair = 4;         // enough for a face resting on a face
+inline constexpr double kPadFriction = 1.0;        // rubber pads
+inline constexpr double kRobotFriction = 0.5;
+inline constexpr double kAttachForce = 0.3;       // N on a finger's pads before it counts as pressing
+inline constexpr double kReleaseForce = 0.05;     // N on all pads below which the grip has let go
+// How far past where a holding joint stopped it keeps pushing to, the way it closed, and how fast
+// it moves at most: it squeezes, it does not strike. Per joint kind: turning fingers, sliding ones.
+inline constexpr double kHoldSqueeze[2] = {0.15, 0.01};  // rad, m
+inline constexpr double kHoldSpeed[2] = {0.2, 0.02};      // rad/s, m/s
+inline constexpr double kWristFilter = 0.01;      // s, the force sensor's low-pass time constant
+inline constexpr double kForceIntegralLimit = 60.0;  // N the force loop's integral may add to arm_exert: 4 cm of spring
+inline constexpr double kTactileFilter = 0.01;    // s, the pads' low-pass time constant
+inline constexpr double kLeaveVessel = 0.01;      // m beyond a vessel's rim or wall an object in it must go to be out
+inline constexpr double kRollingFriction = 0.01;  // m: rolling torque per newton of normal force
+inline constexpr double kHandleClearance = 0.002;  // m a handle's bottom stands over its box's
+inline constexpr double kNearGap = 0.05;          // m: bounding boxes nearer than this are looked at shape by shape
+inline constexpr double kSawFilter = 0.05;        // s, the low-pass on the blade's force and stroke speed
+inline constexpr double kMaxSawSpeed = 0.2;       // m/s
+
+struct World {
+  struct GeomInfo {
+    enum class Kind { robot, object, table };
+    Kind kind = Kind::robot;
+    int object = -1;   ///< index into objects
+    int pad = -1;      ///< tactile pad index
+    bool hand = false; ///< palm, finger or pad
+    double friction = kRobotFriction;
+  };
+  struct Object {
+    std::string name, cls;
+    dBodyID body = nullptr;  ///< nullptr: static (the table)
+    std::vector<dGeomID> geoms;
+    double friction = 0.5;
+    bool elongated = false;
+    bool vessel = false;
+    double inner_radius = 0.0, wall = 0.0;
+    Eigen::Vector3d half = Eigen::Vector3d::Zero();  ///< half extents of the shape's bounding box, body frame
+    bool removed = false;
+    SceneObject spec;             ///< as the scene declared it (a cut piece: with its own shape and mass)
+    bool blade = false;           ///< a knife
+    double cut_resistance = 0.0;  ///< N/m; 0: not cuttable
+    double cut_depth = 0.0;       ///< how far a blade has sunk into it, m
+    bool just_cut = false;        ///< cut and still under the blade: no new cut until it leaves
+    double saw_force = 0.0;       ///< the blade's normal force on it, low-pass filtered, N
+    Eigen::Vector3d saw_velocity = Eigen::Vector3d::Zero();  ///< the blade's speed over it, filtered
+    std::string root;             ///< the scene object it was cut from (itself if never cut)
+    double mass = 0.0;
+    double capsule_radius = 0.0, capsule_length = 0.0;  ///< for capsules, which can be cut in two
+    // A liquid (a class with `particles = N`) is N small bodies: the liquid itself has none, its
+    // particles are objects of their own that the world outside the simulation never sees.
+    std::optional<Eigen::Vector3d> handle;  ///< a handle's middle, body frame
+    std::vector<int> particles;  ///< for a liquid: its particles
+    int liquid = -1;             ///< for a particle: its liquid
+  };
+  struct Group {  ///< links joined by fixed joints: one ODE body
+    dBodyID body = nullptr;
+    int root = 0;
+    Eigen::Vector3d com = Eigen::Vector3d::Zero();  ///< in the root link's frame
+  };
+  struct Contact {
+    dJointFeedback feedback;
+    const GeomInfo* a = nullptr;
+    const GeomInfo* b = nullptr;
+    dBodyID body_a = nullptr, body_b = nullptr;
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();  ///< pushes a away from b
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();
+    /// The force on a's side.
+    Eigen::Vector3d force_on_a() const { return body_a ? vec(feedback.f1) : -vec(feedback.f2); }
+  };
+
+  dWorldID world = nullptr;
+  dSpaceID space = nullptr;
+  dJointGroupID contact_group = nullptr;
+  double time = 0.0;
+  std::mt19937 rng;
+  double position_noise = 0.0, yaw_noise = 0.0;
+
+  // Robot
+  RobotModel model;
+  std::vector<Group> groups;
+  std::vector<int> link_group;
+  std::vector<dJointID> hinge;  ///< per link: a hinge or a slider; nullptr where the joint is fixed
+  std::vector<int> arm_links, hand_links, mimic_links;
+  std::unique_ptr<ArmController> controller;
+  std::unique_ptr<motion::ForceController> force_control;
+  std::deque<GeomInfo> infos;
+  std::vector<dGeomID> robot_geoms;
+  int palm_group = -1;
+  std::vector<int> pad_fingers;
+  std::vector<double> hand_effort;
+  std::vector<HandJoint> hand_joints;                ///< the hand's commanded joints, as its driver reports them
+  std::deque<dJointFeedback> hand_feedback;          ///< per hand joint: the force its drive exerts
+  bool tactile = true;                               ///< whether the hand reports its pads' forces (tactile = pads)
+
+  // Objects
+  std::vector<Object> objects;
+  std::map<std::string, int> object_index;
+
+  // Commands
+  motion::Pose desired;
+  Eigen::Vector3d force_cmd = Eigen::Vector3d::Zero();
+  enum class HandMode { position, velocity, hold };
+  HandMode hand_mode = HandMode::position;
+  std::vector<double> hand_target, hand_speed_cmd;
+  std::vector<double> hold_squeeze;  ///< per joint: how far past where it stopped a holding joint pushes
+  double hand_speed = 0.5;
+  bool closing = false;  ///< the fingers close to grasp (HandDriver::Motion::closing)
+
+  // Sensing, from the last step
+  std::vector<Contact> contacts;
+  std::vector<double> pad_force;
+  Eigen::Vector3d wrist = Eigen::Vector3d::Zero();
+  std::map<std::pair<int, int>, bool> touching;
+  std::map<int, int> support;
+  std::vector<double> q_arm, qd_arm;
+  ArmState arm_state;
+  motion::Pose tcp;
+  Eigen::Vector3d tcp_velocity = Eigen::Vector3d::Zero();
+
+  // The grasp attachment
+  dJointID attachment = nullptr;
+  dJointFeedback attachment_feedback{};
+  int attached = -1;
+  double slack_time = 0.0, slip_time = 0.0;
+
+  ~World();
+  void destroy();
+
+  // ---- robot_builder.cpp
+  /// Bodies (one per group of links joined by fixed joints, at its centre of mass), collision
+  /// shapes, hinges and sliders built at q = 0, the controller, and the start posture; throws
+  /// std::invalid_argument naming the robot, the model and what is wrong.
+  void build_robot(const RobotDecl& robot, const Eigen::Isometry3d& base);
+  std::vector<int> finger_roots;  ///< the first link of each finger
+
+  // ---- objects.cpp
+  int add_object(const SceneObject& o, const ClassLibrary& classes, const Eigen::Vector3d& at, bool rest);
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Matrix3d>> pending_offsets_;
+  /// Whether a point lies inside a vessel's walls, below its rim; `margin` beyond both.
+  bool inside(const Object& vessel, const Eigen::Vector3d& point, double margin = 0.0) const;
+  /// Whether an object is in a vessel, as vision sees it: its centre goes in below the rim and
+  /// counts as out only once 1 cm beyond it (thesis Table 2.3's touching and leaving thresholds):
+  /// a spoon that stops just as it dips in does not flicker in and out.
+  bool in_vessel(int vessel, int object) const;
+  mutable std::set<std::pair<int, int>> in_vessel_;  ///< (vessel, object) pairs vision last saw inside
+  /// The gap between two objects' surfaces, or 0 when they touch (or one is in the other, a
+  /// vessel): the gap between their bounding boxes, and where those are near, the nearest of their
+  /// shapes' gaps (a long spoon held tilted over a cup has a bounding box far bigger than itself).
+  double distance(int i, int j) const;
+  /// The height an object set down at (x, y) rests at: the highest top below its footprint, or a
+  /// vessel's inner bottom when it fits through the opening.
+  double rest_height(const Object& ob, const Eigen::Vector3d& at) const;
+  /// Whether an object set down at (x, y) would stand on the table alone, clear of the others.
+  bool free_on_table(const Object& ob, const Eigen::Vector3d& at, int self) const;
+  std::pair<Eigen::Vector3d, Eigen::Vector3d> aabb(const Object& ob) const;
+  const Object* find(const std::string& name) const;
+  /// What an object rests on: the object that holds it up hardest (from the contacts); for a
+  /// liquid, what most of its particles are in or rest on.
+  std::optional<std::string> support_of(const std::string& object) const;
+
+  // ---- liquids.cpp
+  /// A liquid of `count` particles (the class's shape, the mass split among them), poured in at
+  /// (x, y): layer on layer on what is there, inside a vessel whose opening is there.
+  void add_liquid(const SceneObject& o, const ClassLibrary& classes, const Eigen::Vector3d& at, int count);
+  /// Where a liquid is, seen from an object: its middle particle's distance (half of it is nearer).
+  double liquid_distance(const Object& liquid, int other) const;
+  /// The box around a liquid's particles.
+  std::pair<Eigen::Vector3d, Eigen::Vector3d> liquid_box(const Object& liquid) const;
+
+  // ---- control.cpp
+  void read_arm();
+  std::vector<double> hand_positions() const;
+  void drive_hand();
+  /// One 1 ms step: the control laws, collisions, the physics, then sensing, cutting and the grasp.
+  void step_once();
+
+  // ---- contacts.cpp
+  static void near_callback(void* data, dGeomID a, dGeomID b) { static_cast<World*>(data)->collide(a, b); }
+  void collide(dGeomID ga, dGeomID gb);
+  void sense();
+
+  // ---- grasp.cpp
+  void update_attachment();
+  void detach();
+
+  // ---- cutting.cpp (thesis 2.4.2, Table B.9)
+  /// A held knife pressed on a cuttable object and drawn across it sinks in by
+  /// F·|v_t|·dt / (cut_resistance · thickness) a step (F the blade's normal force, v_t the
+  /// blade's speed over the object's surface); once through, the object is in two.
+  void cut();
+  /// Cuts a capsule in two across its axis under the held blade: the larger piece keeps the
+  /// name, the other is NAME.1 (NAME.2, … as cutting goes on).
+  void split(int index);
+  std::map<std::string, int> pieces;  ///< pieces cut off each object so far
+  const ClassLibrary* classes = nullptr;
+
+  // ---- drivers.cpp, vision.cpp
+  std::unique_ptr<ArmDriver> arm_driver;
+  std::unique_ptr<HandDriver> hand_driver;
+  std::unique_ptr<Perception> vision;
+};
+
+/// The drivers and the camera of a world (drivers.cpp, vision.cpp).
+std::unique_ptr<ArmDriver> make_arm(World& w);
+std::unique_ptr<HandDriver> make_hand(World& w);
+std::unique_ptr<Perception> make_vision(World& w);
+
+}  // namespace lam::sim
