@@ -29,6 +29,8 @@ std::vector<double> World::hand_positions() const {
 void World::drive_hand() {
   const std::vector<double> q = hand_positions();
   std::vector<double> vel(hand_links.size(), 0.0);
+  const bool force_hold = hand_mode == HandMode::hold && grasp_force > 0.0;
+  hold_force.assign(hand_links.size(), 0.0);
   for (std::size_t k = 0; k < hand_links.size(); ++k) {
     const int kind = hand_joints[k].kind == HandJoint::Kind::revolute ? 0 : 1;
     const double top = hand_joints[k].velocity > 0.0 ? hand_joints[k].velocity : 1e9;  // the drive's own top speed
@@ -39,19 +41,24 @@ void World::drive_hand() {
         vel[k] = std::clamp(10.0 * (hand_target[k] + hold_squeeze[k] - q[k]), -kHoldSpeed[kind], kHoldSpeed[kind]);
         break;
     }
+    hold_force[k] = force_hold && hold_squeeze[k] != 0.0 ? std::copysign(grasp_force, hold_squeeze[k]) : 0.0;
+    // A force-controlled hold pushes with its force, the motor off: ODE's iterative solver does
+    // not build a stalled velocity motor's force up to its limit within a step's iterations.
     set_joint_param(hinge[hand_links[k]], dParamVel, vel[k]);
-    set_joint_param(hinge[hand_links[k]], dParamFMax, hand_effort[k]);
+    set_joint_param(hinge[hand_links[k]], dParamFMax, hold_force[k] != 0.0 ? 0.0 : hand_effort[k]);
+    if (hold_force[k] != 0.0) add_joint_force(hinge[hand_links[k]], hold_force[k]);
   }
   for (int l : mimic_links) {
     const ModelJoint& j = model.links[l].joint;
     const int leader = model.find_joint_link(j.mimic);
     const double q_leader = joint_position(hinge[leader]);
     const double q_self = joint_position(hinge[l]);
-    double v_leader = 0.0;
+    double v_leader = 0.0, f_leader = 0.0;
     for (std::size_t k = 0; k < hand_links.size(); ++k)
-      if (hand_links[k] == leader) v_leader = vel[k];
+      if (hand_links[k] == leader) v_leader = vel[k], f_leader = hold_force[k];
     set_joint_param(hinge[l], dParamVel, j.multiplier * v_leader + 20.0 * (j.multiplier * q_leader - q_self));
-    set_joint_param(hinge[l], dParamFMax, j.effort);
+    set_joint_param(hinge[l], dParamFMax, f_leader != 0.0 ? 0.0 : j.effort);
+    if (f_leader != 0.0) add_joint_force(hinge[l], j.multiplier * f_leader);
   }
 }
 

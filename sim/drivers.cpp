@@ -62,7 +62,8 @@ class OdeHand final : public HandDriver {
   std::vector<HandJoint> joints() const override { return w_.hand_joints; }
   std::vector<double> efforts() const override {
     std::vector<double> out;
-    for (std::size_t k = 0; k < w_.hand_links.size(); ++k) out.push_back(joint_effort(w_.hinge[w_.hand_links[k]], w_.hand_feedback[k]));
+    for (std::size_t k = 0; k < w_.hand_links.size(); ++k)
+      out.push_back(joint_effort(w_.hinge[w_.hand_links[k]], w_.hand_feedback[k]) + (k < w_.hold_force.size() ? w_.hold_force[k] : 0.0));
     return out;
   }
   std::vector<double> tactile() const override { return w_.tactile ? w_.pad_force : std::vector<double>{}; }

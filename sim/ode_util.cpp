@@ -85,6 +85,11 @@ void set_joint_param(dJointID j, int parameter, double value) {
   if (slider(j)) dJointSetSliderParam(j, parameter, value);
   else dJointSetHingeParam(j, parameter, value);
 }
+void add_joint_force(dJointID j, double force) {
+  if (slider(j)) dJointAddSliderForce(j, force);
+  else dJointAddHingeTorque(j, force);
+}
+
 double joint_effort(dJointID j, const dJointFeedback& f) {
   dVector3 axis;
   if (slider(j)) {

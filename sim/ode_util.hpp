@@ -31,6 +31,8 @@ bool slider(dJointID j);
 double joint_position(dJointID j);
 double joint_rate(dJointID j);
 void set_joint_param(dJointID j, int parameter, double value);
+/// Adds a torque (hinge) or force (slider) along the joint's axis to its child, the opposite to its parent.
+void add_joint_force(dJointID j, double force);
 /// What a joint's drive and stops exert on its child, along (or about) its axis: from the joint's
 /// force feedback.
 double joint_effort(dJointID j, const dJointFeedback& f);

@@ -170,6 +170,8 @@ void World::build_robot(const RobotDecl& robot, const Eigen::Isometry3d& base) {
     throw std::invalid_argument(fmt::format("robot {}: the hand declares fingers = {}, but its model {} has {} with pads "
                                             "(links named *_pad)", robot.name, robot.fingers(), hand_path, fingers));
   tactile = robot.tactile().value_or(!pad_fingers.empty());
+  grasp_force = robot.grasp_force();
+  hold_force.assign(hand_links.size(), 0.0);
   if (tactile && pad_fingers.empty())
     throw std::invalid_argument(fmt::format("robot {}: the hand declares tactile = pads, but its model {} has no pad links "
                                             "(links named *_pad)", robot.name, hand_path));

@@ -128,6 +128,8 @@ struct World {
   std::vector<HandJoint> hand_joints;                ///< the hand's commanded joints, as its driver reports them
   std::deque<dJointFeedback> hand_feedback;          ///< per hand joint: the force its drive exerts
   bool tactile = true;                               ///< whether the hand reports its pads' forces (tactile = pads)
+  double grasp_force = 0.0;                          ///< a force-controlled hold (grasp_force = …); 0: hold by squeezing past where it stopped
+  std::vector<double> hold_force;                    ///< per hand joint: the force (or torque) a force-controlled hold applies now
 
   // Objects
   std::vector<Object> objects;

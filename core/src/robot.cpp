@@ -124,6 +124,11 @@ std::optional<bool> RobotDecl::tactile() const {
   return v->symbol()->name == "pads";
 }
 
+double RobotDecl::grasp_force() const {
+  const Value* v = hand_arg(*this, "grasp_force");
+  return v && v->quantity() ? v->quantity()->value : 0.0;
+}
+
 std::vector<double> RobotDecl::posture() const {
   const Value* v = property("posture");
   std::vector<double> out;

@@ -287,7 +287,7 @@ class Lowerer {
   /// arm = PLUGIN(urdf = "…"); hand = PLUGIN(urdf = "…"[, fingers = N][, tactile = pads | none]).
   bool component_ok(ErrorHandler& h, const ast::Property& prop, const Call& c) {
     const bool hand = prop.name.name == "hand";
-    const std::vector<std::string> known = hand ? std::vector<std::string>{"urdf", "fingers", "tactile"}
+    const std::vector<std::string> known = hand ? std::vector<std::string>{"urdf", "fingers", "tactile", "grasp_force"}
                                                 : std::vector<std::string>{"urdf"};
     const auto& ast_call = boost::get<x3::forward_ast<ast::Call>>(prop.value.get()).get();
     bool ok = true;
@@ -305,6 +305,10 @@ class Lowerer {
       } else if (a.name == "fingers" && (!a.value.quantity() || a.value.quantity()->value < 1 ||
                                          a.value.quantity()->value != std::floor(a.value.quantity()->value))) {
         problem = "'fingers' must be a whole number of fingers, 1 or more";
+      } else if (a.name == "grasp_force" && (!a.value.quantity() || a.value.quantity()->value <= 0.0 ||
+                                             (!dimension_fits(Dimension::force, a.value.quantity()->dimension) &&
+                                              !dimension_fits(Dimension::torque, a.value.quantity()->dimension)))) {
+        problem = "'grasp_force' must be a positive force (N), or a torque (Nm) for fingers that turn";
       } else if (a.name == "tactile" && (!a.value.symbol() || (a.value.symbol()->name != "pads" && a.value.symbol()->name != "none"))) {
         problem = "'tactile' must be pads (the fingers have tactile pads) or none (the hand feels by its drives' force)";
       }

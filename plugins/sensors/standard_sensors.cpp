@@ -55,9 +55,10 @@ class Grasped : public Sensor {
     for (const auto& [finger, s] : sum) means.push_back(s.first / s.second);
     return means;
   }
-  /// A drive pushing the way it closes, harder than `threshold`, and short of the end it pushes
-  /// towards by more than 2 mm (a sliding finger) or 0.05 rad (a turning one). (A drive that holds
-  /// a preshape against a push from outside pushes the other way: it holds nothing.)
+  /// A drive pushing the way it closes, harder than `threshold`, and away from both ends of its
+  /// travel by more than 2 mm (a sliding finger) or 0.05 rad (a turning one). (A drive that holds
+  /// a preshape against a push from outside pushes the other way, and one at an end of its travel
+  /// feels its own stop: neither holds anything.)
   bool drive_stalled(const HandDriver& hand, double threshold) const {
     const std::vector<HandJoint> joints = hand.joints();
     const std::vector<double> q = hand.positions(), effort = hand.efforts();
@@ -65,8 +66,7 @@ class Grasped : public Sensor {
       const double closes = j < closing_.size() ? closing_[j] : 1.0;
       if (std::abs(effort[j]) <= threshold || effort[j] * closes <= 0.0) continue;
       const double margin = joints[j].kind == HandJoint::Kind::prismatic ? 0.002 : 0.05;
-      const double room = effort[j] > 0.0 ? joints[j].upper - q[j] : q[j] - joints[j].lower;
-      if (room > margin) return true;
+      if (q[j] - joints[j].lower > margin && joints[j].upper - q[j] > margin) return true;
     }
     return false;
   }

@@ -109,7 +109,8 @@ TEST(OdePanda, StartsWhereItsDeclarationSaysAndHoldsStill) {
 }
 
 // The gripper closes on a 5 cm cube, stalls at 2.5 cm a finger, the drive pushes the way it
-// closes and 'grasped' (by the drive, not pads) turns on; the cube comes up with the hand.
+// closes and 'grasped' (by the drive, not pads) turns on; held, it squeezes with its 70 N; the
+// cube comes up with the hand.
 TEST(OdePanda, TheGripperStallsOnACubeFeelsItByItsDriveAndLiftsIt) {
   auto w = panda_world("object c : small_cube at (0.5, 0.1)");
   sim::OdeBackend& b = w->backend;
@@ -127,6 +128,11 @@ TEST(OdePanda, TheGripperStallsOnACubeFeelsItByItsDriveAndLiftsIt) {
   EXPECT_NEAR(b.hand().positions()[0], 0.025, 0.003);
   EXPECT_LT(b.hand().efforts()[0], 0.0);
   b.hand().stop_fingers();
+  for (int k = 0; k < 300; ++k) b.step(sim::OdeBackend::kStep);
+  // Holding, the drive pushes with the declared grasp force (a force-controlled grasp), and the
+  // fingers stay where they met the cube (the rubber gives half a millimetre).
+  EXPECT_NEAR(b.hand().efforts()[0], -w->robot->grasp_force(), 0.5);
+  EXPECT_NEAR(b.hand().positions()[0], 0.025, 0.002);
   move_to(b, {0.5, 0.1, 0.15}, 2.0);
   EXPECT_EQ(b.attached(), "c");
   EXPECT_GT(b.object_pose("c")->position.z(), 0.12);

@@ -120,6 +120,9 @@ TEST(Sensors, AGripperWithoutPadsFeelsByItsDriveStallingShortOfItsEnd) {
   hand.width = 0.03;
   hand.effort = 60.0;  // an open preshape held against an object pushing a finger in
   EXPECT_FALSE(grasped->read(arm, hand));
+  hand.width = 0.0402;
+  hand.effort = -30.0;  // opened onto its stop, which pushes back the way the fingers close
+  EXPECT_FALSE(grasped->read(arm, hand));
 }
 
 }  // namespace

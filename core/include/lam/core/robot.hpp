@@ -54,6 +54,10 @@ struct RobotDecl {
   /// Whether the hand declares tactile pads (`tactile = pads`) or none (`tactile = none`); unset
   /// when it does not say.
   std::optional<bool> tactile() const;
+  /// The force (N; Nm for a turning finger) each finger drive holds with once the hand has closed
+  /// on something, for a force-controlled gripper (`hand = NAME(…, grasp_force = 70 N)`); 0 when
+  /// the hand holds by squeezing its joints a little past where they stopped.
+  double grasp_force() const;
   /// The arm's preferred joint angles (`posture = (…)`); empty when not set.
   std::vector<double> posture() const;
   /// A text property naming a file (a URDF), resolved against source_dir; empty when not set.
