@@ -3,6 +3,7 @@ add_library(lam_core
   src/category.cpp
   src/did_you_mean.cpp
   src/engine.cpp
+  src/frames.cpp
   src/fsm.cpp
   src/grip.cpp
   src/motion/cartesian_dmp.cpp

@@ -13,6 +13,7 @@ lam_test_program(core_tests
   core/category_test.cpp
   core/did_you_mean_test.cpp
   core/engine_test.cpp
+  core/frames_test.cpp
   core/fsm_test.cpp
   core/motion/dmp_test.cpp
   core/motion/force_control_test.cpp

@@ -54,6 +54,9 @@ std::span<const ParamSpec> object_property_specs() {
     p.push_back(spec("cut_resistance", K::quantity, D::stiffness,
                      "the blade force needed per metre of thickness under the blade; absent: not cuttable"));
     p.push_back(spec("capacity", K::quantity, D::mass, "the load a container or board can carry"));
+    p.push_back(spec("frame", K::call, D::none,
+                     "a frame of the object that primitives may aim at: NAME(at = (x, y, z)), in its own "
+                     "axes from its centre (where a hand takes a knife, say)"));
     p.push_back(spec("particles", K::quantity, D::none,
                      "a liquid or grain: this many bodies of the (sphere) shape sharing the mass, in the "
                      "simulation; one body on the kinematic backend"));

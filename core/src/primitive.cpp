@@ -129,9 +129,20 @@ PrimitiveCatalog PrimitiveCatalog::standard() {
              optional("along", K::vector, D::length, vec(0, 0, 0, D::length),
                       "a further offset in the target's own axes, x along its major axis: where "
                       "on a long object (a knife's handle) the hand goes"),
-             choice("from", {"center", "top", "handle"}, "center",
-                    "the target point: the object's centre of mass, the middle of its top face, or the "
-                    "middle of its handle (its centre if it has none)"),
+             optional("from", K::symbol, D::none, sym("center"),
+                      "the target's frame the move aims at (docs/dsl.md, Frames): center, top, bottom, "
+                      "handle, head, or the frame its class declares; a handle on an object without "
+                      "one is its centre"),
+             choice("axes", {"world", "own"}, "world",
+                    "the axes of the offset: the world's, or the target frame's own (x along the "
+                    "object's heading, z up)"),
+             [] {
+               ParamSpec p = optional("held", K::symbol, D::none, std::nullopt,
+                                      "which point of what the hand holds goes to the target: center or "
+                                      "bottom (default: its bottom onto a from = top surface, else its centre)");
+               p.choices = {"center", "bottom"};
+               return p;
+             }(),
              choice("pose", {"current", "initial"}, "current",
                     "use the target's pose as perceived now or at the action's start"),
              role("away_from", {}, false,

@@ -11,6 +11,7 @@
 
 #include "ast_adapted.hpp"
 #include "lam/core/did_you_mean.hpp"
+#include "lam/core/frames.hpp"
 #include "lam/core/validation.hpp"
 
 namespace lam::dsl {
@@ -244,6 +245,7 @@ class Lowerer {
       bool ok = true;
       Value v = ValueLowering{h, ok}(prop.value);
       if (!ok || !check_property(h, prop, *spec, v, call_signatures)) continue;
+      if (prop.name.name == "frame" && !declared_frame_ok(h, prop, *v.call())) continue;
       if (out.count(prop.name.name)) {
         h.error(h.where(prop.name), fmt::format("property '{}' is set twice", prop.name.name));
         continue;
@@ -282,6 +284,45 @@ class Lowerer {
       robot.properties.emplace_back(prop.name.name, std::move(v));
     }
     p_.robots.emplace(robot.name, std::move(robot));
+  }
+
+  /// frame = NAME(at = (x, y, z)): a length vector, and a name no shape frame has.
+  bool declared_frame_ok(ErrorHandler& h, const ast::Property& prop, const Call& c) {
+    const Value* at = c.arg("at");
+    const bool lengths = at && at->vector() && at->vector()->elements.size() == 3 &&
+                         std::all_of(at->vector()->elements.begin(), at->vector()->elements.end(),
+                                     [](const Quantity& x) { return dimension_fits(Dimension::length, x.dimension); });
+    if (!lengths || c.args.size() != 1) {
+      h.error(h.where(prop.value), fmt::format("frame '{}' needs at = (x, y, z): where it is, in the object's own axes "
+                                               "from its centre, and nothing else", c.name));
+      return false;
+    }
+    if (std::find(kShapeFrames.begin(), kShapeFrames.end(), c.name) != kShapeFrames.end()) {
+      h.error(h.where(prop.value), fmt::format("frame '{}' is one every shape has; name it otherwise", c.name));
+      return false;
+    }
+    return true;
+  }
+
+  /// arm_move(…, from = FRAME): a frame every shape has, or one a class declares (docs/dsl.md).
+  bool frame_ok(ErrorHandler& h, const ast::Call& c, const Call& call) {
+    if (call.name != "arm_move") return true;
+    for (std::size_t i = 0; i < call.args.size(); ++i) {
+      const Argument& a = call.args[i];
+      if (a.name != "from" || !a.value.symbol()) continue;
+      std::vector<std::string> known = kShapeFrames;
+      for (const std::string& cls : p_.classes.names()) {
+        const Value* frame = p_.classes.property(cls, "frame");
+        if (frame && frame->call() && std::find(known.begin(), known.end(), frame->call()->name) == known.end())
+          known.push_back(frame->call()->name);
+      }
+      const std::string& name = a.value.symbol()->name;
+      if (std::find(known.begin(), known.end(), name) != known.end()) return true;
+      h.error(h.where(c.args[i]), fmt::format("'from' must be a frame: {}, not '{}'{}", fmt::join(known, ", "), name,
+                                              did_you_mean(name, known)));
+      return false;
+    }
+    return true;
   }
 
   /// arm = PLUGIN(urdf = "…"); hand = PLUGIN(urdf = "…"[, fingers = N][, tactile = pads | none]).
@@ -529,6 +570,7 @@ class Lowerer {
             h.error(issue.arg >= 0 ? h.where(c.args[issue.arg]) : h.where(c.name), issue.message);
             ok = false;
           }
+          if (ok && !frame_ok(h, c, call)) ok = false;
           if (ok) def.steps[index].push_back(std::move(bound));
           else structure_ok = false;
         }

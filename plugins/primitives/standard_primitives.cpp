@@ -4,6 +4,7 @@
 #include <optional>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "lam/core/grip.hpp"
 #include "lam/core/motion/cartesian_dmp.hpp"
@@ -29,10 +30,6 @@ std::string symbol(const PrimitiveCall& c, std::string_view name, std::string fa
   return v && v->symbol() ? v->symbol()->name : fallback;
 }
 
-/// The height of an object's lowest point (as far below its centre as its top is above, when the
-/// perception does not say).
-double bottom_of(const PerceivedObject& o) { return o.bottom.value_or(2 * o.position.z() - o.top); }
-
 /// Where a hand axis points about the vertical, from the world's x axis.
 double heading_of(const Eigen::Quaterniond& hand, const Eigen::Vector3d& axis) {
   const Eigen::Vector3d a = hand * axis;
@@ -47,8 +44,7 @@ Eigen::Quaterniond turned(const Eigen::Quaterniond& hand, double angle) {
 /// Which way an object with a handle points about the vertical, from its handle to its head.
 std::optional<double> head_heading(const PerceivedObject& o) {
   if (!o.handle || (o.position - *o.handle).head<2>().norm() < 1e-6) return std::nullopt;
-  const Eigen::Vector3d to_head = o.position - *o.handle;
-  return std::atan2(to_head.y(), to_head.x());
+  return own_heading(o);
 }
 
 /// The object in a role as it is now: the hand's copy if the hand holds it (it turned with the
@@ -60,11 +56,8 @@ std::optional<PerceivedObject> now(PrimitiveContext& ctx, std::string_view role_
   return o ? std::optional<PerceivedObject>(*o) : std::nullopt;
 }
 
-/// Which way an object's own x axis points about the vertical: from its handle to its head, else
-/// along its major axis (0 when it has neither).
-double axes_heading(const std::optional<PerceivedObject>& o) {
-  return o ? head_heading(*o).value_or(o->yaw.value_or(0.0)) : 0.0;
-}
+/// Which way an object's own x axis points about the vertical (0 for no object).
+double axes_heading(const std::optional<PerceivedObject>& o) { return o ? own_heading(*o) : 0.0; }
 
 /// Runs a Cartesian DMP to a goal pose, then lets the arm settle.
 class DmpMotion {
@@ -130,18 +123,33 @@ class ArmMove : public Primitive {
       if (!(in_hand && role == in_hand->role)) yaw = o->yaw;
     }
     const std::string from = symbol(call, "from", "center");
-    // The held object's lowest point goes onto a `top` target: its centre that high above it.
-    const double held_above = held ? held->position.z() - bottom_of(*held) : 0.0;
-    if (from == "top") point.z() = top + held_above;
-    if (from == "handle" && target != "free" && target != "goal") {
-      const PerceivedObject* o = ctx.object(*role_from_name(target), initial);
-      if (o && o->handle) point = *o->handle;
+    // Which point of the held object goes to the target (its lowest onto a `top` surface): the
+    // hand aims its centre that high above the target point.
+    const std::string held_point = symbol(call, "held", from == "top" ? "bottom" : "center");
+    const double held_above = held && held_point == "bottom" ? held->position.z() - bottom_of(*held) : 0.0;
+    std::optional<Frame> frame;  // the target's frame
+    if (target != "free" && target != "goal") {
+      const auto role = role_from_name(target);
+      const PerceivedObject* o = ctx.object(*role, initial);
+      const std::optional<DeclaredFrame> declared = ctx.declared_frame(*role);
+      frame = object_frame(*o, from, declared);
+      if (!frame && from == "handle") frame = object_frame(*o, "center", declared);  // no handle: its centre
+      if (!frame) {
+        error_ = fmt::format("arm_move({}): {} has no frame '{}'; its frames are {}", target, o->name, from,
+                             fmt::join(frame_names(*o, declared), ", "));
+        return;
+      }
+      point = frame->origin;
+      point.z() += held_above;
+    } else if (from == "top") {
+      point.z() = top + held_above;
     }
     if (const std::string over = symbol(call, "over"); !over.empty()) {
       const PerceivedObject* o = ctx.object(*role_from_name(over), false);
       if (o) point = {o->position.x(), o->position.y(), top};
     }
     Eigen::Vector3d offset = vector3(call, "offset");
+    if (frame && symbol(call, "axes", "world") == "own") offset = frame->direction(offset);
     // away_from / toward: the offset's x axis along the line between the two objects.
     for (const char* key : {"away_from", "toward"}) {
       const std::string other = symbol(call, key);

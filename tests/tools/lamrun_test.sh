@@ -142,6 +142,13 @@ expect check_unknown_robot 2 "no robot 'nosuch' is declared" -- "$lamrun" check 
 printf 'import "std.act"\nrobot r { hand = h(urdf = "h.urdf", fingers = 2.5, touch = pads) }\n' > "$tmp/hand_settings.act"
 expect check_hand_settings 1 "hand_settings.act:2:37: error: 'fingers' must be a whole number" -- "$lamrun" check "$tmp/hand_settings.act"
 expect check_hand_unknown  1 "unknown setting 'touch' of the hand; it takes urdf, fingers, tactile" -- "$lamrun" check "$tmp/hand_settings.act"
+# Frames (docs/dsl.md): arm_move aims at a frame of its target; a name no shape has and no class
+# declares is refused at the argument; a class's declared frame must be a length vector.
+printf 'import "std.act"\naction nudge {\n  category with_main_support / main_only\n  roles manipulator, main, main_support\n  sec {\n    manipulator, main : N T N\n    main, main_support : T T T\n  }\n  primitives {\n    1: arm_move(main, from = tpo)\n    2: arm_move(free)\n  }\n}\n' > "$tmp/frame_name.act"
+expect check_frame_name  1 "frame_name.act:10:23: error: 'from' must be a frame: center, top, bottom, handle, head, grip, not 'tpo' \(did you mean 'top'\?\)" -- "$lamrun" check "$tmp/frame_name.act"
+printf 'import "std.act"\nclass peeler : knife { frame = top(at = (1 cm, 0, 0)) }\nclass ladle : spoon { frame = lip(at = (1 cm, 0)) }\n' > "$tmp/frame_class.act"
+expect check_frame_shape 1 "frame_class.act:2:32: error: frame 'top' is one every shape has" -- "$lamrun" check "$tmp/frame_class.act"
+expect check_frame_at    1 "frame_class.act:3:31: error: frame 'lip' needs at = \(x, y, z\)" -- "$lamrun" check "$tmp/frame_class.act"
 # Every library action has an example (the benchmarks, or examples/library/) that runs to Success
 # without a recovery and with the SEC it defines.
 for example in examples/library/*.act; do

@@ -66,6 +66,19 @@ std::string ActionContext::default_preshape() const {
   return grasp && grasp->symbol() ? grasp->symbol()->name : "power";
 }
 
+std::optional<DeclaredFrame> ActionContext::declared_frame(Role role) const {
+  auto it = b_.objects.find(role);
+  if (it == b_.objects.end()) return std::nullopt;
+  // A cut piece (NAME.1) is of its object's class.
+  const std::string& name = it->second;
+  const SceneObject* o = b_.scene.find(name.substr(0, name.find('.')));
+  const Value* frame = o ? object_property(*o, b_.classes, "frame") : nullptr;
+  const Value* at = frame && frame->call() ? frame->call()->arg("at") : nullptr;
+  if (!at || !at->vector() || at->vector()->elements.size() != 3) return std::nullopt;
+  const auto& e = at->vector()->elements;
+  return DeclaredFrame{frame->call()->name, Eigen::Vector3d(e[0].value, e[1].value, e[2].value)};
+}
+
 std::optional<PrimitiveContext::Held> ActionContext::held() const {
   auto it = b_.objects.find(b_.action.handled());
   if (!grasped() || it == b_.objects.end()) return std::nullopt;

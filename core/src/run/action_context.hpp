@@ -51,6 +51,7 @@ class ActionContext : public PrimitiveContext {
   std::string preshape_in_use() const override { return preshape_in_use_; }
   void use_preshape(const std::string& name) override { preshape_in_use_ = name; }
   std::optional<Held> held() const override;
+  std::optional<DeclaredFrame> declared_frame(Role role) const override;
 
  private:
   Bindings b_;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "lam/core/drivers.hpp"
+#include "lam/core/frames.hpp"
 #include "lam/core/perception.hpp"
 #include "lam/core/primitive.hpp"
 #include "lam/core/robot.hpp"
@@ -52,6 +53,8 @@ class PrimitiveContext {
     Eigen::Quaterniond hand_at_grip = Eigen::Quaterniond::Identity();  ///< the hand's orientation as it took hold
   };
   virtual std::optional<Held> held() const { return std::nullopt; }
+  /// The frame the class of the object in a role declares (`frame = NAME(at = …)`), if any.
+  virtual std::optional<DeclaredFrame> declared_frame(Role role) const { (void)role; return std::nullopt; }
   /// The robot the action runs on (its preshapes and how they close), or nullptr.
   virtual const RobotDecl* robot() const { return nullptr; }
   /// The preshape the hand was last put in by hand_preshape, in this action; empty if none.
