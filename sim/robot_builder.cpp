@@ -162,6 +162,11 @@ void World::build_robot(const RobotDecl& robot, const Eigen::Isometry3d& base) {
     hand_joints.push_back({j.name, j.type == ModelJoint::Type::revolute ? HandJoint::Kind::revolute : HandJoint::Kind::prismatic,
                            j.lower, j.upper, j.velocity});
   }
+  // The Cartesian impedance law holds the hand's position and orientation: six degrees of freedom.
+  if (arm_links.size() < 6)
+    throw std::invalid_argument(fmt::format("robot {}: its arm {} has {} moving joint{}; the arm's control holds the "
+                                            "hand's position and orientation (6 degrees of freedom) and needs at least 6",
+                                            robot.name, arm_path, arm_links.size(), arm_links.size() == 1 ? "" : "s"));
   // What the hand is: its fingers are the links below the palm that carry pads; whether it
   // reports the pads' forces as touch is the declaration's (`tactile = none`: rubber that grips
   // but feels nothing, as the Franka Hand's fingertips).

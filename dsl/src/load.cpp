@@ -93,6 +93,13 @@ class Loader {
     order_.push_back(current);
   }
 
+  /// A robot asked for by name (`--robot NAME`) that the files do not declare is looked for as
+  /// NAME.act along the library path: a robot dropped into a robots/ folder needs no import.
+  void load_robot(const std::string& name) {
+    const fs::path found = find_in_library(name + ".act");
+    if (!found.empty()) load_path(found);
+  }
+
   LoadResult finish() {
     LoadResult result;
     for (ParsedFile* f : order_) result.program.files.push_back(f->source->path());
@@ -193,6 +200,7 @@ LoadResult load_files(const std::vector<fs::path>& files, const LoadOptions& opt
   Loader loader(options);
   if (options.with_std) loader.load_std();
   for (const fs::path& f : files) loader.load_path(f);
+  if (!options.robot.empty()) loader.load_robot(options.robot);
   return loader.finish();
 }
 

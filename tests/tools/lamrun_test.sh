@@ -149,6 +149,13 @@ expect check_frame_name  1 "frame_name.act:10:23: error: 'from' must be a frame:
 printf 'import "std.act"\nclass peeler : knife { frame = top(at = (1 cm, 0, 0)) }\nclass ladle : spoon { frame = lip(at = (1 cm, 0)) }\n' > "$tmp/frame_class.act"
 expect check_frame_shape 1 "frame_class.act:2:32: error: frame 'top' is one every shape has" -- "$lamrun" check "$tmp/frame_class.act"
 expect check_frame_at    1 "frame_class.act:3:31: error: frame 'lip' needs at = \(x, y, z\)" -- "$lamrun" check "$tmp/frame_class.act"
+# A robot is a drop-in: a folder with its models and NAME.act on the library path, found by
+# --robot NAME with no import (docs/robots.md); the toy robot runs library examples as they are.
+for name in poke push_with_grasp take_down; do
+  expect "toy_robot_$name" 0 "$name: success in" -- "$lamrun" --act-path tests/robots/toy --robot toy --out "$tmp/toy/$name" "examples/benchmarks/$name.act"
+done
+expect toy_robot_check   0 "^ok:" -- "$lamrun" check --act-path tests/robots/toy --robot toy examples/benchmarks/poke.act
+expect two_joint_arm     2 "robot two_joints: its arm .*toy_planar/arm.urdf has 2 moving joints; .* needs at least 6" -- "$lamrun" --act-path tests/robots/toy --robot two_joints --out "$tmp/toy/two" examples/benchmarks/poke.act
 # Every library action has an example (the benchmarks, or examples/library/) that runs to Success
 # without a recovery and with the SEC it defines.
 for example in examples/library/*.act; do

@@ -21,7 +21,8 @@ struct LoadOptions {
   /// Also load `std.act` (the whole library) before the given files.
   bool with_std = false;
   /// The robot every task is checked against (its grasp types), whatever its scene names
-  /// (`--robot`); empty: the scene's.
+  /// (`--robot`); empty: the scene's. When the files do not declare it, NAME.act along the
+  /// library path is loaded too (a robot dropped into a robots/ folder).
   std::string robot;
   /// Follow `import` statements (off for fuzzing: an import then is an error).
   bool follow_imports = true;
