@@ -5,6 +5,7 @@ add_library(lam_core
   src/engine.cpp
   src/frames.cpp
   src/fsm.cpp
+  src/goal_resolver.cpp
   src/grip.cpp
   src/motion/cartesian_dmp.cpp
   src/motion/dmp.cpp

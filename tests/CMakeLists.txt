@@ -14,6 +14,7 @@ lam_test_program(core_tests
   core/did_you_mean_test.cpp
   core/engine_test.cpp
   core/frames_test.cpp
+  core/goal_resolver_test.cpp
   core/fsm_test.cpp
   core/motion/dmp_test.cpp
   core/motion/force_control_test.cpp

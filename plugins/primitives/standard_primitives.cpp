@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "lam/core/goal_resolver.hpp"
 #include "lam/core/grip.hpp"
 #include "lam/core/motion/cartesian_dmp.hpp"
 #include "lam/core/motion/periodic.hpp"
@@ -30,22 +31,6 @@ std::string symbol(const PrimitiveCall& c, std::string_view name, std::string fa
   return v && v->symbol() ? v->symbol()->name : fallback;
 }
 
-/// Where a hand axis points about the vertical, from the world's x axis.
-double heading_of(const Eigen::Quaterniond& hand, const Eigen::Vector3d& axis) {
-  const Eigen::Vector3d a = hand * axis;
-  return std::atan2(a.y(), a.x());
-}
-
-/// The hand turned by `angle` about the vertical.
-Eigen::Quaterniond turned(const Eigen::Quaterniond& hand, double angle) {
-  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ())) * hand;
-}
-
-/// Which way an object with a handle points about the vertical, from its handle to its head.
-std::optional<double> head_heading(const PerceivedObject& o) {
-  if (!o.handle || (o.position - *o.handle).head<2>().norm() < 1e-6) return std::nullopt;
-  return own_heading(o);
-}
 
 /// The object in a role as it is now: the hand's copy if the hand holds it (it turned with the
 /// hand since the action's first picture), else as perceived.
@@ -89,131 +74,66 @@ class ArmMove : public Primitive {
   void start(const PrimitiveCall& call, PrimitiveContext& ctx) override {
     error_.clear();
     const std::string target = symbol(call, "target");
-    const bool initial = symbol(call, "pose", "current") == "initial";
-    // With an object in the hand, the target says where that object goes (its centre; its
-    // bottom on a `from = top` surface), wherever in the hand it sits.
-    const std::optional<PrimitiveContext::Held> in_hand = ctx.held();
-    const PerceivedObject* held =
-        in_hand && (role_from_name(target) != in_hand->role || initial) ? &in_hand->now : nullptr;
-    // arm_move(free) goes back to where the hand starts, above the middle of the workspace.
     const RobotDecl* robot = ctx.robot();
     const Eigen::Vector3d base = robot ? robot->vector3("base", Eigen::Vector3d::Zero()) : Eigen::Vector3d::Zero();
-    Eigen::Vector3d point = base + (robot ? robot->start() : RobotDecl::kDefaultStart);
-    double top = point.z();
-    std::optional<double> yaw;  // an elongated target's major axis
-    if (target == "goal") {
+    GoalRequest r;
+    r.target_name = target;
+    r.initial = symbol(call, "pose", "current") == "initial";
+    r.hand = ctx.arm().pose();
+    r.in_hand = ctx.held();
+    r.base = base;
+    const auto seen = [&](std::string_view key) -> std::optional<PerceivedObject> {
+      const std::string name = symbol(call, key);
+      const std::optional<Role> role = name.empty() ? std::nullopt : role_from_name(name);
+      const PerceivedObject* o = role ? ctx.object(*role, false) : nullptr;
+      return o ? std::optional<PerceivedObject>(*o) : std::nullopt;
+    };
+    if (target == "free") {
+      // arm_move(free) goes back to where the hand starts, above the middle of the workspace.
+      r.target = GoalRequest::Target::free;
+      r.place = base + (robot ? robot->start() : RobotDecl::kDefaultStart);
+    } else if (target == "goal") {
       const auto g = ctx.goal();
       if (!g) {
         error_ = "arm_move(goal): the invocation gives no goal and the action no shift";
         return;
       }
-      point = *g;
+      r.target = GoalRequest::Target::goal;
+      r.place = *g;
       const PerceivedObject* main = ctx.object(Role::main, true);
-      top = point.z() + (main ? main->top - main->position.z() : 0.0);  // main's top, once there
-    } else if (target != "free") {
-      const auto role = role_from_name(target);
-      const PerceivedObject* o = role ? ctx.object(*role, initial) : nullptr;
+      r.place_top = g->z() + (main ? main->top - main->position.z() : 0.0);  // main's top, once there
+    } else {
+      const std::optional<Role> role = role_from_name(target);
+      const PerceivedObject* o = role ? ctx.object(*role, r.initial) : nullptr;
       if (!o) {
         error_ = fmt::format("arm_move({}): the {} object is not seen", target, target);
         return;
       }
-      point = o->position;
-      top = o->top;
-      // (Not for what the hand holds, taken back to where it was: the grip keeps its turn.)
-      if (!(in_hand && role == in_hand->role)) yaw = o->yaw;
+      r.target = GoalRequest::Target::object;
+      r.object = *o;
+      if (const PerceivedObject* now = ctx.object(*role, false)) r.object_now = *now;
+      r.declared = ctx.declared_frame(*role);
+      r.target_in_hand = r.in_hand && r.in_hand->role == *role;
     }
-    const std::string from = symbol(call, "from", "center");
-    // Which point of the held object goes to the target (its lowest onto a `top` surface): the
-    // hand aims its centre that high above the target point.
-    const std::string held_point = symbol(call, "held", from == "top" ? "bottom" : "center");
-    const double held_above = held && held_point == "bottom" ? held->position.z() - bottom_of(*held) : 0.0;
-    std::optional<Frame> frame;  // the target's frame
-    if (target != "free" && target != "goal") {
-      const auto role = role_from_name(target);
-      const PerceivedObject* o = ctx.object(*role, initial);
-      const std::optional<DeclaredFrame> declared = ctx.declared_frame(*role);
-      frame = object_frame(*o, from, declared);
-      if (!frame && from == "handle") frame = object_frame(*o, "center", declared);  // no handle: its centre
-      if (!frame) {
-        error_ = fmt::format("arm_move({}): {} has no frame '{}'; its frames are {}", target, o->name, from,
-                             fmt::join(frame_names(*o, declared), ", "));
-        return;
-      }
-      point = frame->origin;
-      point.z() += held_above;
-    } else if (from == "top") {
-      point.z() = top + held_above;
+    r.from = symbol(call, "from", "center");
+    if (const std::string held = symbol(call, "held"); !held.empty()) r.held_point = held;
+    r.offset = vector3(call, "offset");
+    r.own_axes = symbol(call, "axes", "world") == "own";
+    r.along = vector3(call, "along");
+    r.over = seen("over");
+    r.away_from = seen("away_from");
+    r.toward = seen("toward");
+    r.facing = seen("facing");
+    r.bearing = seen("bearing");
+    if (const Value* heading = arg(call, "heading"); heading && heading->quantity()) r.heading = heading->quantity()->value;
+    if (const double extra = number(call, "yaw", 0.0); extra != 0.0) r.yaw = extra;
+    if (robot) r.grasp_height = robot->preshape_height(ctx.preshape_in_use());
+    const ResolvedGoal resolved = resolve_goal(r);
+    if (!resolved.error.empty()) {
+      error_ = resolved.error;
+      return;
     }
-    if (const std::string over = symbol(call, "over"); !over.empty()) {
-      const PerceivedObject* o = ctx.object(*role_from_name(over), false);
-      if (o) point = {o->position.x(), o->position.y(), top};
-    }
-    Eigen::Vector3d offset = vector3(call, "offset");
-    if (frame && symbol(call, "axes", "world") == "own") offset = frame->direction(offset);
-    // away_from / toward: the offset's x axis along the line between the two objects.
-    for (const char* key : {"away_from", "toward"}) {
-      const std::string other = symbol(call, key);
-      if (other.empty()) continue;
-      const PerceivedObject* o = ctx.object(*role_from_name(other), false);
-      if (!o) continue;
-      Eigen::Vector3d dir = point - o->position;
-      if (std::string_view(key) == "toward") dir = -dir;
-      dir.z() = 0.0;
-      if (dir.norm() < 1e-9) continue;
-      dir.normalize();
-      const Eigen::Vector3d side(-dir.y(), dir.x(), 0.0);
-      offset = dir * offset.x() + side * offset.y() + Eigen::Vector3d::UnitZ() * offset.z();
-    }
-    // An offset along the target's major axis: a part of a long object, such as a knife's handle.
-    if (const Eigen::Vector3d along = vector3(call, "along"); !along.isZero())
-      offset += Eigen::AngleAxisd(yaw.value_or(0.0), Eigen::Vector3d::UnitZ()) * along;
-    // Taking a flat object from above with a preshape that says how high: the grasp centre stays
-    // that far above the object's bottom, so that the fingertips clear what it lies on.
-    if (!in_hand && target != "free" && target != "goal" && !initial && ctx.robot()) {
-      const auto role = role_from_name(target);
-      const PerceivedObject* o = role ? ctx.object(*role, false) : nullptr;
-      if (const auto height = ctx.robot()->preshape_height(ctx.preshape_in_use()); o && height)
-        point.z() = std::max(point.z(), o->position.z() - (o->top - o->position.z()) + *height);
-    }
-    motion::Pose goal = ctx.arm().pose();
-    // The object in the hand taken back to where it was goes back as it was, turned as when taken.
-    if (in_hand && initial && role_from_name(target) == in_hand->role) goal.orientation = in_hand->hand_at_grip;
-    goal.position = point + offset;
-    if (held && target != "free") goal.position += ctx.arm().pose().position - held->position;
-    if (const Value* heading = arg(call, "heading"); heading && heading->quantity()) {
-      // A known heading, whatever the hand did before: the arm then takes the same posture. From
-      // the world's x axis, or from the line from the robot's base to an object.
-      double from_axis = 0.0;
-      if (const std::string bearing = symbol(call, "bearing"); !bearing.empty()) {
-        const PerceivedObject* o = ctx.object(*role_from_name(bearing), false);
-        if (o) from_axis = std::atan2(o->position.y() - base.y(), o->position.x() - base.x());
-      }
-      // What is turned: the hand's x axis, or a held object's way from its handle to its head.
-      double held_turn = 0.0;
-      if (const std::optional<double> head = in_hand ? head_heading(in_hand->now) : std::nullopt)
-        held_turn = *head - heading_of(ctx.arm().pose().orientation, Eigen::Vector3d::UnitX());
-      const double turn = from_axis + heading->quantity()->value - held_turn - heading_of(goal.orientation, Eigen::Vector3d::UnitX());
-      goal.orientation = turned(goal.orientation, std::remainder(turn, 2 * M_PI));
-    }
-    if (yaw) {
-      // Turn the hand about the vertical so that its x axis lies along an elongated target (thesis
-      // 2.1.2.1): the fingers then close across it; with something in the hand (a knife), across
-      // the target, to cut it. A half turn either way will do.
-      const double along = *yaw + (in_hand ? M_PI / 2 : 0.0);
-      const double turn = along - heading_of(goal.orientation, Eigen::Vector3d::UnitX());
-      goal.orientation = turned(goal.orientation, std::remainder(turn, M_PI));
-    }
-    if (const std::string facing = symbol(call, "facing"); !facing.empty()) {
-      // The open side between the fingers towards a neighbour, so that no finger comes down on it.
-      const PerceivedObject* o = ctx.object(*role_from_name(facing), false);
-      if (o && (o->position - point).head<2>().norm() > 1e-6) {
-        const Eigen::Vector3d to = o->position - point;
-        const double turn = std::atan2(to.y(), to.x()) - heading_of(goal.orientation, -Eigen::Vector3d::UnitY());
-        goal.orientation = turned(goal.orientation, std::remainder(turn, 2 * M_PI));
-      }
-    }
-    if (const double extra = number(call, "yaw", 0.0); extra != 0.0)
-      goal.orientation = turned(goal.orientation, extra);
+    const motion::Pose goal = resolved.pose;
     const double reach = robot ? robot->reach() : RobotDecl::kDefaultReach;
     if (const double from_base = (goal.position - base).head<2>().norm(); from_base > reach) {
       error_ = fmt::format("the goal ({:.2f}, {:.2f}, {:.2f}) m is out of reach: {:.2f} m from the base, the arm "

@@ -1,0 +1,57 @@
+#pragma once
+// Where arm_move takes the hand (thesis eq. 2.1, P_goal = P_obj · T_off; docs/dsl.md, arm_move):
+// a pure function of what the robot perceives and how the call asks — the target's frame, the
+// offset in the world's or the frame's axes, the point of a held object that goes there, and the
+// turns of the hand about the vertical. No driver, no clock: unit-tested on its own.
+
+#include <optional>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "lam/core/frames.hpp"
+#include "lam/core/motion/cartesian_dmp.hpp"
+#include "lam/core/perception.hpp"
+#include "lam/core/primitive_runtime.hpp"
+
+namespace lam {
+
+struct GoalRequest {
+  enum class Target { object, free, goal };
+  Target target = Target::free;
+  std::string target_name;                       ///< the role's name, for messages
+  std::optional<PerceivedObject> object;         ///< Target::object: as aimed at (pose = current or initial)
+  std::optional<PerceivedObject> object_now;     ///< Target::object: in the current picture (the grasp-height rule)
+  std::optional<DeclaredFrame> declared;         ///< the frame the target's class declares
+  Eigen::Vector3d place = Eigen::Vector3d::Zero();  ///< Target::free: the robot's start; Target::goal: the goal place
+  double place_top = 0.0;                        ///< Target::goal: where main's top will be
+
+  std::string from = "center";                   ///< the target's frame
+  std::optional<std::string> held_point;         ///< center or bottom; default: bottom onto `top`, else center
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  bool own_axes = false;                         ///< the offset in the frame's axes
+  Eigen::Vector3d along = Eigen::Vector3d::Zero();  ///< a further offset along the target's major axis
+  bool initial = false;                          ///< pose = initial
+  std::optional<PerceivedObject> over, away_from, toward, facing, bearing;
+  std::optional<double> heading, yaw;            ///< yaw: a further turn
+  std::optional<double> grasp_height;            ///< the preshape's height over a flat object's bottom
+
+  motion::Pose hand;                             ///< the hand now
+  std::optional<PrimitiveContext::Held> in_hand;  ///< what the hand holds
+  bool target_in_hand = false;                   ///< the hand holds the target itself
+  Eigen::Vector3d base = Eigen::Vector3d::Zero();  ///< the robot's base, for `bearing`
+};
+
+struct ResolvedGoal {
+  motion::Pose pose;
+  std::string error;  ///< why there is none (a frame the target lacks)
+};
+
+ResolvedGoal resolve_goal(const GoalRequest& request);
+
+/// Which way a hand axis points about the vertical, from the world's x axis.
+double heading_of(const Eigen::Quaterniond& hand, const Eigen::Vector3d& axis);
+/// The hand turned by `angle` about the vertical.
+Eigen::Quaterniond turned(const Eigen::Quaterniond& hand, double angle);
+
+}  // namespace lam

@@ -1,0 +1,110 @@
+#include "lam/core/goal_resolver.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Geometry>
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+namespace lam {
+
+double heading_of(const Eigen::Quaterniond& hand, const Eigen::Vector3d& axis) {
+  const Eigen::Vector3d a = hand * axis;
+  return std::atan2(a.y(), a.x());
+}
+
+Eigen::Quaterniond turned(const Eigen::Quaterniond& hand, double angle) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ())) * hand;
+}
+
+ResolvedGoal resolve_goal(const GoalRequest& r) {
+  ResolvedGoal out;
+  using Target = GoalRequest::Target;
+  // With an object in the hand, the target says where that object goes, wherever in the hand it
+  // sits — unless the target is that object itself, not taken back where it was.
+  const PerceivedObject* held = r.in_hand && (!r.target_in_hand || r.initial) ? &r.in_hand->now : nullptr;
+  Eigen::Vector3d point = r.place;
+  double top = r.target == Target::goal ? r.place_top : point.z();
+  std::optional<double> yaw;  // an elongated target's major axis
+  if (r.target == Target::object) {
+    point = r.object->position;
+    top = r.object->top;
+    // (Not for what the hand holds, taken back to where it was: the grip keeps its turn.)
+    if (!(r.in_hand && r.target_in_hand)) yaw = r.object->yaw;
+  }
+  // Which point of the held object goes to the target (its lowest onto a `top` surface): the
+  // hand aims its centre that high above the target point.
+  const std::string held_point = r.held_point.value_or(r.from == "top" ? "bottom" : "center");
+  const double held_above = held && held_point == "bottom" ? held->position.z() - bottom_of(*held) : 0.0;
+  std::optional<Frame> frame;
+  if (r.target == Target::object) {
+    frame = object_frame(*r.object, r.from, r.declared);
+    if (!frame && r.from == "handle") frame = object_frame(*r.object, "center", r.declared);  // no handle: its centre
+    if (!frame) {
+      out.error = fmt::format("arm_move({}): {} has no frame '{}'; its frames are {}", r.target_name, r.object->name, r.from,
+                              fmt::join(frame_names(*r.object, r.declared), ", "));
+      return out;
+    }
+    point = frame->origin;
+    point.z() += held_above;
+  } else if (r.from == "top") {
+    point.z() = top + held_above;
+  }
+  if (r.over) point = {r.over->position.x(), r.over->position.y(), top};
+  Eigen::Vector3d offset = r.offset;
+  if (frame && r.own_axes) offset = frame->direction(offset);
+  // away_from / toward: the offset's x axis along the line between the two objects.
+  for (const auto* other : {&r.away_from, &r.toward}) {
+    if (!*other) continue;
+    Eigen::Vector3d dir = point - (*other)->position;
+    if (other == &r.toward) dir = -dir;
+    dir.z() = 0.0;
+    if (dir.norm() < 1e-9) continue;
+    dir.normalize();
+    const Eigen::Vector3d side(-dir.y(), dir.x(), 0.0);
+    offset = dir * offset.x() + side * offset.y() + Eigen::Vector3d::UnitZ() * offset.z();
+  }
+  // An offset along the target's major axis: a part of a long object.
+  if (!r.along.isZero()) offset += Eigen::AngleAxisd(yaw.value_or(0.0), Eigen::Vector3d::UnitZ()) * r.along;
+  // Taking a flat object from above with a preshape that says how high: the grasp centre stays
+  // that far above the object's bottom, so that the fingertips clear what it lies on.
+  if (!r.in_hand && r.target == Target::object && !r.initial && r.object_now && r.grasp_height)
+    point.z() = std::max(point.z(), r.object_now->position.z() - (r.object_now->top - r.object_now->position.z()) + *r.grasp_height);
+
+  motion::Pose goal = r.hand;
+  // The object in the hand taken back to where it was goes back as it was, turned as when taken.
+  if (r.in_hand && r.initial && r.target_in_hand) goal.orientation = r.in_hand->hand_at_grip;
+  goal.position = point + offset;
+  if (held && r.target != Target::free) goal.position += r.hand.position - held->position;
+  if (r.heading) {
+    // A known heading, whatever the hand did before: the arm then takes the same posture. From
+    // the world's x axis, or from the line from the robot's base to an object.
+    const double from_axis = r.bearing ? std::atan2(r.bearing->position.y() - r.base.y(), r.bearing->position.x() - r.base.x()) : 0.0;
+    // What is turned: the hand's x axis, or a held object's way from its handle to its head.
+    double held_turn = 0.0;
+    if (r.in_hand && r.in_hand->now.handle && (r.in_hand->now.position - *r.in_hand->now.handle).head<2>().norm() >= 1e-6)
+      held_turn = own_heading(r.in_hand->now) - heading_of(r.hand.orientation, Eigen::Vector3d::UnitX());
+    const double turn = from_axis + *r.heading - held_turn - heading_of(goal.orientation, Eigen::Vector3d::UnitX());
+    goal.orientation = turned(goal.orientation, std::remainder(turn, 2 * M_PI));
+  }
+  if (yaw) {
+    // Turn the hand about the vertical so that its x axis lies along an elongated target (thesis
+    // 2.1.2.1): the fingers then close across it; with something in the hand (a knife), across
+    // the target, to cut it. A half turn either way will do.
+    const double along = *yaw + (r.in_hand ? M_PI / 2 : 0.0);
+    const double turn = along - heading_of(goal.orientation, Eigen::Vector3d::UnitX());
+    goal.orientation = turned(goal.orientation, std::remainder(turn, M_PI));
+  }
+  if (r.facing && (r.facing->position - point).head<2>().norm() > 1e-6) {
+    // The open side between the fingers towards a neighbour, so that no finger comes down on it.
+    const Eigen::Vector3d to = r.facing->position - point;
+    const double turn = std::atan2(to.y(), to.x()) - heading_of(goal.orientation, -Eigen::Vector3d::UnitY());
+    goal.orientation = turned(goal.orientation, std::remainder(turn, 2 * M_PI));
+  }
+  if (r.yaw && *r.yaw != 0.0) goal.orientation = turned(goal.orientation, *r.yaw);
+  out.pose = goal;
+  return out;
+}
+
+}  // namespace lam

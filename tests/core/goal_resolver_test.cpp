@@ -1,0 +1,117 @@
+// The goal resolver behind arm_move (thesis eq. 2.1, P_goal = P_obj · T_off; docs/dsl.md): the
+// target's frame plus the offset, what the hand holds put there by the point asked for, and the
+// hand's turns about the vertical.
+
+#include "lam/core/goal_resolver.hpp"
+
+#include <cmath>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace lam {
+namespace {
+
+constexpr double kEps = 1e-9;
+
+PerceivedObject box_at(const std::string& name, Eigen::Vector3d at, double half_height) {
+  PerceivedObject o;
+  o.name = name;
+  o.position = at;
+  o.top = at.z() + half_height;
+  o.bottom = at.z() - half_height;
+  o.extent = Eigen::Vector3d(0.05, 0.05, half_height);
+  return o;
+}
+
+/// The hand 40 cm over the origin, pointing down, its x axis along the world's −x.
+motion::Pose hand_down() {
+  return {Eigen::Vector3d(0.4, 0.0, 0.4), Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitY()))};
+}
+
+GoalRequest at_object(const PerceivedObject& o) {
+  GoalRequest r;
+  r.target = GoalRequest::Target::object;
+  r.target_name = "main";
+  r.object = o;
+  r.object_now = o;
+  r.hand = hand_down();
+  return r;
+}
+
+TEST(GoalResolver, TheFramePlusTheOffsetInWorldOrOwnAxes) {
+  PerceivedObject knife = box_at("knife1", {0.5, 0.1, 0.006}, 0.006);
+  knife.yaw = M_PI / 2;  // lying along y
+  GoalRequest r = at_object(knife);
+  r.from = "top";
+  r.offset = {0.02, 0.0, 0.05};
+  EXPECT_TRUE(r.offset.isApprox(resolve_goal(r).pose.position - Eigen::Vector3d(0.5, 0.1, 0.012), kEps));
+  r.own_axes = true;  // 2 cm along the knife is +y
+  EXPECT_TRUE(resolve_goal(r).pose.position.isApprox(Eigen::Vector3d(0.5, 0.12, 0.062), kEps));
+  // The class's frame: 7 cm behind the middle, along the knife.
+  r.declared = DeclaredFrame{"grip", {-0.07, 0.0, 0.0}};
+  r.from = "grip";
+  r.own_axes = false;
+  r.offset = {0.0, 0.0, 0.08};
+  EXPECT_TRUE(resolve_goal(r).pose.position.isApprox(Eigen::Vector3d(0.5, 0.03, 0.086), kEps));
+}
+
+TEST(GoalResolver, AFrameTheTargetLacksIsAnErrorNamingItsFrames) {
+  GoalRequest r = at_object(box_at("box1", {0.5, 0.0, 0.05}, 0.05));
+  r.from = "grip";
+  EXPECT_THAT(resolve_goal(r).error, ::testing::HasSubstr("arm_move(main): box1 has no frame 'grip'; its frames are center, top, bottom"));
+  r.from = "handle";  // the older meaning: no handle, its centre
+  EXPECT_TRUE(resolve_goal(r).error.empty());
+  EXPECT_TRUE(resolve_goal(r).pose.position.isApprox(Eigen::Vector3d(0.5, 0.0, 0.05), kEps));
+}
+
+TEST(GoalResolver, WhatTheHandHoldsGoesThereByThePointAsked) {
+  // A cup held 3 cm below the hand; its centre is 4 cm over its bottom.
+  GoalRequest r = at_object(box_at("board1", {0.6, 0.2, 0.01}, 0.01));
+  PerceivedObject cup = box_at("cup1", r.hand.position - Eigen::Vector3d(0, 0, 0.03), 0.04);
+  r.in_hand = PrimitiveContext::Held{Role::main, cup, r.hand.orientation};
+  r.from = "top";  // its bottom onto the board's top: its centre 4 cm over it, the hand 3 cm more
+  EXPECT_TRUE(resolve_goal(r).pose.position.isApprox(Eigen::Vector3d(0.6, 0.2, 0.02 + 0.04 + 0.03), kEps));
+  r.held_point = "center";  // its centre onto the board's top instead
+  EXPECT_TRUE(resolve_goal(r).pose.position.isApprox(Eigen::Vector3d(0.6, 0.2, 0.02 + 0.03), kEps));
+}
+
+TEST(GoalResolver, OverAndAwayFromPlaceTheGoalByTwoObjects) {
+  GoalRequest r = at_object(box_at("box1", {0.5, 0.0, 0.05}, 0.05));
+  r.over = box_at("apple1", {0.4, 0.2, 0.04}, 0.04);  // x, y from it, z from box1's top
+  r.offset = {0.0, 0.0, 0.15};
+  EXPECT_TRUE(resolve_goal(r).pose.position.isApprox(Eigen::Vector3d(0.4, 0.2, 0.25), kEps));
+  GoalRequest push = at_object(box_at("apple1", {0.5, 0.1, 0.04}, 0.04));
+  push.away_from = box_at("box1", {0.5, 0.0, 0.05}, 0.05);  // x from box1 to the apple: +y
+  push.offset = {0.1, 0.0, 0.0};
+  EXPECT_TRUE(resolve_goal(push).pose.position.isApprox(Eigen::Vector3d(0.5, 0.2, 0.04), kEps));
+}
+
+TEST(GoalResolver, TheHandTurnsAlongAnElongatedTargetOrToAHeading) {
+  PerceivedObject cucumber = box_at("cucumber1", {0.5, 0.0, 0.02}, 0.02);
+  cucumber.yaw = 0.4;
+  GoalRequest r = at_object(cucumber);
+  const double along = heading_of(resolve_goal(r).pose.orientation, Eigen::Vector3d::UnitX());
+  EXPECT_NEAR(std::remainder(along - 0.4, M_PI), 0.0, 1e-9);  // either way along it
+  r.object->yaw.reset();
+  r.heading = M_PI / 2;  // the hand's x axis to +y whatever it was
+  EXPECT_NEAR(heading_of(resolve_goal(r).pose.orientation, Eigen::Vector3d::UnitX()), M_PI / 2, 1e-9);
+  r.bearing = box_at("bowl1", {0.0, 0.5, 0.04}, 0.04);  // measured from the line base → bowl (+y)
+  r.heading = 0.0;
+  EXPECT_NEAR(heading_of(resolve_goal(r).pose.orientation, Eigen::Vector3d::UnitX()), M_PI / 2, 1e-9);
+  r.heading.reset();
+  r.bearing.reset();
+  r.facing = box_at("box1", {0.5, -0.3, 0.05}, 0.05);  // the open side (−y of the hand) towards −y
+  EXPECT_NEAR(heading_of(resolve_goal(r).pose.orientation, -Eigen::Vector3d::UnitY()), -M_PI / 2, 1e-9);
+}
+
+TEST(GoalResolver, AFlatObjectIsTakenAtThePreshapesHeight) {
+  GoalRequest r = at_object(box_at("spoon1", {0.5, 0.0, 0.006}, 0.006));
+  r.grasp_height = 0.035;  // the grasp centre 3.5 cm over its bottom, so the fingertips clear the table
+  EXPECT_NEAR(resolve_goal(r).pose.position.z(), 0.035, kEps);
+  r.initial = true;  // not when the move goes back where the object was
+  EXPECT_NEAR(resolve_goal(r).pose.position.z(), 0.006, kEps);
+}
+
+}  // namespace
+}  // namespace lam
