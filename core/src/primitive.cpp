@@ -182,6 +182,9 @@ PrimitiveCatalog PrimitiveCatalog::standard() {
              role("along", {}, false,
                   "take a and b in this object's axes, x along its major axis (a knife's blade), "
                   "instead of the world's"),
+             optional("max_force", K::quantity, D::force, std::nullopt,
+                      "a guarded motion: it stops where the force from outside on the hand (or on what "
+                      "it holds) passes this"),
          }});
   {
     ParamSpec axis = required("axis", K::vector, D::none, "rotation axis, world frame");
@@ -193,7 +196,10 @@ PrimitiveCatalog PrimitiveCatalog::standard() {
                  "take the axis in this object's axes instead of the world's: x along it (from its "
                  "handle towards its head, or its major axis), z up"),
             optional("duration", K::quantity, D::time, qty(0, D::time),
-                     "0: chosen from the angle and the speed limits")}});
+                     "0: chosen from the angle and the speed limits"),
+            optional("max_force", K::quantity, D::force, std::nullopt,
+                      "a guarded motion: it stops where the force from outside on the hand (or on what "
+                      "it holds) passes this")}});
   }
   c.add({"arm_exert",
          "Exert a force with parallel position/force control (eqs. 2.13-2.14); the force stays "

@@ -44,6 +44,17 @@ std::optional<PerceivedObject> now(PrimitiveContext& ctx, std::string_view role_
 /// Which way an object's own x axis points about the vertical (0 for no object).
 double axes_heading(const std::optional<PerceivedObject>& o) { return o ? own_heading(*o) : 0.0; }
 
+/// A guarded motion (any motion primitive's `max_force`): it stops where the force from outside on
+/// the hand, or on what it holds, passes the limit.
+class ForceGuard {
+ public:
+  void start(const PrimitiveCall& call) { limit_ = number(call, "max_force", 0.0); }
+  bool tripped(const ArmDriver& arm) const { return limit_ > 0.0 && arm.external_force().norm() > limit_; }
+
+ private:
+  double limit_ = 0.0;
+};
+
 /// Runs a Cartesian DMP to a goal pose, then lets the arm settle.
 class DmpMotion {
  public:
@@ -145,7 +156,7 @@ class ArmMove : public Primitive {
     double duration = number(call, "duration", 0.0);
     if (duration <= 0.0) duration = std::max(0.8, distance / 0.15);  // about 15 cm/s
     motion_.start(ctx.arm().pose(), goal, duration, symbol(call, "dmp", "straight") == "half_sine", ctx.arm());
-    max_force_ = number(call, "max_force", 0.0);
+    guard_.start(call);
     enter_ = number(call, "enter", 0.0);
     target_ = target;
     target_role_ = role_from_name(target);
@@ -155,7 +166,7 @@ class ArmMove : public Primitive {
     PrimitiveStatus status = motion_.tick(ctx.arm(), dt);
     // A guarded move stops where something pushes back harder than it may.
     const double force = ctx.arm().external_force().norm();
-    if (max_force_ > 0.0 && force > max_force_) {
+    if (guard_.tripped(ctx.arm())) {
       motion_.hold(ctx.arm());
       status = PrimitiveStatus::done();
     }
@@ -182,7 +193,7 @@ class ArmMove : public Primitive {
  private:
   DmpMotion motion_;
   std::string error_;
-  double max_force_ = 0.0;
+  ForceGuard guard_;
   double enter_ = 0.0;
   std::string target_;
   std::optional<Role> target_role_;
@@ -202,8 +213,13 @@ class ArmMovePeriodic : public Primitive {
     pose_ = ctx.arm().pose();
     duration_ = number(call, "duration", motion_.period());
     t_ = 0.0;
+    guard_.start(call);
   }
   PrimitiveStatus tick(PrimitiveContext& ctx, double dt) override {
+    if (guard_.tripped(ctx.arm())) {
+      stop(ctx);
+      return PrimitiveStatus::done();
+    }
     t_ += dt;
     motion::Pose p = pose_;
     p.position = motion_.at(t_);
@@ -216,6 +232,7 @@ class ArmMovePeriodic : public Primitive {
   motion::PeriodicMotion motion_;
   motion::Pose pose_;
   double duration_ = 1.0, t_ = 0.0;
+  ForceGuard guard_;
 };
 
 class ArmRotate : public Primitive {
@@ -232,12 +249,20 @@ class ArmRotate : public Primitive {
     double duration = number(call, "duration", 0.0);
     if (duration <= 0.0) duration = std::max(0.8, std::abs(angle) / (M_PI / 3));  // 60°/s
     motion_.start(ctx.arm().pose(), goal, duration, false, ctx.arm());
+    guard_.start(call);
   }
-  PrimitiveStatus tick(PrimitiveContext& ctx, double dt) override { return motion_.tick(ctx.arm(), dt); }
+  PrimitiveStatus tick(PrimitiveContext& ctx, double dt) override {
+    if (guard_.tripped(ctx.arm())) {
+      motion_.hold(ctx.arm());
+      return PrimitiveStatus::done();
+    }
+    return motion_.tick(ctx.arm(), dt);
+  }
   void stop(PrimitiveContext& ctx) override { motion_.hold(ctx.arm()); }
 
  private:
   DmpMotion motion_;
+  ForceGuard guard_;
 };
 
 class ArmExert : public Primitive {
