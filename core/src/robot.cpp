@@ -37,7 +37,7 @@ std::span<const ParamSpec> robot_property_specs() {
         spec("retries", K::quantity, D::none, "recoveries before an action fails"),
     };
     // The distance thresholds D_ij of thesis Table 2.3.
-    for (const char* d : {"d11", "d21", "d41", "d51", "d52", "d61", "d62", "d71", "d72", "d81", "d91"})
+    for (const char* d : {"d11", "d21", "d51", "d52", "d61", "d62", "d71", "d72", "d81", "d91"})
       p.push_back(spec(d, K::quantity, D::length, "distance threshold of Table 2.3"));
     return p;
   }();
