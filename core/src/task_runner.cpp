@@ -1,8 +1,5 @@
 #include "lam/core/task_runner.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <set>
 #include <stdexcept>
 
 #include <fmt/format.h>

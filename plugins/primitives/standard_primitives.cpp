@@ -4,7 +4,6 @@
 #include <optional>
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include "lam/core/goal_resolver.hpp"
 #include "lam/core/grip.hpp"

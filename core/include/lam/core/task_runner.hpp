@@ -1,8 +1,9 @@
 #pragma once
 // Running a task (docs/execution.md, thesis 2.4.3): its actions one after the other on a backend, each
 // through the execution engine, with relations detected by the rules of thesis Table 2.3 from the
-// backend's sensors and vision, the faults of the task applied when they are due, and a trace
-// sampled for the report and plots. A failed action stops the task.
+// robot's sensors and vision, the faults of the task applied when they are due, and a trace
+// sampled for the report and plots. A failed action stops the task. The parts are in
+// core/src/run/ (docs/architecture.md).
 
 #include <atomic>
 #include <functional>
