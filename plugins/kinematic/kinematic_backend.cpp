@@ -17,7 +17,7 @@ constexpr double kGraspReach = 0.015;    // m: an object this close to the finge
 constexpr double kFingerReach = 0.04;    // m: how far below the palm the fingers close
 // Per joint kind, a finger that turns (rad) and one that slides (m):
 constexpr double kSqueeze[2] = {0.15, 0.005};  // closing on an object before the grip holds
-constexpr double kLetGo[2] = {0.10, 0.005};    // opening before the object is free
+constexpr double kLetGo[2] = {0.10, 0.003};    // opening before the object is free: less than the squeeze
 constexpr double kPadForce = 1.5;        // N on each pad of a gripping hand
 constexpr double kFlexionLimit = M_PI / 2;
 constexpr double kDriveForce = 20.0;     // N (or Nm) a gripping drive reports

@@ -123,6 +123,8 @@ for example in examples/benchmarks/*.act; do
   name=$(basename "$example" .act)
   expect "panda_kinematic_$name" 0 ": success in" -- "$lamrun" --backend kinematic --robot panda --out "$tmp/panda_k/$name" "$example"
 done
+expect panda_kinematic_salad   0 "salad: success in" -- "$lamrun" --backend kinematic --robot panda --out "$tmp/panda_k/salad" examples/salad.act
+expect panda_kinematic_chained 0 "chained: success in" -- "$lamrun" --backend kinematic --robot panda --out "$tmp/panda_k/chained" examples/chained.act
 # A robot that lacks a grasp type an action needs is refused by check and by a run, naming both.
 cat > "$tmp/clamp.act" <<EOF
 import "std.act"
