@@ -39,9 +39,7 @@ void OdeBackend::load(const WorldSpec& spec) {
     w.yaw_noise = it->second.quantity()->value;
 
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-  const std::vector<double>& at = scene.robot_at;
-  if (at.size() >= 2) base.translation() = Eigen::Vector3d(at[0], at[1], at.size() > 2 ? at[2] : 0.0);
-  else base.translation() = spec.robot->vector3("base", Eigen::Vector3d::Zero());
+  base.translation() = spec.robot->base();  // as the scene placed it (RobotDecl::placed_at)
   w.classes = spec.classes;
   w.build_robot(*spec.robot, base);
 

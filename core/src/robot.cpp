@@ -1,5 +1,6 @@
 #include "lam/core/robot.hpp"
 
+#include <algorithm>
 #include <filesystem>
 
 namespace lam {
@@ -134,6 +135,17 @@ std::vector<double> RobotDecl::posture() const {
   std::vector<double> out;
   if (v && v->vector())
     for (const Quantity& x : v->vector()->elements) out.push_back(x.value);
+  return out;
+}
+
+RobotDecl RobotDecl::placed_at(const std::vector<double>& at) const {
+  if (at.size() < 2) return *this;
+  RobotDecl out = *this;
+  Vector v;
+  for (double x : {at[0], at[1], at.size() > 2 ? at[2] : 0.0}) v.elements.push_back(Quantity{x, Dimension::length});
+  auto it = std::find_if(out.properties.begin(), out.properties.end(), [](const auto& p) { return p.first == "base"; });
+  if (it == out.properties.end()) out.properties.emplace_back("base", Value{std::move(v)});
+  else it->second = Value{std::move(v)};
   return out;
 }
 

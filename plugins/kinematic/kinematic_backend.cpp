@@ -272,7 +272,7 @@ void KinematicBackend::load(const WorldSpec& spec) {
     bodies_.push_back(b);
   }
   // The arm starts above the table with the hand open and pointing down.
-  ee_.position = spec.robot->vector3("base", Eigen::Vector3d::Zero()) + spec.robot->start();
+  ee_.position = spec.robot->base() + spec.robot->start();
   ee_.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
   commanded_ = ee_;
   force_cmd_.setZero();

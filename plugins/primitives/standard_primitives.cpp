@@ -85,7 +85,7 @@ class ArmMove : public Primitive {
     error_.clear();
     const std::string target = symbol(call, "target");
     const RobotDecl* robot = ctx.robot();
-    const Eigen::Vector3d base = robot ? robot->vector3("base", Eigen::Vector3d::Zero()) : Eigen::Vector3d::Zero();
+    const Eigen::Vector3d base = robot ? robot->base() : Eigen::Vector3d::Zero();
     GoalRequest r;
     r.target_name = target;
     r.initial = symbol(call, "pose", "current") == "initial";

@@ -158,6 +158,10 @@ for name in poke push_with_grasp take_down; do
 done
 expect toy_robot_check   0 "^ok:" -- "$lamrun" check --act-path tests/robots/toy --robot toy examples/benchmarks/poke.act
 expect two_joint_arm     2 "robot two_joints: its arm .*toy_planar/arm.urdf has 2 moving joints; .* needs at least 6" -- "$lamrun" --act-path tests/robots/toy --robot two_joints --out "$tmp/toy/two" examples/benchmarks/poke.act
+# The robot where the scene puts it: one base for the world and the primitives. The cube is 0.95 m
+# from the origin but 0.65 m from the base at (0.3, 0, 0): in reach.
+printf 'import "std.act"\nscene moved { robot lwr_sdh at (0.3, 0.0, 0)\n  object c : small_cube at (0.95, 0.0) }\ntask t in moved { poke(main = c) }\n' > "$tmp/placed.act"
+expect robot_placed_by_scene 0 "t: success in" -- "$lamrun" --out "$tmp/placed" "$tmp/placed.act"
 # Every library action has an example (the benchmarks, or examples/library/) that runs to Success
 # without a recovery and with the SEC it defines.
 for example in examples/library/*.act; do

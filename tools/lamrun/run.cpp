@@ -118,6 +118,8 @@ int run(const std::filesystem::path& file, const std::string& task_name, const C
     std::cerr << fmt::format("lamrun: no robot '{}' is declared\n", robot_name);
     return 2;
   }
+  // The robot where the scene puts it (`robot NAME at (…)`): one base for the world and the primitives.
+  const RobotDecl placed = robot->second.placed_at(scene.robot_at);
   unsigned seed = run_options.seed;
   if (!run_options.seed_given && scene.properties.count("seed"))
     seed = static_cast<unsigned>(scene.properties.at("seed").quantity()->value);
@@ -126,11 +128,11 @@ int run(const std::filesystem::path& file, const std::string& task_name, const C
   SensorSet sensors;
   try {
     backend = registry.create_as<Backend>(ComponentKind::backend, run_options.backend);
-    backend->load({&scene, &program.classes, &robot->second, seed});
+    backend->load({&scene, &program.classes, &placed, seed});
     sensors.grasped = registry.create_as<Sensor>(ComponentKind::sensor, "grasped");
     sensors.contact_z = registry.create_as<Sensor>(ComponentKind::sensor, "contact_z");
-    sensors.grasped->configure(robot->second);
-    sensors.contact_z->configure(robot->second);
+    sensors.grasped->configure(placed);
+    sensors.contact_z->configure(placed);
   } catch (const std::exception& e) {
     std::cerr << "lamrun: " << e.what() << "\n";
     return 2;
@@ -168,7 +170,7 @@ int run(const std::filesystem::path& file, const std::string& task_name, const C
   const auto wall_start = std::chrono::steady_clock::now();
   TaskResult result;
   try {
-    result = run_task({task, &program.ontology, &program.classes, &scene, &robot->second}, *backend,
+    result = run_task({task, &program.ontology, &program.classes, &scene, &placed}, *backend,
                       [&](const std::string& name) { return registry.create_as<Primitive>(ComponentKind::primitive, name); },
                       sensors, settings, &trace);
   } catch (const std::exception& e) {

@@ -43,6 +43,10 @@ struct RobotDecl {
   /// The height above an object's bottom at which the grasp centre takes it from above
   /// (`height = …`): for flat objects, so that the fingertips clear what the object lies on.
   std::optional<double> preshape_height(std::string_view name) const;
+  /// The arm's base in the world (`base = (…)`; the origin when not set): the one place it is read.
+  Eigen::Vector3d base() const { return vector3("base", Eigen::Vector3d::Zero()); }
+  /// The robot as a scene places it: `robot NAME at (x, y[, z])` sets the base; `at` empty: as declared.
+  RobotDecl placed_at(const std::vector<double>& at) const;
   /// Where the tool centre point starts and rests, from the base (`start = (…)`).
   Eigen::Vector3d start() const { return vector3("start", kDefaultStart); }
   /// How far from the base, horizontally, the hand can go (`reach = …`).
