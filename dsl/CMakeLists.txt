@@ -4,6 +4,7 @@ add_library(lam_dsl
   src/grammar.cpp
   src/load.cpp
   src/lower.cpp
+  src/declaration_checks.cpp
   src/parser.cpp
   src/program.cpp
   src/source_file.cpp

@@ -10,8 +10,8 @@
 #include <fmt/format.h>
 
 #include "ast_adapted.hpp"
+#include "declaration_checks.hpp"
 #include "lam/core/did_you_mean.hpp"
-#include "lam/core/frames.hpp"
 #include "lam/core/validation.hpp"
 
 namespace lam::dsl {
@@ -286,105 +286,6 @@ class Lowerer {
     p_.robots.emplace(robot.name, std::move(robot));
   }
 
-  /// frame = NAME(at = (x, y, z)): a length vector, and a name no shape frame has.
-  bool declared_frame_ok(ErrorHandler& h, const ast::Property& prop, const Call& c) {
-    const Value* at = c.arg("at");
-    const bool lengths = at && at->vector() && at->vector()->elements.size() == 3 &&
-                         std::all_of(at->vector()->elements.begin(), at->vector()->elements.end(),
-                                     [](const Quantity& x) { return dimension_fits(Dimension::length, x.dimension); });
-    if (!lengths || c.args.size() != 1) {
-      h.error(h.where(prop.value), fmt::format("frame '{}' needs at = (x, y, z): where it is, in the object's own axes "
-                                               "from its centre, and nothing else", c.name));
-      return false;
-    }
-    if (std::find(kShapeFrames.begin(), kShapeFrames.end(), c.name) != kShapeFrames.end()) {
-      h.error(h.where(prop.value), fmt::format("frame '{}' is one every shape has; name it otherwise", c.name));
-      return false;
-    }
-    return true;
-  }
-
-  /// arm_move(…, from = FRAME): a frame every shape has, or one a class declares (docs/dsl.md).
-  bool frame_ok(ErrorHandler& h, const ast::Call& c, const Call& call) {
-    if (call.name != "arm_move") return true;
-    for (std::size_t i = 0; i < call.args.size(); ++i) {
-      const Argument& a = call.args[i];
-      if (a.name != "from" || !a.value.symbol()) continue;
-      std::vector<std::string> known = kShapeFrames;
-      for (const std::string& cls : p_.classes.names()) {
-        const Value* frame = p_.classes.property(cls, "frame");
-        if (frame && frame->call() && std::find(known.begin(), known.end(), frame->call()->name) == known.end())
-          known.push_back(frame->call()->name);
-      }
-      const std::string& name = a.value.symbol()->name;
-      if (std::find(known.begin(), known.end(), name) != known.end()) return true;
-      h.error(h.where(c.args[i]), fmt::format("'from' must be a frame: {}, not '{}'{}", fmt::join(known, ", "), name,
-                                              did_you_mean(name, known)));
-      return false;
-    }
-    return true;
-  }
-
-  /// arm = PLUGIN(urdf = "…"); hand = PLUGIN(urdf = "…"[, fingers = N][, tactile = pads | none]).
-  bool component_ok(ErrorHandler& h, const ast::Property& prop, const Call& c) {
-    const bool hand = prop.name.name == "hand";
-    const std::vector<std::string> known = hand ? std::vector<std::string>{"urdf", "fingers", "tactile", "grasp_force"}
-                                                : std::vector<std::string>{"urdf"};
-    const auto& ast_call = boost::get<x3::forward_ast<ast::Call>>(prop.value.get()).get();
-    bool ok = true;
-    for (std::size_t i = 0; i < c.args.size(); ++i) {
-      const Argument& a = c.args[i];
-      const auto where = i < ast_call.args.size() ? h.where(ast_call.args[i]) : h.where(prop.value);
-      std::string problem;
-      if (a.name.empty()) {
-        problem = fmt::format("the {}'s settings are named: {} = …", prop.name.name, fmt::join(known, " = …, "));
-      } else if (std::find(known.begin(), known.end(), a.name) == known.end()) {
-        problem = fmt::format("unknown setting '{}' of the {}; it takes {}{}", a.name, prop.name.name, fmt::join(known, ", "),
-                              did_you_mean(a.name, known));
-      } else if (a.name == "urdf" && !a.value.text()) {
-        problem = "'urdf' must be a string: the model's path, relative to this file";
-      } else if (a.name == "fingers" && (!a.value.quantity() || a.value.quantity()->value < 1 ||
-                                         a.value.quantity()->value != std::floor(a.value.quantity()->value))) {
-        problem = "'fingers' must be a whole number of fingers, 1 or more";
-      } else if (a.name == "grasp_force" && (!a.value.quantity() || a.value.quantity()->value <= 0.0 ||
-                                             (!dimension_fits(Dimension::force, a.value.quantity()->dimension) &&
-                                              !dimension_fits(Dimension::torque, a.value.quantity()->dimension)))) {
-        problem = "'grasp_force' must be a positive force (N), or a torque (Nm) for fingers that turn";
-      } else if (a.name == "tactile" && (!a.value.symbol() || (a.value.symbol()->name != "pads" && a.value.symbol()->name != "none"))) {
-        problem = "'tactile' must be pads (the fingers have tactile pads) or none (the hand feels by its drives' force)";
-      }
-      if (!problem.empty()) {
-        h.error(where, problem);
-        ok = false;
-      }
-    }
-    return ok;
-  }
-
-  /// NAME(q = (joint positions)[, close = (relative joint speeds)][, height = length]).
-  bool preshape_ok(ErrorHandler& h, const ast::Property& prop, const Call& c) {
-    auto all = [](const Value* v, Dimension d) {
-      return v && v->vector() && std::all_of(v->vector()->elements.begin(), v->vector()->elements.end(),
-                                             [d](const Quantity& x) { return dimension_fits(d, x.dimension); });
-    };
-    const Value* q = c.arg("q");
-    const Value* close = c.arg("close");
-    const Value* height = c.arg("height");
-    // A revolute joint's position is an angle, a prismatic one's a length (a gripper's fingers).
-    bool ok = q && q->vector() && std::all_of(q->vector()->elements.begin(), q->vector()->elements.end(), [](const Quantity& x) {
-      return dimension_fits(Dimension::angle, x.dimension) || dimension_fits(Dimension::length, x.dimension);
-    });
-    for (const Argument& a : c.args) ok = ok && (a.name == "q" || a.name == "close" || a.name == "height");
-    if (close) ok = ok && all(close, Dimension::none) && close->vector()->elements.size() == q->vector()->elements.size();
-    if (height) ok = ok && height->quantity() && dimension_fits(Dimension::length, height->quantity()->dimension);
-    if (!ok)
-      h.error(h.where(prop.value),
-              fmt::format("preshape '{}' needs q = (joint positions: angles, or lengths for prismatic joints), and may "
-                          "have close = (a relative speed per joint) and height = (a length)",
-                          c.name));
-    return ok;
-  }
-
   // ---- actions
 
   struct ActionPositions {
@@ -570,7 +471,7 @@ class Lowerer {
             h.error(issue.arg >= 0 ? h.where(c.args[issue.arg]) : h.where(c.name), issue.message);
             ok = false;
           }
-          if (ok && !frame_ok(h, c, call)) ok = false;
+          if (ok && !frame_ok(h, c, call, p_.classes)) ok = false;
           if (ok) def.steps[index].push_back(std::move(bound));
           else structure_ok = false;
         }
