@@ -35,6 +35,8 @@ class OdeBackend : public Backend, public SimulationControl {
   // SimulationControl
   std::vector<std::string> objects() const override;
   void apply_fault(const Call& operation) override;
+  std::vector<ViewPose> view_poses() const override;
+  ViewBody view_body(int id) const override;
 
   /// What an object rests on (or is in), from the contacts: what the perception reports.
   std::optional<std::string> support_of(const std::string& object) const;

@@ -16,7 +16,7 @@ void World::build_robot(const RobotDecl& robot, const Eigen::Isometry3d& base) {
   model = RobotModel::load(arm_path);
   const std::string flange = model.links.back().name;
   const std::string arm_root = model.links.front().name;
-  const std::size_t arm_link_count = model.links.size();
+  arm_link_count = model.links.size();
   if (!hand_path.empty()) model.mount(RobotModel::load(hand_path), flange);
   const std::vector<int>& actuated = model.actuated();
   for (int l : actuated) (static_cast<std::size_t>(l) < arm_link_count ? arm_links : hand_links).push_back(l);

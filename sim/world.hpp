@@ -11,6 +11,7 @@
 //   drivers.cpp        the arm and hand drivers the engine commands
 //   vision.cpp         what the simulated camera reports
 //   faults.cpp         the fault operations of a task (ode_backend.cpp's apply_fault)
+//   view.cpp           the bodies and shapes a replay draws (ode_backend.cpp's view_poses, view_body)
 
 #include <deque>
 #include <map>
@@ -118,6 +119,7 @@ struct World {
   std::vector<int> link_group;
   std::vector<dJointID> hinge;  ///< per link: a hinge or a slider; nullptr where the joint is fixed
   std::vector<int> arm_links, hand_links, mimic_links;
+  std::size_t arm_link_count = 0;  ///< links before the hand's in model.links
   std::unique_ptr<ArmController> controller;
   std::unique_ptr<motion::ForceController> force_control;
   std::deque<GeomInfo> infos;

@@ -54,6 +54,10 @@ lam_test_program(library_tests
 add_test(NAME lamrun_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/lamrun_test.sh $<TARGET_FILE:lamrun> ${LAM_TEST_PLUGIN_DIR}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+add_test(NAME lamrun_view COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/lamrun_view_test.sh $<TARGET_FILE:lamrun>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(lamrun_view PROPERTIES TIMEOUT 300)
+
 add_test(NAME plugin_template_builds_against_the_installed_package
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/plugin_template_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 
@@ -82,3 +86,14 @@ target_compile_definitions(sim_tests PRIVATE LAM_SOURCE_DIR="${PROJECT_SOURCE_DI
 find_package(tinyxml2 REQUIRED)
 lam_test_program(plot_tests tools/plots_test.cpp)
 target_link_libraries(plot_tests PRIVATE lamrun_plots tinyxml2::tinyxml2)
+
+lam_test_program(replay_tests tools/replay_test.cpp)
+target_link_libraries(replay_tests PRIVATE lamrun_replay)
+
+# The replay page in headless Chromium (scripts/debian-packages.txt installs it).
+find_package(PNG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+lam_test_program(replay_browser_tests tools/replay_browser_test.cpp)
+target_link_libraries(replay_browser_tests PRIVATE PNG::PNG nlohmann_json::nlohmann_json Eigen3::Eigen)
+target_compile_definitions(replay_browser_tests PRIVATE LAM_LAMRUN="$<TARGET_FILE:lamrun>")
+add_dependencies(replay_browser_tests lamrun)

@@ -44,6 +44,7 @@ TaskResult run_task(const RunInputs& in, Backend& backend, const PrimitiveFactor
     r.columns = static_cast<int>(action->sec.columns());
     r.t_start = backend.time();
     r.sec_expected = action->sec;
+    if (settings.on_action) settings.on_action(r);
 
     run::ActionWorld world({*action, objects, inv, *in.scene, *in.classes, *in.robot}, backend, primitives, sensors, settings,
                            trace, i + 1, next_sample);
@@ -99,6 +100,7 @@ TaskResult run_task(const RunInputs& in, Backend& backend, const PrimitiveFactor
     break;
   }
   result.sim_time = backend.time();
+  result.faults = faults.applied();
   return result;
 }
 

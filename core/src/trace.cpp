@@ -6,6 +6,12 @@
 
 namespace lam {
 
+std::pair<std::string, std::string> relation_key(const std::string& a, const std::string& b) {
+  if (a == kHand) return {a, b};
+  if (b == kHand) return {b, a};
+  return {std::min(a, b), std::max(a, b)};
+}
+
 void Trace::write_csv(std::ostream& out) const {
   std::size_t q = 0, pads = 0;
   std::set<std::string> objects;

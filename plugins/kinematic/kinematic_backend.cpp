@@ -239,6 +239,8 @@ void KinematicBackend::load(const WorldSpec& spec) {
   bodies_.clear();
   pending_split_.clear();
   pieces_.clear();
+  next_view_id_ = 1;
+  view_bodies_.clear();
   held_.clear();
   falling_.clear();
   time_ = 0.0;
@@ -269,6 +271,9 @@ void KinematicBackend::load(const WorldSpec& spec) {
       const double surface = surface_below(b.position, b.box(), b.name);
       b.position.z() = (surface > -1e8 ? surface : 0.0) + b.half.z();
     }
+    if (const Value* c = object_property(*o, *spec.classes, "color"); c && c->text()) b.color = c->text()->text;
+    b.view_id = next_view_id_++;
+    view_bodies_[b.view_id] = b;
     bodies_.push_back(b);
   }
   // The arm starts above the table with the hand open and pointing down.
@@ -468,9 +473,13 @@ void KinematicBackend::split(const std::string& name) {
     piece.cut_depth = 0.0;
   };
   place(*found, big);
+  found->view_id = next_view_id_++;  // a new body for the replay: the whole one is gone
+  view_bodies_[found->view_id] = *found;
   Body piece = whole;
   piece.name = fmt::format("{}.{}", name, ++pieces_[name]);
   place(piece, small);
+  piece.view_id = next_view_id_++;
+  view_bodies_[piece.view_id] = piece;
   bodies_.push_back(piece);
 }
 
@@ -608,6 +617,41 @@ std::vector<std::string> KinematicBackend::objects() const {
   std::vector<std::string> out;
   for (const Body& b : bodies_) out.push_back(b.name);
   return out;
+}
+
+namespace {
+constexpr double kPalmSize[3] = {0.08, 0.08, 0.04};  // m, the box a replay draws for the hand
+}
+
+std::vector<ViewPose> KinematicBackend::view_poses() const {
+  std::vector<ViewPose> out;
+  // The palm's box stands on the end effector's frame, above the grasp point.
+  out.push_back({0, ee_.position + ee_.orientation * Eigen::Vector3d(0, 0, -kPalmSize[2] / 2), ee_.orientation});
+  for (const Body& b : bodies_) {
+    Eigen::Quaterniond q(Eigen::AngleAxisd(b.yaw, Eigen::Vector3d::UnitZ()));
+    if (b.inverted) q = q * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX());
+    out.push_back({b.view_id, b.position, q});
+  }
+  return out;
+}
+
+ViewBody KinematicBackend::view_body(int id) const {
+  ViewBody v;
+  if (id == 0) {
+    v.name = "hand";
+    v.part = ViewBody::Part::hand;
+    v.shapes.push_back({ViewShape::Kind::box, Eigen::Vector3d(kPalmSize[0], kPalmSize[1], kPalmSize[2])});
+    return v;
+  }
+  auto it = view_bodies_.find(id);
+  if (it == view_bodies_.end()) throw std::out_of_range(fmt::format("the kinematic world has no body {}", id));
+  const Body& b = it->second;
+  v.name = b.name;
+  v.part = b.name == "table" ? ViewBody::Part::table : ViewBody::Part::object;
+  v.color = b.color;
+  v.shapes.push_back({ViewShape::Kind::box, 2 * b.half});
+  if (b.handle) v.shapes.push_back({ViewShape::Kind::box, 2 * b.handle_half, *b.handle});
+  return v;
 }
 
 std::optional<std::string> KinematicBackend::support_of(const std::string& object) const {

@@ -19,6 +19,8 @@
 // - Pressing on top of an object and moving sideways drags it along until it meets another one.
 // - Objects are boxes for geometry (their shape's bounding box, turned by their yaw); vision
 //   reports their positions with seeded Gaussian noise and their surface distances exactly.
+// - A replay draws the hand as one box at the end effector (this world has no arm links) and
+//   each object as its box.
 
 #include <map>
 #include <optional>
@@ -46,6 +48,8 @@ struct Body {
   double cut_depth = 0.0;       ///< how far a blade has sunk into it
   std::optional<Eigen::Vector3d> handle;  ///< a handle's middle, body frame (it sticks out of the -x end)
   Eigen::Vector3d handle_half = Eigen::Vector3d::Zero();
+  int view_id = 0;  ///< the replay's name for it (SimulationControl::view_poses); a cut piece gets a new one
+  std::string color;
 
   /// The handle's middle in the world, if it has one.
   std::optional<Eigen::Vector3d> handle_position() const;
@@ -81,6 +85,9 @@ class KinematicBackend : public Backend, public SimulationControl {
   // SimulationControl
   std::vector<std::string> objects() const override;
   void apply_fault(const Call& operation) override;
+  /// The hand as one box at the end effector, and each object as the box this world knows it by.
+  std::vector<ViewPose> view_poses() const override;
+  ViewBody view_body(int id) const override;
 
   /// What an object rests on (or is in), from the contacts: what the perception reports.
   std::optional<std::string> support_of(const std::string& object) const;
@@ -129,6 +136,8 @@ class KinematicBackend : public Backend, public SimulationControl {
   motion::ForceController force_control_{0.0, 0.0};    ///< eq. 2.14, with the robot's gains from load()
   std::string pending_split_;             ///< a body sawn through this step, split after it
   std::map<std::string, int> pieces_;     ///< pieces cut off each body so far
+  int next_view_id_ = 1;                  ///< 0 is the hand
+  std::map<int, Body> view_bodies_;       ///< every body there has been, as it was made, by view id
   double time_ = 0.0;
   std::mt19937 rng_;
   double position_noise_ = 0.0, yaw_noise_ = 0.0;

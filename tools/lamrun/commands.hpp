@@ -3,10 +3,12 @@
 // 0 success, 1 an action failed or a checked file has errors, 2 the input or the set-up is wrong.
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "lam/core/plugin_registry.hpp"
+#include "lam/core/task_runner.hpp"
 #include "lam/dsl/load.hpp"
 
 namespace lam::tools {
@@ -35,8 +37,29 @@ struct RunOptions {
   bool json = false;
 };
 
+/// What a caller of run() may follow (lamrun view --live): the run's own settings hooks, and the
+/// output directory once everything is written.
+struct RunHooks {
+  /// Once the task, robot and seed are known, before the first step.
+  std::function<void(const std::string& task, const std::string& robot, unsigned seed)> on_start;
+  std::function<void(const ActionResult&)> on_action;
+  std::function<void(const Trace&)> on_sample;
+  std::function<void(const Trace&, const TaskResult&, const std::filesystem::path& out)> on_end;
+};
+
 int plugins(const CommonOptions& options);
 int run(const std::filesystem::path& file, const std::string& task, const CommonOptions& options,
-        const RunOptions& run_options);
+        const RunOptions& run_options, const RunHooks& hooks = {});
+
+/// lamrun view RUN_DIR: serves the run directory on `host`:`port` (0: a free port) until Ctrl-C.
+struct ViewOptions {
+  std::string host = "127.0.0.1";
+  int port = 0;
+  bool live = false;     ///< view --live FILE.act [TASK]: run the task and stream it
+  double speed = 1.0;    ///< --live: simulated seconds per wall second (0: as fast as it runs)
+};
+int view(const std::filesystem::path& run_dir, const ViewOptions& options);
+int view_live(const std::filesystem::path& file, const std::string& task, const CommonOptions& options,
+              const RunOptions& run_options, const ViewOptions& view_options);
 
 }  // namespace lam::tools

@@ -14,7 +14,8 @@ int main(int argc, char** argv) {
                "  lamrun list              the ontology: category tree, actions and aliases\n"
                "  lamrun show ACTION       an action's SEC, roles, primitives and planning operator\n"
                "  lamrun fsm ACTION        the action's Moore machine (--dot for Graphviz)\n"
-               "  lamrun plugins           the plugins found, their components, and refusals\n\n"
+               "  lamrun plugins           the plugins found, their components, and refusals\n"
+               "  lamrun view RUN_DIR      serve a run's replay.html on 127.0.0.1 (--live FILE.act: run and watch)\n\n"
                "Exit codes: 0 success, 1 an action failed or a checked file has errors,\n"
                "2 the input or the set-up is wrong.",
                "lamrun"};
@@ -73,7 +74,23 @@ int main(int argc, char** argv) {
 
   auto* plugins_cmd = app.add_subcommand("plugins", "the plugins found, their components, and refusals");
 
-  for (CLI::App* sub : {check_cmd, list_cmd, show_cmd, fsm_cmd, plugins_cmd}) add_common(*sub);
+  std::filesystem::path view_target;
+  std::string view_task;
+  ViewOptions view_options;
+  auto* view_cmd = app.add_subcommand(
+      "view", "serve a run directory's replay.html on 127.0.0.1, or with --live run a task and watch it as it runs");
+  view_cmd->add_option("target", view_target, "the run directory (or, with --live, the .act file to run)")
+      ->required()
+      ->type_name("RUN_DIR|FILE.act");
+  view_cmd->add_option("task", view_task, "with --live: the task to run, when the file has several")->type_name("TASK");
+  view_cmd->add_flag("--live", view_options.live, "run the task and stream its state to the page while it runs");
+  view_cmd->add_option("--port", view_options.port, "the port to listen on (default: a free one)")
+      ->check(CLI::Range(0, 65535));
+  view_cmd->add_option("--speed", view_options.speed,
+                       "with --live: simulated seconds per wall-clock second (default 1, real time; 0: as fast as it runs)")
+      ->check(CLI::NonNegativeNumber);
+
+  for (CLI::App* sub : {check_cmd, list_cmd, show_cmd, fsm_cmd, plugins_cmd, view_cmd}) add_common(*sub);
 
   try {
     app.parse(argc, argv);
@@ -94,6 +111,17 @@ int main(int argc, char** argv) {
     if (*show_cmd) return show(action, extra, common);
     if (*fsm_cmd) return fsm(action, dot, extra, common);
     if (*plugins_cmd) return plugins(common);
+    if (*view_cmd) {
+      if (!view_options.live) {
+        if (!view_task.empty()) {
+          std::cerr << "lamrun view: a TASK is for --live; to view a run, name its directory only\n";
+          return 2;
+        }
+        return view(view_target, view_options);
+      }
+      run_options.seed_given = view_cmd->count("--seed") > 0;
+      return view_live(view_target, view_task, common, run_options, view_options);
+    }
     if (run_file.empty()) {
       std::cerr << app.help();
       return 2;

@@ -198,9 +198,7 @@ std::string timeline_svg(const Trace& trace, const TaskResult& result) {
     for (std::size_t r = 0; r < a.sec_expected.rows().size(); ++r) {
       const SecRow& row = a.sec_expected.rows()[r];
       const std::string oa = object_of(a, row.pair.a), ob = object_of(a, row.pair.b);
-      // The trace keys the hand's relations ("hand", object), the others by the sorted pair.
-      const std::pair<std::string, std::string> key =
-          oa == "hand" ? std::pair{oa, ob} : ob == "hand" ? std::pair{ob, oa} : std::pair{std::min(oa, ob), std::max(oa, ob)};
+      const std::pair<std::string, std::string> key = relation_key(oa, ob);
       const bool dont_care = row.type() == RowType::dont_care;
       std::string cells;
       std::size_t i = 0;

@@ -15,6 +15,7 @@
 
 #include "commands.hpp"
 #include "plots.hpp"
+#include "replay.hpp"
 #include "lam/core/did_you_mean.hpp"
 #include "lam/core/plugin_registry.hpp"
 #include "lam/core/task_runner.hpp"
@@ -60,6 +61,9 @@ nlohmann::json report_json(const TaskResult& r, const std::string& file, unsigne
                        {"sec_observed", a.outcome == "not_run" ? nlohmann::json(nullptr) : sec_json(a.sec_observed)},
                        {"sec_match", a.sec_match}});
   }
+  nlohmann::json faults = nlohmann::json::array();
+  for (const AppliedFault& f : r.faults)
+    faults.push_back({{"t", f.t}, {"action", f.action}, {"column", f.column}, {"operation", f.operation}});
   return {{"task", r.task},
           {"file", file},
           {"seed", seed},
@@ -70,7 +74,8 @@ nlohmann::json report_json(const TaskResult& r, const std::string& file, unsigne
           {"wall_time", wall},
           {"real_time_factor", wall > 0 ? r.sim_time / wall : 0.0},
           {"interrupted", r.interrupted},
-          {"actions", actions}};
+          {"actions", actions},
+          {"faults", faults}};
 }
 
 std::string timestamp() {
@@ -83,7 +88,7 @@ std::string timestamp() {
 }  // namespace
 
 int run(const std::filesystem::path& file, const std::string& task_name, const CommonOptions& options,
-        const RunOptions& run_options) {
+        const RunOptions& run_options, const RunHooks& hooks) {
   PluginRegistry registry;
   registry.load_from(PluginRegistry::search_path(options.plugin_path));
   const dsl::LoadResult loaded = dsl::load_files({file}, load_options(options, false, registry));
@@ -165,6 +170,9 @@ int run(const std::filesystem::path& file, const std::string& task_name, const C
       }
     };
   }
+  if (hooks.on_start) hooks.on_start(task->name, robot_name, seed);
+  settings.on_action = hooks.on_action;
+  settings.on_sample = hooks.on_sample;
   std::signal(SIGINT, on_interrupt);
   Trace trace;
   const auto wall_start = std::chrono::steady_clock::now();
@@ -194,6 +202,8 @@ int run(const std::filesystem::path& file, const std::string& task_name, const C
   std::ofstream csv(out / "trace.csv");
   trace.write_csv(csv);
   if (!trace.samples().empty()) plots::write(trace, result, out);
+  replay::write(trace, result, {file.string(), robot_name, run_options.backend, seed}, out);
+  if (hooks.on_end) hooks.on_end(trace, result, out);
 
   if (!options.quiet) {
     std::cout << fmt::format("\n{:<3} {:<18} {:<9} {:>9} {:>8}  {}\n", "#", "action", "outcome", "duration", "retries",

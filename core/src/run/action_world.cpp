@@ -137,7 +137,13 @@ void ActionWorld::record(const std::vector<PerceivedObject>& now) {
   s.force = backend_.arm().external_force();
   s.contact_z = contact_z();
   record_scene(s, now, backend_.perception(), monitor_);
+  if (const SimulationControl* sim = backend_.simulation()) {
+    s.bodies = sim->view_poses();
+    for (const ViewPose& b : s.bodies)
+      if (!trace_->described(b.id)) trace_->describe(b.id, sim->view_body(b.id));
+  }
   trace_->add(std::move(s));
+  if (settings_.on_sample) settings_.on_sample(*trace_);
 }
 
 }  // namespace lam::run

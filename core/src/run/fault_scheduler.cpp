@@ -11,6 +11,7 @@ void FaultScheduler::apply_due(int action, int column, double time) {
     if (!due) continue;
     fired_.insert(f);
     simulation_->apply_fault(fault.operation);
+    applied_.push_back({time, action, column, to_string(fault.operation)});
   }
 }
 

@@ -8,6 +8,7 @@
 
 #include "lam/core/simulation_control.hpp"
 #include "lam/core/task.hpp"
+#include "lam/core/task_runner.hpp"
 
 namespace lam::run {
 
@@ -19,11 +20,14 @@ class FaultScheduler {
   /// Applies the faults due while the engine works in `column` of invocation `action` (1-based;
   /// 0: only the timed faults) at simulated `time`.
   void apply_due(int action, int column, double time);
+  /// The faults applied so far, in order.
+  const std::vector<AppliedFault>& applied() const { return applied_; }
 
  private:
   const std::vector<Fault>& faults_;
   SimulationControl* simulation_;
   std::set<std::size_t> fired_;
+  std::vector<AppliedFault> applied_;
 };
 
 }  // namespace lam::run

@@ -15,11 +15,9 @@
 #include "lam/core/action.hpp"
 #include "lam/core/perception.hpp"
 #include "lam/core/rules.hpp"
+#include "lam/core/trace.hpp"
 
 namespace lam::run {
-
-/// The name of the robot's hand in relations, traces and reports.
-inline constexpr const char* kHand = "hand";
 
 /// The surface distance from a point to an object's bounding box (0 inside it).
 double point_distance(const Eigen::Vector3d& p, const PerceivedObject& o);

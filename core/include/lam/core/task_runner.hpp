@@ -37,6 +37,10 @@ struct RunSettings {
   const std::atomic<bool>* stop = nullptr;  ///< set (e.g. by Ctrl-C) to end the run cleanly
   /// Called at each change of action, column or primitive, and about once a simulated second.
   std::function<void(const struct Progress&)> on_progress;
+  /// Called when an invocation starts, its roles bound (ActionResult's bindings, columns, t_start
+  /// and sec_expected are set), and after each trace sample: how a live view follows a run.
+  std::function<void(const struct ActionResult&)> on_action;
+  std::function<void(const Trace&)> on_sample;
 };
 
 struct Progress {
@@ -63,6 +67,15 @@ struct ActionResult {
   bool sec_match = false;
 };
 
+/// A fault of the task as it fired: when, in which invocation and column (0 for a timed fault
+/// outside them), and what it did ("remove(cup1)").
+struct AppliedFault {
+  double t = 0.0;
+  int action = 0;
+  int column = 0;
+  std::string operation;
+};
+
 struct TaskResult {
   std::string task;
   bool success = false;
@@ -70,6 +83,7 @@ struct TaskResult {
   double sim_time = 0.0;
   bool interrupted = false;
   std::vector<ActionResult> actions;
+  std::vector<AppliedFault> faults;
 };
 
 /// Everything a run needs besides the backend.

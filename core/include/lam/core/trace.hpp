@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "lam/core/body_view.hpp"
 #include "lam/core/motion/cartesian_dmp.hpp"
 #include "lam/core/rel.hpp"
 
@@ -32,17 +33,30 @@ struct TraceSample {
   };
   std::map<std::string, Object> objects;  ///< perceived
   std::map<std::pair<std::string, std::string>, Rel> relations;  ///< by object pair, "hand" for the hand
+  /// Where every body truly is, in a simulated world (replay.html); empty on a real cell.
+  std::vector<ViewPose> bodies;
 };
+
+/// The name of the robot's hand in relations, traces and reports.
+inline constexpr const char* kHand = "hand";
+
+/// How a sample keys the relation of two objects: ("hand", object) for the hand, else the sorted pair.
+std::pair<std::string, std::string> relation_key(const std::string& a, const std::string& b);
 
 class Trace {
  public:
   void add(TraceSample sample) { samples_.push_back(std::move(sample)); }
   const std::vector<TraceSample>& samples() const { return samples_; }
+  /// The shapes of the bodies the samples place, by id: each recorded once, when first seen.
+  void describe(int id, ViewBody body) { bodies_.emplace(id, std::move(body)); }
+  bool described(int id) const { return bodies_.count(id) > 0; }
+  const std::map<int, ViewBody>& bodies() const { return bodies_; }
   /// Writes trace.csv: header row, then one row per sample; '.' decimals.
   void write_csv(std::ostream& out) const;
 
  private:
   std::vector<TraceSample> samples_;
+  std::map<int, ViewBody> bodies_;
 };
 
 }  // namespace lam
