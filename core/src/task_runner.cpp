@@ -11,6 +11,12 @@
 
 namespace lam {
 
+std::string ActionResult::object(Role role) const {
+  if (role == Role::manipulator) return kHand;
+  auto it = bindings.find(std::string(role_name(role)));
+  return it == bindings.end() ? std::string() : it->second;
+}
+
 constexpr double kRetractHeight = 0.15;   // m
 constexpr double kRetractClearance = 0.12;  // m above the tallest object: the fingers reach below the grasp centre
 constexpr double kRetractDuration = 1.5;  // s

@@ -86,7 +86,9 @@ TEST(Replay, PackedSamplesDecodeToTheTraceWithinTheirUnits) {
       const Eigen::Quaterniond q(v[b][3] / replay::kQuaternionUnit, v[b][4] / replay::kQuaternionUnit,
                                  v[b][5] / replay::kQuaternionUnit, v[b][6] / replay::kQuaternionUnit);
       EXPECT_LT(q.angularDistance(p.orientation), 1e-3);
-      if (b == 1) EXPECT_GT(q.w(), 0.0) << "the sign flips of the input do not reach the page";
+      if (b == 1) {
+        EXPECT_GT(q.w(), 0.0) << "the sign flips of the input do not reach the page";
+      }
     }
   }
   EXPECT_EQ(in.pos, packed.size());

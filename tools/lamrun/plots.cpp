@@ -1,4 +1,5 @@
 #include "plots.hpp"
+#include "xml_escape.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,20 +14,6 @@ namespace {
 
 constexpr double kWidth = 1300, kLeft = 170, kRight = 20;
 constexpr std::size_t kMaxPoints = 2000;  // per series: enough for the eye, small files
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 /// Maps time to x across the plot's width.
 struct TimeAxis {
@@ -48,7 +35,7 @@ void frame(std::string& svg, const Panel& p, const std::string& title, const std
                      kLeft, p.top, kWidth - kLeft - kRight, p.height);
   svg += fmt::format(R"(<text x="8" y="{:.1f}" font-size="12" font-weight="bold">{}</text>)"
                      "\n",
-                     p.top + 14, escape(title));
+                     p.top + 14, tools::xml_escape(title));
   for (int k = 0; k <= 2; ++k) {
     const double v = p.lo + (p.hi - p.lo) * k / 2.0;
     svg += fmt::format(R"(<text x="{}" y="{:.1f}" font-size="10" text-anchor="end">{:.3g} {}</text>)"
@@ -73,7 +60,7 @@ void legend(std::string& svg, const Panel& p, int slot, const std::string& label
   svg += fmt::format(R"(<line x1="{}" y1="{:.1f}" x2="{}" y2="{:.1f}" stroke="{}" stroke-width="2"/>)"
                      R"(<text x="{}" y="{:.1f}" font-size="10">{}</text>)"
                      "\n",
-                     x, p.top + 10, x + 16, p.top + 10, colour, x + 20, p.top + 13, escape(label));
+                     x, p.top + 10, x + 16, p.top + 10, colour, x + 20, p.top + 13, tools::xml_escape(label));
 }
 
 std::string colour_of(Rel r) {
@@ -82,12 +69,6 @@ std::string colour_of(Rel r) {
     case Rel::N: return "#f2c12e";  // yellow: not touching
     default: return "#b0b0b0";      // grey: absent or don't care
   }
-}
-
-std::string object_of(const ActionResult& a, Role role) {
-  if (role == Role::manipulator) return "hand";
-  auto it = a.bindings.find(std::string(role_name(role)));
-  return it == a.bindings.end() ? std::string() : it->second;
 }
 
 }  // namespace
@@ -124,7 +105,7 @@ std::string timeline_svg(const Trace& trace, const TaskResult& result) {
       "\n"
       R"(<rect width="100%" height="100%" fill="white"/>)"
       "\n",
-      kWidth, height, kWidth, height, escape(result.task));
+      kWidth, height, kWidth, height, tools::xml_escape(result.task));
 
   // Action intervals, behind everything.
   for (const ActionResult& a : result.actions) {
@@ -133,7 +114,7 @@ std::string timeline_svg(const Trace& trace, const TaskResult& result) {
     svg += fmt::format(R"(<g id="action_{}"><line x1="{:.1f}" y1="30" x2="{:.1f}" y2="{:.0f}" stroke="#666" stroke-dasharray="4 3"/>)"
                        R"(<text x="{:.1f}" y="24" font-size="11">{} {} ({})</text></g>)"
                        "\n",
-                       a.index, x0, x0, height - 30, x0 + 3, a.index, escape(a.action), escape(a.outcome));
+                       a.index, x0, x0, height - 30, x0 + 3, a.index, tools::xml_escape(a.action), tools::xml_escape(a.outcome));
     svg += fmt::format(R"(<line x1="{:.1f}" y1="30" x2="{:.1f}" y2="{:.0f}" stroke="#666" stroke-dasharray="4 3"/>)"
                        "\n",
                        x1, x1, height - 30);
@@ -197,7 +178,7 @@ std::string timeline_svg(const Trace& trace, const TaskResult& result) {
     if (a.outcome == "not_run") continue;
     for (std::size_t r = 0; r < a.sec_expected.rows().size(); ++r) {
       const SecRow& row = a.sec_expected.rows()[r];
-      const std::string oa = object_of(a, row.pair.a), ob = object_of(a, row.pair.b);
+      const std::string oa = a.object(row.pair.a), ob = a.object(row.pair.b);
       const std::pair<std::string, std::string> key = relation_key(oa, ob);
       const bool dont_care = row.type() == RowType::dont_care;
       std::string cells;
@@ -221,8 +202,8 @@ std::string timeline_svg(const Trace& trace, const TaskResult& result) {
       svg += fmt::format(R"(<g id="sec_{}_{}"><title>{}: {}, {} ({}, {})</title>{})"
                          R"(<text x="{}" y="{:.1f}" font-size="9" text-anchor="end">{}, {}</text></g>)"
                          "\n",
-                         a.index, r + 1, escape(a.action), role_name(row.pair.a), role_name(row.pair.b), escape(oa),
-                         escape(ob), cells, kLeft - 4, row_top + 11, role_name(row.pair.a), role_name(row.pair.b));
+                         a.index, r + 1, tools::xml_escape(a.action), role_name(row.pair.a), role_name(row.pair.b), tools::xml_escape(oa),
+                         tools::xml_escape(ob), cells, kLeft - 4, row_top + 11, role_name(row.pair.a), role_name(row.pair.b));
       row_top += row_h;
     }
   }
@@ -314,12 +295,12 @@ std::string trajectory_svg(const Trace& trace) {
     if (auto it = s.back().objects.find(name); it != s.back().objects.end()) {
       const Eigen::Vector2d b = px(it->second.position);
       end = fmt::format(R"(<circle cx="{:.1f}" cy="{:.1f}" r="5" fill="#d62728"/><text x="{:.1f}" y="{:.1f}" font-size="10" fill="#d62728">{} (end)</text>)",
-                        b.x(), b.y(), b.x() + 7, b.y() + 12, escape(name));
+                        b.x(), b.y(), b.x() + 7, b.y() + 12, tools::xml_escape(name));
     }
     svg += fmt::format(R"(<g id="object_{}"><circle cx="{:.1f}" cy="{:.1f}" r="5" fill="none" stroke="#d62728"/>{})"
                        R"(<text x="{:.1f}" y="{:.1f}" font-size="11">{}</text></g>)"
                        "\n",
-                       escape(name), a.x(), a.y(), end, a.x() + 7, a.y() - 4, escape(name));
+                       tools::xml_escape(name), a.x(), a.y(), end, a.x() + 7, a.y() - 4, tools::xml_escape(name));
   }
   svg += "</svg>\n";
   return svg;

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "replay_assets.hpp"
+#include "xml_escape.hpp"
 
 namespace lam::replay {
 
@@ -72,12 +73,6 @@ nlohmann::json changes(const std::vector<TraceSample>& s, std::size_t from, std:
   return out;
 }
 
-std::string object_of(const ActionResult& a, Role role) {
-  if (role == Role::manipulator) return kHand;
-  auto it = a.bindings.find(std::string(role_name(role)));
-  return it == a.bindings.end() ? std::string() : it->second;
-}
-
 nlohmann::json actions_json(const Trace& trace, const TaskResult& result) {
   nlohmann::json out = nlohmann::json::array();
   for (const ActionResult& a : result.actions) out.push_back(action_json(a, &trace));
@@ -90,19 +85,6 @@ std::string fill_in(std::string text, const std::string& what, const std::string
   if (at == std::string::npos) throw std::logic_error("the replay page template lacks " + what);
   text.replace(at, what.size(), with);
   return text;
-}
-
-std::string html_escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      default: out += c;
-    }
-  }
-  return out;
 }
 
 /// JSON safe inside a <script> element: no "</" that could close it.
@@ -122,7 +104,7 @@ nlohmann::json action_json(const ActionResult& a, const Trace* trace) {
   std::size_t to = from;
   while (to < s.size() && s[to].action == a.index) ++to;
   for (const SecRow& row : a.sec_expected.rows()) {
-    const std::string oa = object_of(a, row.pair.a), ob = object_of(a, row.pair.b);
+    const std::string oa = a.object(row.pair.a), ob = a.object(row.pair.b);
     const auto key = relation_key(oa, ob);
     nlohmann::json expected = nlohmann::json::array();
     for (Rel r : row.values) expected.push_back(std::string(1, to_char(r)));
@@ -165,22 +147,24 @@ nlohmann::json body_json(int id, const ViewBody& b, std::size_t first, std::size
           {"first", first}, {"last", last}, {"shapes", shapes}};
 }
 
+void add_sample_markers(nlohmann::json& out, const TraceSample* before, const TraceSample& s,
+                        const std::vector<ActionResult>& actions) {
+  if (s.action != 0 && (!before || before->action != s.action)) {
+    std::string id;
+    for (const ActionResult& a : actions)
+      if (a.index == s.action) id = a.action;
+    out.push_back({{"t", s.t}, {"kind", "action"}, {"label", fmt::format("action {} ({}) starts", s.action, id)}});
+  } else if (s.action != 0 && before && before->column != s.column) {
+    out.push_back({{"t", s.t}, {"kind", "column"}, {"label", fmt::format("column {}", s.column)}});
+  }
+  if (s.primitive == "(recovery)" && (!before || before->primitive != "(recovery)"))
+    out.push_back({{"t", s.t}, {"kind", "recovery"}, {"label", fmt::format("recovery in column {}", s.column)}});
+}
+
 nlohmann::json markers_json(const Trace& trace, const TaskResult& result) {
   const auto& s = trace.samples();
   nlohmann::json out = nlohmann::json::array();
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const bool new_action = s[i].action != 0 && (i == 0 || s[i - 1].action != s[i].action);
-    if (new_action) {
-      std::string id;
-      for (const ActionResult& a : result.actions)
-        if (a.index == s[i].action) id = a.action;
-      out.push_back({{"t", s[i].t}, {"kind", "action"}, {"label", fmt::format("action {} ({}) starts", s[i].action, id)}});
-    } else if (s[i].action != 0 && i > 0 && s[i - 1].column != s[i].column) {
-      out.push_back({{"t", s[i].t}, {"kind", "column"}, {"label", fmt::format("column {}", s[i].column)}});
-    }
-    if (s[i].primitive == "(recovery)" && (i == 0 || s[i - 1].primitive != "(recovery)"))
-      out.push_back({{"t", s[i].t}, {"kind", "recovery"}, {"label", fmt::format("recovery in column {}", s[i].column)}});
-  }
+  for (std::size_t i = 0; i < s.size(); ++i) add_sample_markers(out, i > 0 ? &s[i - 1] : nullptr, s[i], result.actions);
   for (const AppliedFault& f : result.faults)
     out.push_back({{"t", f.t}, {"kind", "fault"}, {"label", "fault: " + f.operation}});
   return out;
@@ -204,26 +188,31 @@ std::vector<std::uint8_t> pack_samples(const Trace& trace) {
     Delta v[7];
     Eigen::Quaterniond last = Eigen::Quaterniond::Identity();
   };
-  std::map<int, Stream> streams;
+  std::vector<Stream> streams(ids.size());
+  std::vector<const ViewPose*> here;  // this sample's poses by body id
   Delta time, ee[3];
   std::vector<std::uint8_t> out;
   const auto& samples = trace.samples();
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const TraceSample& s = samples[i];
+    std::fill(here.begin(), here.end(), nullptr);
     time.put(out, s.t, 1e-3);
     for (int k = 0; k < 3; ++k) ee[k].put(out, s.ee.position[k], kPositionUnit);
-    std::map<int, const ViewPose*> here;
-    for (const ViewPose& b : s.bodies) here[b.id] = &b;
-    for (int id : ids) {
+    for (const ViewPose& b : s.bodies) {
+      if (b.id >= static_cast<int>(here.size())) here.resize(b.id + 1, nullptr);
+      here[b.id] = &b;
+    }
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+      const int id = ids[k];
       const auto& [first, last] = ranges.at(id);
       if (i < first || i > last) continue;
-      Stream& st = streams[id];
-      auto it = here.find(id);
+      Stream& st = streams[k];
+      const ViewPose* now = id < static_cast<int>(here.size()) ? here[id] : nullptr;
       Eigen::Vector3d p;
       Eigen::Quaterniond q;
-      if (it != here.end()) {
-        p = it->second->position;
-        q = it->second->orientation.normalized();
+      if (now) {
+        p = now->position;
+        q = now->orientation.normalized();
         if (q.dot(st.last) < 0) q.coeffs() = -q.coeffs();  // the same rotation, the nearer sign: small changes
       } else {  // absent for a sample in its range: where it was
         p = Eigen::Vector3d(st.v[0].last, st.v[1].last, st.v[2].last) * kPositionUnit;
@@ -276,7 +265,7 @@ nlohmann::json replay_json(const Trace& trace, const TaskResult& result, const R
 
 std::string replay_html(const Trace& trace, const TaskResult& result, const RunInfo& info) {
   // The small parts first, the data last: nothing inserted is searched for a placeholder again.
-  std::string page = fill_in(assets::page_html, "@LAM_TITLE@", html_escape("lam replay: " + result.task));
+  std::string page = fill_in(assets::page_html, "@LAM_TITLE@", tools::xml_escape("lam replay: " + result.task));
   page = fill_in(page, "/*@LAM_CSS@*/", assets::page_css);
   page = fill_in(page, "/*@LAM_PAGE@*/", assets::page_js);
   page = fill_in(page, "/*@LAM_THREE@*/", assets::three_js);
@@ -293,7 +282,7 @@ void write(const Trace& trace, const TaskResult& result, const RunInfo& info, co
 std::vector<std::uint8_t> deflate(const std::vector<std::uint8_t>& bytes) {
   uLongf size = compressBound(static_cast<uLong>(bytes.size()));
   std::vector<std::uint8_t> out(size);
-  if (compress2(out.data(), &size, bytes.data(), static_cast<uLong>(bytes.size()), Z_BEST_COMPRESSION) != Z_OK)
+  if (compress2(out.data(), &size, bytes.data(), static_cast<uLong>(bytes.size()), Z_DEFAULT_COMPRESSION) != Z_OK)
     throw std::runtime_error("zlib could not compress the replay");
   out.resize(size);
   return out;

@@ -40,6 +40,10 @@ nlohmann::json action_json(const ActionResult& action, const Trace* trace);
 nlohmann::json body_json(int id, const ViewBody& body, std::size_t first, std::size_t last);
 /// The markers of the time slider: where actions start, columns change, recoveries begin, faults fire.
 nlohmann::json markers_json(const Trace& trace, const TaskResult& result);
+/// Appends the markers sample `s` makes after `before` (null for the first): an action starting
+/// (named from `actions`), a column changing, a recovery beginning.
+void add_sample_markers(nlohmann::json& out, const TraceSample* before, const TraceSample& s,
+                        const std::vector<ActionResult>& actions);
 
 /// The bodies of the trace with the sample range each is present in, and its shapes.
 nlohmann::json bodies_json(const Trace& trace);

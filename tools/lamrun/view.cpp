@@ -203,8 +203,6 @@ int view_live(const fs::path& file, const std::string& task, const CommonOptions
   // The run's side: bodies as they first appear, each sample, each invocation, and the end.
   std::set<int> sent;
   std::vector<ActionResult> actions;
-  int last_action = 0, last_column = 0;
-  std::string last_primitive;
   std::chrono::steady_clock::time_point wall_start;
   RunHooks hooks;
   hooks.on_start = [&](const std::string& task_name, const std::string& robot, unsigned seed) {
@@ -231,24 +229,11 @@ int view_live(const fs::path& file, const std::string& task, const CommonOptions
     for (const ActionResult& a : actions) {
       if (a.index != s.action) continue;
       for (const SecRow& row : a.sec_expected.rows()) {
-        auto object = [&](Role role) {
-          if (role == Role::manipulator) return std::string(kHand);
-          auto it = a.bindings.find(std::string(role_name(role)));
-          return it == a.bindings.end() ? std::string() : it->second;
-        };
-        auto it = s.relations.find(relation_key(object(row.pair.a), object(row.pair.b)));
+        auto it = s.relations.find(relation_key(a.object(row.pair.a), a.object(row.pair.b)));
         rows.push_back(std::string(1, to_char(it == s.relations.end() ? Rel::A : it->second)));
       }
     }
-    if (s.action != 0 && s.action != last_action)
-      markers.push_back({{"t", s.t}, {"kind", "action"}, {"label", fmt::format("action {} starts", s.action)}});
-    else if (s.action != 0 && s.column != last_column)
-      markers.push_back({{"t", s.t}, {"kind", "column"}, {"label", fmt::format("column {}", s.column)}});
-    if (s.primitive == "(recovery)" && last_primitive != "(recovery)")
-      markers.push_back({{"t", s.t}, {"kind", "recovery"}, {"label", fmt::format("recovery in column {}", s.column)}});
-    last_action = s.action;
-    last_column = s.column;
-    last_primitive = s.primitive;
+    replay::add_sample_markers(markers, i > 0 ? &trace.samples()[i - 1] : nullptr, s, actions);
     nlohmann::json goal = s.goal ? nlohmann::json{s.goal->x(), s.goal->y(), s.goal->z()} : nlohmann::json(nullptr);
     stream.push("sample", {{"t", s.t},
                            {"ee", {s.ee.position.x(), s.ee.position.y(), s.ee.position.z()}},

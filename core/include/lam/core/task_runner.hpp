@@ -65,6 +65,8 @@ struct ActionResult {
   double t_start = 0.0, t_end = 0.0;
   SecMatrix sec_expected, sec_observed;
   bool sec_match = false;
+  /// The object bound to a role ("hand" for the manipulator); empty when the role is unbound.
+  std::string object(Role role) const;
 };
 
 /// A fault of the task as it fired: when, in which invocation and column (0 for a timed fault
