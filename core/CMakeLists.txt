@@ -1,6 +1,7 @@
 add_library(lam_core
   src/action.cpp
   src/body_view.cpp
+  src/campaign.cpp
   src/category.cpp
   src/did_you_mean.cpp
   src/engine.cpp

@@ -40,6 +40,7 @@ endforeach()
 target_compile_definitions(core_tests PRIVATE LAM_TEST_PLUGIN_DIR="${LAM_TEST_PLUGIN_DIR}")
 
 lam_test_program(dsl_tests
+  dsl/campaign_test.cpp
   dsl/golden_test.cpp
   dsl/grammar_test.cpp
   dsl/import_test.cpp

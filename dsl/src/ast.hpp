@@ -203,11 +203,46 @@ struct Goal : x3::position_tagged {
   std::vector<Literal> literals;
 };
 
+/// `main = blue_cup on box`: a role bound to a class, optionally placed on, in or beside another
+/// of the case's roles or classes; or a parameter (`goal = free`, `force = 5 N`).
+struct Placement {
+  Ident how;  ///< on, in or beside
+  Ident target;
+};
+
+struct CaseBinding : x3::position_tagged {
+  Ident name;
+  Value value;
+  boost::optional<Placement> placement;
+};
+
+struct Expectation {
+  Number successes;
+  Number trials;
+};
+
+/// `case ACTION(bindings) [expect N of M]`.
+struct Case : x3::position_tagged {
+  Ident action;
+  std::vector<CaseBinding> bindings;
+  boost::optional<Expectation> expect;
+};
+
+struct CampaignItem : x3::variant<SceneRobot, Case, Property> {
+  using base_type::base_type;
+  using base_type::operator=;
+};
+
+struct Campaign : x3::position_tagged {
+  Ident name;
+  std::vector<CampaignItem> items;
+};
+
 struct Import : x3::position_tagged {
   std::string path;
 };
 
-struct Item : x3::variant<Import, Action, Class, Robot, Scene, Task, Goal> {
+struct Item : x3::variant<Import, Action, Class, Robot, Scene, Task, Goal, Campaign> {
   using base_type::base_type;
   using base_type::operator=;
 };

@@ -10,3 +10,14 @@ const Task* Program::find_task(std::string_view name) const {
 }
 
 }  // namespace lam::dsl
+
+namespace lam::dsl {
+
+const Campaign* Program::find_campaign(std::string_view name) const {
+  for (const Campaign& c : campaigns) {
+    if (c.name == name) return &c;
+  }
+  return nullptr;
+}
+
+}  // namespace lam::dsl

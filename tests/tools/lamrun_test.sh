@@ -162,6 +162,27 @@ expect two_joint_arm     2 "robot two_joints: its arm .*toy_planar/arm.urdf has 
 # from the origin but 0.65 m from the base at (0.3, 0, 0): in reach.
 printf 'import "std.act"\nscene moved { robot lwr_sdh at (0.3, 0.0, 0)\n  object c : small_cube at (0.95, 0.0) }\ntask t in moved { poke(main = c) }\n' > "$tmp/placed.act"
 expect robot_placed_by_scene 0 "t: success in" -- "$lamrun" --out "$tmp/placed" "$tmp/placed.act"
+# Ctrl-C during a run: exit 130, and the report says interrupted (the trace and plots are written).
+total=$((total + 1))
+"$lamrun" --quiet --out "$tmp/interrupted" examples/salad.act & run_pid=$!
+sleep 3; kill -INT $run_pid; wait $run_pid; rc=$?
+if [[ $rc -eq 130 ]] && grep -q '"outcome": "interrupted"' "$tmp/interrupted/report.json" && [[ -s $tmp/interrupted/trace.csv ]]; then
+  echo "ok   run_interrupted"; else echo "FAIL run_interrupted: exit $rc"; failures=$((failures + 1)); fi
+
+# Campaigns (docs/campaigns.md): trials in parallel processes, results as the contract says.
+expect bench_kinematic  0 "^table_2_6: [0-9]+ of 10 trials succeeded" -- "$lamrun" bench examples/campaigns/table_2_6.act --trials 1 --backend kinematic -j 2 --out "$tmp/bench_k"
+expect bench_ode        0 "^table_2_6: 10 of 10 trials succeeded" -- "$lamrun" bench examples/campaigns/table_2_6.act --trials 1 -j 2 --out "$tmp/bench"
+expect bench_results    0 '"campaign": "table_2_6"' -- cat "$tmp/bench/results.json"
+expect bench_trial_keys 0 '"outcome": "success"' -- cat "$tmp/bench/results.json"
+expect bench_csv        0 "^case,action,trial,seed,outcome,cause,sim_time,wall_time$" -- cat "$tmp/bench/results.csv"
+expect bench_summary    0 "^\| 3 \| \`cut\(tool = yellow_knife, main = cucumber on cutting_board\)\` \| 1 of 1 \| 3 of 3 \|$" -- cat "$tmp/bench/summary.md"
+expect bench_affordance 0 "^\| cutting_board \| cut \| \(placed under\) \| 1 of 1 \|" -- cat "$tmp/bench/affordances.md"
+expect bench_trial_dir  0 '"task": "trial"' -- cat "$tmp/bench/trials/c03-t001/report.json"
+expect bench_rerun      0 "trial: success" -- "$lamrun" --out "$tmp/rerun" "$tmp/bench/trials/c03-t001/trial.act"
+expect bench_same_draw  0 "^$" -- bash -c "\"$lamrun\" bench examples/campaigns/table_2_6.act --trials 1 --backend kinematic -q --out \"$tmp/bench_k2\" && diff -r --exclude='*.json' --exclude='*.csv' --exclude='*.svg' --exclude='*.html' --exclude='log.txt' --exclude='*.md' \"$tmp/bench_k/trials\" \"$tmp/bench_k2/trials\""
+expect bench_no_campaign 2 "has 0 campaigns; name the one to run" -- "$lamrun" bench examples/benchmarks/poke.act
+expect bench_unknown    2 "has no campaign 'table26' \(did you mean 'table_2_6'\?\)" -- "$lamrun" bench examples/campaigns/table_2_6.act table26
+
 # Every library action has an example (the benchmarks, or examples/library/) that runs to Success
 # without a recovery and with the SEC it defines.
 for example in examples/library/*.act; do

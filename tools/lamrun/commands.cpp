@@ -103,10 +103,10 @@ int check(const std::vector<std::filesystem::path>& files, const CommonOptions& 
   }
   if (!options.quiet) {
     const dsl::Program& p = result.program;
-    std::cout << fmt::format("ok: {} file{}, {} actions, {} classes, {} robots, {} scenes, {} tasks, {} goals\n",
+    std::cout << fmt::format("ok: {} file{}, {} actions, {} classes, {} robots, {} scenes, {} tasks, {} goals, {} campaigns\n",
                              p.files.size(), p.files.size() == 1 ? "" : "s", p.ontology.actions().size(),
                              p.classes.names().size(), p.robots.size(), p.scenes.size(), p.tasks.size(),
-                             p.goals.size());
+                             p.goals.size(), p.campaigns.size());
   }
   return 0;
 }

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,17 @@ struct RunHooks {
 int plugins(const CommonOptions& options);
 int run(const std::filesystem::path& file, const std::string& task, const CommonOptions& options,
         const RunOptions& run_options, const RunHooks& hooks = {});
+
+/// lamrun bench FILE.act [CAMPAIGN] (docs/campaigns.md).
+struct BenchOptions {
+  std::string campaign;
+  int jobs = 0;             ///< parallel trials; 0: every core
+  int trials = 0;           ///< per case; 0: the campaign's
+  std::optional<unsigned> seed;
+  double trial_timeout = 600;  ///< wall seconds a trial may take before it is killed
+};
+int bench(const std::filesystem::path& file, const CommonOptions& options, const RunOptions& run_options,
+          const BenchOptions& bench_options);
 
 /// lamrun view RUN_DIR: serves the run directory on `host`:`port` (0: a free port) until Ctrl-C.
 struct ViewOptions {

@@ -15,7 +15,8 @@ int main(int argc, char** argv) {
                "  lamrun show ACTION       an action's SEC, roles, primitives and planning operator\n"
                "  lamrun fsm ACTION        the action's Moore machine (--dot for Graphviz)\n"
                "  lamrun plugins           the plugins found, their components, and refusals\n"
-               "  lamrun view RUN_DIR      serve a run's replay.html on 127.0.0.1 (--live FILE.act: run and watch)\n\n"
+               "  lamrun view RUN_DIR      serve a run's replay.html on 127.0.0.1 (--live FILE.act: run and watch)\n"
+               "  lamrun bench FILE.act    run a campaign's trials in parallel; results, summary, affordances\n\n"
                "Exit codes: 0 success, 1 an action failed or a checked file has errors,\n"
                "2 the input or the set-up is wrong.",
                "lamrun"};
@@ -90,7 +91,19 @@ int main(int argc, char** argv) {
                        "with --live: simulated seconds per wall-clock second (default 1, real time; 0: as fast as it runs)")
       ->check(CLI::NonNegativeNumber);
 
-  for (CLI::App* sub : {check_cmd, list_cmd, show_cmd, fsm_cmd, plugins_cmd, view_cmd}) add_common(*sub);
+  std::filesystem::path bench_file;
+  BenchOptions bench_options;
+  auto* bench_cmd = app.add_subcommand("bench", "run a campaign: its cases × trials, in parallel processes (docs/campaigns.md)");
+  bench_cmd->add_option("file", bench_file, "the .act file with the campaign")->required()->type_name("FILE.act");
+  bench_cmd->add_option("campaign", bench_options.campaign, "the campaign, when the file has several")->type_name("CAMPAIGN");
+  bench_cmd->add_option("-j,--jobs", bench_options.jobs, "trials run at once (default: every core)")->check(CLI::PositiveNumber);
+  bench_cmd->add_option("--trials", bench_options.trials, "trials per case (default: the campaign's)")->check(CLI::PositiveNumber);
+  bench_cmd->add_option("--trial-timeout", bench_options.trial_timeout,
+                        "wall seconds a trial may take before it is stopped and recorded as a timeout")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+
+  for (CLI::App* sub : {check_cmd, list_cmd, show_cmd, fsm_cmd, plugins_cmd, view_cmd, bench_cmd}) add_common(*sub);
 
   try {
     app.parse(argc, argv);
@@ -111,6 +124,10 @@ int main(int argc, char** argv) {
     if (*show_cmd) return show(action, extra, common);
     if (*fsm_cmd) return fsm(action, dot, extra, common);
     if (*plugins_cmd) return plugins(common);
+    if (*bench_cmd) {
+      if (bench_cmd->count("--seed")) bench_options.seed = run_options.seed;
+      return bench(bench_file, common, run_options, bench_options);
+    }
     if (*view_cmd) {
       if (!view_options.live) {
         if (!view_task.empty()) {

@@ -250,7 +250,7 @@ nlohmann::json replay_json(const Trace& trace, const TaskResult& result, const R
           {"backend", info.backend},
           {"seed", info.seed},
           {"live", info.live},
-          {"outcome", result.success ? "success" : "failure"},
+          {"outcome", result.interrupted ? "interrupted" : result.success ? "success" : "failure"},
           {"reason", result.reason},
           {"sim_time", result.sim_time},
           {"samples", s.size()},

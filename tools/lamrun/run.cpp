@@ -68,7 +68,7 @@ nlohmann::json report_json(const TaskResult& r, const std::string& file, unsigne
           {"file", file},
           {"seed", seed},
           {"backend", backend},
-          {"outcome", r.success ? "success" : "failure"},
+          {"outcome", r.interrupted ? "interrupted" : r.success ? "success" : "failure"},
           {"reason", r.reason.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.reason)},
           {"sim_time", r.sim_time},
           {"wall_time", wall},
@@ -217,7 +217,7 @@ int run(const std::filesystem::path& file, const std::string& task_name, const C
                              wall > 0 ? result.sim_time / wall : 0.0, out.string());
     if (!result.success) std::cout << result.reason << "\n";
   }
-  return result.success ? 0 : 1;
+  return result.interrupted ? 130 : result.success ? 0 : 1;
 }
 
 }  // namespace lam::tools

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "lam/core/campaign.hpp"
 #include "lam/core/object_class.hpp"
 #include "lam/core/ontology.hpp"
 #include "lam/core/robot.hpp"
@@ -20,9 +21,11 @@ struct Program {
   std::map<std::string, Scene> scenes;
   std::vector<Task> tasks;  ///< in the order written
   std::vector<Goal> goals;
+  std::vector<Campaign> campaigns;  ///< in the order written
   std::vector<std::string> files;  ///< every file loaded, imports included, in load order
 
   const Task* find_task(std::string_view name) const;
+  const Campaign* find_campaign(std::string_view name) const;
 };
 
 }  // namespace lam::dsl

@@ -1,0 +1,143 @@
+// Campaigns (docs/campaigns.md): a campaign block lowered to cases, and trials drawn from it —
+// the same seed gives the same scene, objects on the table keep apart and within reach, stacked
+// and side-by-side objects are where their placement says, over many draws across the region.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "lam/core/campaign.hpp"
+#include "lam/dsl/load.hpp"
+
+namespace lam::dsl {
+namespace {
+
+constexpr std::string_view kCampaign = R"(
+import "std.act"
+campaign checks {
+  robot lwr_sdh
+  trials = 4
+  seed = 11
+  x = (35 cm, 70 cm)
+  y = (-30 cm, 30 cm)
+  yaw = (-45 deg, 45 deg)
+  case take_down(main = blue_cup on box, primary = box, secondary = table, goal = free) expect 3 of 3
+  case push_apart(main = green_apple beside box, primary = box)
+  case cut(tool = yellow_knife, main = cucumber on cutting_board)
+  case put_on_top(main = cucumber, primary = table, secondary = gray_board)
+}
+)";
+
+struct Loaded {
+  LoadResult result;
+  const Campaign& campaign() const { return result.program.campaigns.at(0); }
+  const RobotDecl& robot() const { return result.program.robots.at("lwr_sdh"); }
+};
+
+Loaded load() {
+  LoadOptions options;
+  options.act_path = {"actions", "robots"};
+  Loaded l{load_source(kCampaign, "campaign.act", options)};
+  for (const Diagnostic& d : l.result.diagnostics) ADD_FAILURE() << format(d);
+  return l;
+}
+
+TEST(Campaign, BlockLowersToCasesWithPlacementsAndExpectations) {
+  const Loaded l = load();
+  const Campaign& c = l.campaign();
+  EXPECT_EQ(c.trials, 4);
+  EXPECT_EQ(c.seed, 11u);
+  EXPECT_DOUBLE_EQ(c.x_min, 0.35);
+  EXPECT_NEAR(c.yaw_max, M_PI / 4, 1e-12);
+  ASSERT_EQ(c.cases.size(), 4u);
+  const CampaignCase& take = c.cases[0];
+  ASSERT_EQ(take.objects.size(), 2u);  // the box first: what the cup stands on
+  EXPECT_EQ(take.objects[0].cls, "box");
+  EXPECT_EQ(take.objects[1].placement, CaseObject::Placement::on);
+  EXPECT_EQ(take.objects[1].target, 0);
+  EXPECT_TRUE(take.free_goal);
+  EXPECT_EQ(take.expected, 3);
+  // A placement on a class no role is bound to brings an object of its own.
+  const CampaignCase& cut = c.cases[2];
+  ASSERT_EQ(cut.objects.size(), 3u);
+  EXPECT_TRUE(std::any_of(cut.objects.begin(), cut.objects.end(),
+                          [](const CaseObject& o) { return o.cls == "cutting_board" && o.role.empty(); }));
+}
+
+TEST(Campaign, TheSameSeedDrawsTheSameTrialAndAnotherTrialDiffers) {
+  const Loaded l = load();
+  const ClassLibrary& classes = l.result.program.classes;
+  const Trial a = draw_trial(l.campaign(), 3, 2, classes, l.robot());
+  const Trial b = draw_trial(l.campaign(), 3, 2, classes, l.robot());
+  const Trial other = draw_trial(l.campaign(), 3, 3, classes, l.robot());
+  EXPECT_EQ(trial_act(a, l.campaign(), "x.act", "lwr_sdh"), trial_act(b, l.campaign(), "x.act", "lwr_sdh"));
+  EXPECT_NE(trial_act(a, l.campaign(), "x.act", "lwr_sdh"), trial_act(other, l.campaign(), "x.act", "lwr_sdh"));
+  EXPECT_NE(a.seed, other.seed);
+}
+
+TEST(Campaign, DrawnPosesKeepApartStayInReachAndFollowTheirPlacements) {
+  const Loaded l = load();
+  const Campaign& c = l.campaign();
+  const ClassLibrary& classes = l.result.program.classes;
+  const double reach = l.robot().reach();
+  for (std::size_t k = 0; k < c.cases.size(); ++k) {
+    for (int t = 1; t <= 200; ++t) {
+      const Trial trial = draw_trial(c, k, t, classes, l.robot());
+      const auto& objects = trial.scene.objects;
+      const CampaignCase& cs = c.cases[k];
+      ASSERT_EQ(objects.size(), cs.objects.size());
+      for (std::size_t i = 0; i < objects.size(); ++i) {
+        const auto& p = objects[i].at;
+        EXPECT_LE(std::hypot(p[0], p[1]), reach) << objects[i].name;
+        EXPECT_GE(*objects[i].yaw, c.yaw_min - 1e-12);
+        EXPECT_LE(*objects[i].yaw, c.yaw_max + 1e-12);
+        const CaseObject& o = cs.objects[i];
+        const Eigen::Vector3d hi = shape_half_extents(*classes.property(o.cls, "shape"));
+        if (o.placement == CaseObject::Placement::table) {
+          EXPECT_GE(p[0], c.x_min);
+          EXPECT_LE(p[0], c.x_max);
+          EXPECT_GE(p[1], c.y_min);
+          EXPECT_LE(p[1], c.y_max);
+        } else if (o.placement == CaseObject::Placement::on || o.placement == CaseObject::Placement::in) {
+          EXPECT_EQ(p, objects[o.target].at) << "stacked on its target";
+        } else {
+          // Beside: face to face with its target along one of the target's axes.
+          const Eigen::Vector3d ht = shape_half_extents(*classes.property(cs.objects[o.target].cls, "shape"));
+          const double d = std::hypot(p[0] - objects[o.target].at[0], p[1] - objects[o.target].at[1]);
+          EXPECT_TRUE(std::abs(d - (hi.x() + ht.x())) < 1e-9 || std::abs(d - (hi.y() + ht.y())) < 1e-9) << d;
+        }
+        // Objects on the table that are not placed together keep 1 cm between their footprints.
+        for (std::size_t j = 0; j < i; ++j) {
+          if (o.placement != CaseObject::Placement::table || cs.objects[j].placement != CaseObject::Placement::table) continue;
+          const Eigen::Vector3d hj = shape_half_extents(*classes.property(cs.objects[j].cls, "shape"));
+          const double d = std::hypot(p[0] - objects[j].at[0], p[1] - objects[j].at[1]);
+          EXPECT_GE(d, std::hypot(hi.x(), hi.y()) + std::hypot(hj.x(), hj.y()) + 0.01 - 1e-9);
+        }
+      }
+      if (cs.free_goal) {
+        ASSERT_TRUE(trial.goal.has_value());
+        EXPECT_LE(std::hypot(trial.goal->first, trial.goal->second), reach);
+      }
+    }
+  }
+}
+
+TEST(Campaign, ARegionTooSmallForTheObjectsIsRefusedWithASentence) {
+  LoadOptions options;
+  options.act_path = {"actions", "robots"};
+  const LoadResult r = load_source(R"(
+import "std.act"
+campaign tight { robot lwr_sdh; x = (50 cm, 51 cm); y = (0 cm, 1 cm)
+  case push_together(main = green_apple, secondary = box) }
+)", "tight.act", options);
+  ASSERT_TRUE(r.ok());
+  try {
+    draw_trial(r.program.campaigns.at(0), 0, 1, r.program.classes, r.program.robots.at("lwr_sdh"));
+    FAIL() << "no poses fit, yet a trial was drawn";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("no poses for its objects fit the region"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace lam::dsl
