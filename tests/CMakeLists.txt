@@ -59,6 +59,10 @@ add_test(NAME lamrun_view COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/lamrun_view_
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(lamrun_view PROPERTIES TIMEOUT 300)
 
+add_test(NAME bench_slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/bench_slurm_test.sh $<TARGET_FILE:lamrun>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(bench_slurm PROPERTIES TIMEOUT 300)
+
 add_test(NAME plugin_template_builds_against_the_installed_package
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/plugin_template_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 

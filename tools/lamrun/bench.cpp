@@ -22,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "xml_escape.hpp"
 #include "lam/core/campaign.hpp"
 #include "lam/core/did_you_mean.hpp"
 
@@ -73,16 +74,15 @@ pid_t start(const TrialRun& t, const CommonOptions& options, const RunOptions& r
   ::_exit(127);
 }
 
-/// What a finished trial's report says, or why there is none.
-void finish(TrialRun& t, int status) {
-  t.wall_time = std::chrono::duration<double>(Clock::now() - t.started).count();
+/// What a finished trial's report says, or why there is none: its process ended with `code`, or
+/// was killed by `signal`.
+void finish(TrialRun& t, int code, int signal) {
   if (t.outcome == "timeout" || t.outcome == "interrupted") return;
-  if (WIFSIGNALED(status)) {
+  if (signal != 0) {
     t.outcome = "crash";
-    t.cause = fmt::format("the trial's process was killed by signal {} ({})", WTERMSIG(status), strsignal(WTERMSIG(status)));
+    t.cause = fmt::format("the trial's process was killed by signal {} ({})", signal, strsignal(signal));
     return;
   }
-  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   std::ifstream in(t.dir / "report.json");
   const nlohmann::json report = in ? nlohmann::json::parse(in, nullptr, false) : nlohmann::json();
   if ((code == 0 || code == 1) && report.is_object()) {
@@ -223,9 +223,15 @@ void write_markdown(const fs::path& dir, const nlohmann::json& results, const nl
   s << "\n## Failures\n\n";
   for (const auto& t : results["trials"])
     if (t["outcome"] != "success")
-      s << fmt::format("- case {} trial {} ({}): {} — {}\n", t["case"].get<int>(), t["trial"].get<int>(),
+      s << fmt::format("- case {} trial {} ([replay]({}/replay.html)): {} — {}\n", t["case"].get<int>(), t["trial"].get<int>(),
                        t["dir"].get<std::string>(), t["outcome"].get<std::string>(),
                        t["cause"].is_string() ? t["cause"].get<std::string>() : "");
+  // Every trial, with its replay: watching a run is the quickest way to see why it went as it did.
+  s << "\n## Trials\n\n| case | trial | seed | outcome | sim time | replay |\n|---|---|---|---|---|---|\n";
+  for (const auto& t : results["trials"])
+    s << fmt::format("| {} | {} | {} | {} | {:.1f} s | [{}]({}/replay.html) |\n", t["case"].get<int>(), t["trial"].get<int>(),
+                     t["seed"].get<unsigned>(), t["outcome"].get<std::string>(), t["sim_time"].get<double>(),
+                     t["dir"].get<std::string>(), t["dir"].get<std::string>());
   std::ofstream a(dir / "affordances.md");
   a << "# Affordances\n\nPer class, action and role: successes of trials; failures by cause (systematic: the "
        "cause ended most trials of a case).\n\n| class | action | role | successes | failures |\n|---|---|---|---|---|\n";
@@ -239,9 +245,108 @@ void write_markdown(const fs::path& dir, const nlohmann::json& results, const nl
   }
 }
 
+/// The trials a Slurm job array ran (lamrun bench --slurm), from the exit code each left beside
+/// its outputs: 124 the time limit (timeout(1)), above 128 a signal, else the run's own.
+void read_exit_codes(std::vector<TrialRun>& runs) {
+  for (TrialRun& t : runs) {
+    std::ifstream in(t.dir / "exit_code");
+    int code = -1;
+    if (!(in >> code)) continue;  // not run (yet)
+    if (std::ifstream w(t.dir / "wall_time"); w) w >> t.wall_time;
+    if (code == 124) {
+      t.outcome = "timeout";
+      t.cause = "the trial took longer than its time limit and was stopped";
+    } else {
+      t.outcome = "failure";  // replaced by what its report says
+      finish(t, code > 128 ? -1 : code, code > 128 ? code - 128 : 0);
+    }
+  }
+}
+
+/// The job array's script: chunk i runs the trials (i-1)·N+1 … i·N of trials.txt, each in a lamrun
+/// process of its own under timeout(1), and leaves its exit code and wall time beside its outputs.
+std::string slurm_script(const Campaign& c, const fs::path& out, std::size_t trials, int chunk, double timeout,
+                         const std::string& lamrun, const std::vector<std::string>& args) {
+  const std::size_t tasks = (trials + chunk - 1) / chunk;
+  std::string quoted;
+  for (const std::string& a : args) quoted += " '" + a + "'";
+  return fmt::format(R"sh(#!/bin/sh
+#SBATCH --job-name=lam-{name}
+#SBATCH --array=1-{tasks}
+#SBATCH --output={out}/slurm/chunk-%a.log
+# Written by lamrun bench --slurm (docs/campaigns.md): campaign {name}, {trials} trials, {chunk} a task.
+first=$(( (SLURM_ARRAY_TASK_ID - 1) * {chunk} + 1 ))
+last=$(( SLURM_ARRAY_TASK_ID * {chunk} ))
+sed -n "${{first}},${{last}}p" '{out}/slurm/trials.txt' | while read -r dir; do
+  start=$(date +%s.%N)
+  timeout -k 10 {timeout} '{lamrun}' --quiet --out "$dir"{args} "$dir/trial.act" > "$dir/log.txt" 2>&1
+  echo $? > "$dir/exit_code"
+  awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN {{ print b - a }}' > "$dir/wall_time"
+done
+)sh",
+                     fmt::arg("name", c.name), fmt::arg("tasks", tasks), fmt::arg("out", out.string()),
+                     fmt::arg("trials", trials), fmt::arg("chunk", chunk), fmt::arg("timeout", static_cast<long>(timeout)),
+                     fmt::arg("lamrun", lamrun), fmt::arg("args", quoted));
+}
+
+/// summary.svg: per case a bar of lam's success rate (blue) over one of the reference's (grey),
+/// with the counts; ids `case_N` and `expected_N` for scripts.
+std::string summary_svg(const nlohmann::json& results) {
+  constexpr int kLabel = 430, kBar = 300, kRow = 34, kTop = 40;
+  const auto& cases = results["cases"];
+  const int height = kTop + kRow * static_cast<int>(cases.size()) + 30;
+  std::string svg = fmt::format(R"(<svg xmlns="http://www.w3.org/2000/svg" width="{}" height="{}" font-family="sans-serif" font-size="12">)"
+                                "\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
+                                R"(<text x="8" y="20" font-size="14" font-weight="bold">{} on {}: successes of trials (blue), beside the reference (grey)</text>)"
+                                "\n",
+                                kLabel + kBar + 120, height, xml_escape(results["campaign"].get<std::string>()),
+                                xml_escape(results["robot"].get<std::string>()));
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const auto& k = cases[i];
+    const int y = kTop + kRow * static_cast<int>(i);
+    const int n = k["trials"].get<int>(), s = k["successes"].get<int>();
+    const double rate = n > 0 ? static_cast<double>(s) / n : 0.0;
+    svg += fmt::format(R"(<text x="8" y="{}">{}</text>)" "\n", y + 13, xml_escape(k["label"].get<std::string>().substr(0, 64)));
+    svg += fmt::format(R"(<rect x="{}" y="{}" width="{}" height="12" fill="#eef0f3"/>)" "\n", kLabel, y + 2, kBar);
+    svg += fmt::format(R"(<rect id="case_{}" x="{}" y="{}" width="{:.1f}" height="12" fill="#1f5fbf"><title>{} of {}</title></rect>)" "\n",
+                       i + 1, kLabel, y + 2, kBar * rate, s, n);
+    std::string counts = fmt::format("{} of {}", s, n);
+    if (k.contains("expected")) {
+      const int e = k["expected"].get<int>(), m = k["expected_of"].get<int>();
+      svg += fmt::format(R"(<rect id="expected_{}" x="{}" y="{}" width="{:.1f}" height="8" fill="#9aa1ae"><title>reference: {} of {}</title></rect>)" "\n",
+                         i + 1, kLabel, y + 16, kBar * static_cast<double>(e) / m, e, m);
+      counts += fmt::format(" (ref. {} of {})", e, m);
+    }
+    svg += fmt::format(R"(<text x="{}" y="{}">{}</text>)" "\n", kLabel + kBar + 8, y + 13, counts);
+  }
+  return svg + "</svg>\n";
+}
+
 }  // namespace
 
-int bench(const fs::path& file, const CommonOptions& options, const RunOptions& run_options, const BenchOptions& bench_options) {
+int bench(const fs::path& file_arg, const CommonOptions& options_arg, const RunOptions& run_options_arg,
+          const BenchOptions& bench_options_arg) {
+  fs::path file = file_arg;
+  CommonOptions options = options_arg;
+  RunOptions run_options = run_options_arg;
+  BenchOptions bench_options = bench_options_arg;
+  const bool merging = !bench_options.merge.empty();
+  if (merging) {
+    // What the campaign was: from the directory it wrote; the trials are drawn again, the same.
+    std::ifstream in(fs::path(bench_options.merge) / "bench.json");
+    const nlohmann::json b = in ? nlohmann::json::parse(in, nullptr, false) : nlohmann::json();
+    if (!b.is_object()) {
+      std::cerr << fmt::format("lamrun bench --merge: {} has no bench.json (is it a campaign's output?)\n", bench_options.merge);
+      return 2;
+    }
+    file = b.value("file", "");
+    bench_options.campaign = b.value("campaign", "");
+    bench_options.trials = b.value("trials", 0);
+    bench_options.seed = b.value("seed", 1u);
+    options.robot = b.value("robot", "");
+    run_options.backend = b.value("backend", "ode");
+    run_options.out = bench_options.merge;
+  }
   PluginRegistry registry;
   registry.load_from(PluginRegistry::search_path(options.plugin_path));
   const dsl::LoadResult loaded = dsl::load_files({file}, load_options(options, false, registry));
@@ -278,6 +383,12 @@ int bench(const fs::path& file, const CommonOptions& options, const RunOptions& 
                                                 : fs::path("lam-out") / ("bench-" + campaign.name + "-" + timestamp());
   std::error_code ec;
   fs::create_directories(out / "trials", ec);
+  if (!merging)
+    std::ofstream(out / "bench.json") << nlohmann::json{{"file", fs::absolute(file).lexically_normal().string()},
+                                                        {"campaign", campaign.name}, {"trials", campaign.trials},
+                                                        {"seed", campaign.seed}, {"robot", robot},
+                                                        {"backend", run_options.backend}}.dump(2)
+                                      << "\n";
   if (ec) {
     std::cerr << fmt::format("lamrun bench: cannot create {}: {}\n", out.string(), ec.message());
     return 2;
@@ -295,19 +406,58 @@ int bench(const fs::path& file, const CommonOptions& options, const RunOptions& 
         return 2;
       }
       run.dir = out / "trials" / fmt::format("c{:02}-t{:03}", k + 1, t);
-      fs::create_directories(run.dir, ec);
-      std::ofstream(run.dir / "trial.act") << trial_act(run.trial, campaign, import_path, robot);
+      if (!merging) {
+        fs::create_directories(run.dir, ec);
+        std::ofstream(run.dir / "trial.act") << trial_act(run.trial, campaign, import_path, robot);
+      }
       runs.push_back(std::move(run));
     }
   }
 
+  const auto wall_start = Clock::now();
+  if (merging) {
+    read_exit_codes(runs);
+  } else if (bench_options.slurm) {
+    // The same trials as a Slurm job array; sbatch --wait returns when every task has ended.
+    fs::create_directories(out / "slurm", ec);
+    std::ofstream list(out / "slurm" / "trials.txt");
+    for (const TrialRun& t : runs) list << fs::absolute(t.dir).string() << "\n";
+    list.close();
+    std::vector<std::string> args{"--backend", run_options.backend};
+    for (const fs::path& p : options.plugin_path) args.insert(args.end(), {"--plugin-path", fs::absolute(p).string()});
+    for (const fs::path& p : options.act_path) args.insert(args.end(), {"--act-path", fs::absolute(p).string()});
+    const int chunk = bench_options.chunk > 0 ? bench_options.chunk : 10;
+    std::ofstream(out / "slurm" / "job.sh")
+        << slurm_script(campaign, fs::absolute(out), runs.size(), chunk, bench_options.trial_timeout,
+                        fs::read_symlink("/proc/self/exe").string(), args);
+    const std::string command =
+        fmt::format("sbatch --parsable --wait{} '{}' 2>&1", bench_options.partition.empty() ? "" : " --partition=" + bench_options.partition,
+                    (fs::absolute(out) / "slurm" / "job.sh").string());
+    if (!options.quiet)
+      std::cout << fmt::format("lamrun bench: submitting {} trials as a Slurm job array of {} tasks ({})", runs.size(),
+                               (runs.size() + chunk - 1) / chunk, (out / "slurm" / "job.sh").string())
+                << std::endl;
+    FILE* pipe = ::popen(command.c_str(), "r");
+    std::string said;
+    char buf[512];
+    while (pipe && std::fgets(buf, sizeof buf, pipe)) said += buf;
+    const int rc = pipe ? ::pclose(pipe) : -1;
+    read_exit_codes(runs);
+    if (rc != 0 && std::none_of(runs.begin(), runs.end(), [](const TrialRun& t) { return t.outcome != "not_run"; })) {
+      std::cerr << fmt::format("lamrun bench: sbatch failed: {}", said.empty() ? "(no message)\n" : said);
+      return 2;
+    }
+  }
   const int jobs = bench_options.jobs > 0 ? bench_options.jobs : std::max(1u, std::thread::hardware_concurrency());
   const bool tty = ::isatty(STDOUT_FILENO) != 0;
   g_bench_stop = false;
   std::signal(SIGINT, on_bench_interrupt);
-  const auto wall_start = Clock::now();
   std::size_t next = 0, finished = 0;
   int successes = 0;
+  for (const TrialRun& t : runs) {  // what a Slurm job or a merge already has
+    finished += t.outcome != "not_run";
+    successes += t.outcome == "success";
+  }
   std::map<pid_t, std::size_t> running;
   auto progress = [&] {
     if (options.quiet) return;
@@ -324,7 +474,8 @@ int bench(const fs::path& file, const CommonOptions& options, const RunOptions& 
                                          eta >= 0 ? fmt::format("{:.0f} s", std::ceil(eta)) : std::string("?"));
     std::cout << (tty ? "\r\033[K" + line : line + "\n") << std::flush;
   };
-  progress();
+  if (merging || bench_options.slurm) next = runs.size();  // nothing to start here
+  else progress();
   while ((next < runs.size() && !g_bench_stop) || !running.empty()) {
     while (!g_bench_stop && next < runs.size() && static_cast<int>(running.size()) < jobs) {
       TrialRun& t = runs[next];
@@ -344,7 +495,8 @@ int bench(const fs::path& file, const CommonOptions& options, const RunOptions& 
     if (pid > 0 && running.count(pid)) {
       TrialRun& t = runs[running.at(pid)];
       running.erase(pid);
-      finish(t, status);
+      t.wall_time = std::chrono::duration<double>(Clock::now() - t.started).count();
+      finish(t, WIFEXITED(status) ? WEXITSTATUS(status) : -1, WIFSIGNALED(status) ? WTERMSIG(status) : 0);
       ++finished;
       successes += t.outcome == "success";
       progress();
@@ -376,6 +528,7 @@ int bench(const fs::path& file, const CommonOptions& options, const RunOptions& 
   write_csv(out / "results.csv", campaign, runs);
   std::ofstream(out / "affordances.json") << affordances.dump(2) << "\n";
   write_markdown(out, results, affordances);
+  std::ofstream(out / "summary.svg") << summary_svg(results);
   if (!options.quiet)
     std::cout << fmt::format("\n{}: {} of {} trials succeeded in {:.1f} s{}. Output: {}\n", campaign.name, successes,
                              runs.size(), wall, g_bench_stop ? " (interrupted)" : "", out.string());

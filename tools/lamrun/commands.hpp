@@ -59,6 +59,10 @@ struct BenchOptions {
   int trials = 0;           ///< per case; 0: the campaign's
   std::optional<unsigned> seed;
   double trial_timeout = 600;  ///< wall seconds a trial may take before it is killed
+  bool slurm = false;          ///< submit the trials as a Slurm job array and merge when it ends
+  int chunk = 0;               ///< --slurm: trials per array task (0: 10)
+  std::string partition;       ///< --slurm: the partition, else the cluster's default
+  std::string merge;           ///< --merge DIR: the outputs of a campaign's directory, from its trials
 };
 int bench(const std::filesystem::path& file, const CommonOptions& options, const RunOptions& run_options,
           const BenchOptions& bench_options);

@@ -94,7 +94,7 @@ int main(int argc, char** argv) {
   std::filesystem::path bench_file;
   BenchOptions bench_options;
   auto* bench_cmd = app.add_subcommand("bench", "run a campaign: its cases × trials, in parallel processes (docs/campaigns.md)");
-  bench_cmd->add_option("file", bench_file, "the .act file with the campaign")->required()->type_name("FILE.act");
+  bench_cmd->add_option("file", bench_file, "the .act file with the campaign")->type_name("FILE.act");
   bench_cmd->add_option("campaign", bench_options.campaign, "the campaign, when the file has several")->type_name("CAMPAIGN");
   bench_cmd->add_option("-j,--jobs", bench_options.jobs, "trials run at once (default: every core)")->check(CLI::PositiveNumber);
   bench_cmd->add_option("--trials", bench_options.trials, "trials per case (default: the campaign's)")->check(CLI::PositiveNumber);
@@ -102,6 +102,14 @@ int main(int argc, char** argv) {
                         "wall seconds a trial may take before it is stopped and recorded as a timeout")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  bench_cmd->add_flag("--slurm", bench_options.slurm,
+                      "submit the trials as a Slurm job array (sbatch --array), wait for it, and merge the results");
+  bench_cmd->add_option("--chunk", bench_options.chunk, "with --slurm: trials per array task (default 10)")
+      ->check(CLI::PositiveNumber);
+  bench_cmd->add_option("--partition", bench_options.partition, "with --slurm: the partition (default: the cluster's)");
+  bench_cmd->add_option("--merge", bench_options.merge,
+                        "write a campaign directory's results from its trials (after a Slurm job ended by other means)")
+      ->type_name("DIR");
 
   for (CLI::App* sub : {check_cmd, list_cmd, show_cmd, fsm_cmd, plugins_cmd, view_cmd, bench_cmd}) add_common(*sub);
 
@@ -126,6 +134,10 @@ int main(int argc, char** argv) {
     if (*plugins_cmd) return plugins(common);
     if (*bench_cmd) {
       if (bench_cmd->count("--seed")) bench_options.seed = run_options.seed;
+      if (bench_file.empty() == bench_options.merge.empty()) {
+        std::cerr << "lamrun bench: name a campaign file (lamrun bench FILE.act) or a directory to merge (--merge DIR)\n";
+        return 2;
+      }
       return bench(bench_file, common, run_options, bench_options);
     }
     if (*view_cmd) {
