@@ -149,6 +149,13 @@ double World::distance(int i, int j) const {
   const Object& a = objects[i];
   const Object& b = objects[j];
   if (in_vessel(j, i) || in_vessel(i, j)) return 0.0;
+  // What is in a vessel touches only the vessel and what is in it with it: the vessel's bottom
+  // and walls lie between it and anything outside, however thin they are (an apple in a bucket
+  // does not touch the table the bucket stands on, though it is 5 mm above it).
+  for (std::size_t v = 0; v < objects.size(); ++v) {
+    if (static_cast<int>(v) == i || static_cast<int>(v) == j || objects[v].removed || !objects[v].vessel) continue;
+    if (in_vessel(static_cast<int>(v), i) != in_vessel(static_cast<int>(v), j)) return kBehindVessel;
+  }
   const auto [la, ha] = aabb(a);
   const auto [lb, hb] = aabb(b);
   const double boxes = (la - hb).cwiseMax(lb - ha).cwiseMax(0.0).norm();

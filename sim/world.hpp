@@ -51,6 +51,7 @@ inline constexpr double kTactileFilter = 0.01;    // s, the pads' low-pass time 
 inline constexpr double kLeaveVessel = 0.01;      // m beyond a vessel's rim or wall an object in it must go to be out
 inline constexpr double kRollingFriction = 0.01;  // m: rolling torque per newton of normal force
 inline constexpr double kHandleClearance = 0.002;  // m a handle's bottom stands over its box's
+inline constexpr double kBehindVessel = 0.05;     // m vision reports between what is in a vessel and what is outside it
 inline constexpr double kNearGap = 0.05;          // m: bounding boxes nearer than this are looked at shape by shape
 inline constexpr double kSawFilter = 0.05;        // s, the low-pass on the blade's force and stroke speed
 inline constexpr double kMaxSawSpeed = 0.2;       // m/s

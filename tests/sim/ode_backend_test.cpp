@@ -512,3 +512,33 @@ TEST(RobotModel, AMovingLinkWithoutMassIsRefusedWhenTheWorldIsBuilt) {
 
 }  // namespace
 }  // namespace lam
+
+namespace lam {
+namespace {
+
+// Containment (thesis Table B.6 nos. 2–4): what is in a vessel is seen touching the vessel only,
+// not the table under the vessel's bottom, so an action can take it out.
+TEST(OdeContainment, AnAppleInABucketIsNotSeenTouchingTheTable) {
+  auto w = world("object bucket : orange_bucket at (0.5, 0.0)\nobject apple : green_apple at (0.5, 0.0)");
+  run(w->backend, 0.5);
+  Perception& vision = w->backend.perception();
+  vision.perceive();
+  EXPECT_EQ(vision.surface_distance("apple", "bucket"), 0.0);
+  EXPECT_GT(vision.surface_distance("apple", "table"), 0.01) << "seen through the bucket's bottom";
+  EXPECT_EQ(vision.surface_distance("bucket", "table"), 0.0);
+  EXPECT_EQ(vision.support_of("apple"), "bucket");
+}
+
+// Before, take_down out of the bucket failed at its first column ("relation 'main, secondary'
+// is T"). It now starts and reaches for the cup; the grasp inside the bucket is not yet held
+// (docs/results.md), so this pins the start, not the success.
+TEST(OdeContainment, TakeDownOutOfTheBucketMatchesItsFirstColumn) {
+  auto w = world_with_task("object bucket1 : orange_bucket at (0.52, 0.05)\nobject cup1 : blue_cup at (0.52, 0.05)",
+                           "take_down(main = cup1, primary = bucket1, secondary = table, goal = (0.45, -0.2))");
+  const TaskResult r = run_task(*w);
+  EXPECT_EQ(r.actions.at(0).reason.find("does not match the first column"), std::string::npos) << r.reason;
+  EXPECT_GE(r.actions.at(0).column_reached, 2);
+}
+
+}  // namespace
+}  // namespace lam
