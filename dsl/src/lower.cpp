@@ -525,29 +525,34 @@ class Lowerer {
     return out;
   }
 
+  /// `robot NAME [at (x, y, z)]` of a scene or a campaign: one robot, declared.
+  void robot_line(ErrorHandler& h, const ast::SceneRobot& r, const char* where, std::optional<std::string>& robot,
+                  std::vector<double>& at) {
+    if (robot) {
+      h.error(h.where(r.name), fmt::format("{} has one robot", where));
+      return;
+    }
+    if (!p_.robots.count(r.name.name)) {
+      std::vector<std::string> names;
+      for (const auto& [name, decl] : p_.robots) names.push_back(name);
+      if (!broken_robots_.count(r.name.name))
+        h.error(h.where(r.name), fmt::format("unknown robot '{}'{}", r.name.name, did_you_mean(r.name.name, names)));
+      return;
+    }
+    robot = r.name.name;
+    if (r.at) {
+      if (auto p = position(h, *r.at, false)) at = *p;
+    }
+  }
+
   void add_scene(ErrorHandler& h, const ast::Scene& s) {
     if (defined_twice(scenes_seen_, h, s.name, "scene")) return;
     Scene scene;
     scene.name = s.name.name;
     std::vector<ast::Property> settings;
-    std::vector<std::string> robot_names;
-    for (const auto& [name, r] : p_.robots) robot_names.push_back(name);
     for (const ast::SceneItem& item : s.items) {
       if (const auto* r = boost::get<ast::SceneRobot>(&item.get())) {
-        if (scene.robot) {
-          h.error(h.where(r->name), "a scene has one robot");
-          continue;
-        }
-        if (!p_.robots.count(r->name.name)) {
-          if (!broken_robots_.count(r->name.name))
-            h.error(h.where(r->name), fmt::format("unknown robot '{}'{}", r->name.name,
-                                                  did_you_mean(r->name.name, robot_names)));
-          continue;
-        }
-        scene.robot = r->name.name;
-        if (r->at) {
-          if (auto at = position(h, *r->at, false)) scene.robot_at = *at;
-        }
+        robot_line(h, *r, "a scene", scene.robot, scene.robot_at);
       } else if (const auto* o = boost::get<ast::SceneObject>(&item.get())) {
         scene_object(h, *o, scene);
       } else {
@@ -936,21 +941,9 @@ class Lowerer {
     if (defined_twice(campaigns_seen_, h, c.name, "campaign")) return;
     Campaign campaign;
     campaign.name = c.name.name;
-    std::vector<std::string> robot_names;
-    for (const auto& [name, r] : p_.robots) robot_names.push_back(name);
     for (const ast::CampaignItem& item : c.items) {
       if (const auto* r = boost::get<ast::SceneRobot>(&item.get())) {
-        if (campaign.robot) {
-          h.error(h.where(r->name), "a campaign has one robot");
-        } else if (!p_.robots.count(r->name.name)) {
-          if (!broken_robots_.count(r->name.name))
-            h.error(h.where(r->name), fmt::format("unknown robot '{}'{}", r->name.name, did_you_mean(r->name.name, robot_names)));
-        } else {
-          campaign.robot = r->name.name;
-          if (r->at) {
-            if (auto at = position(h, *r->at, false)) campaign.robot_at = *at;
-          }
-        }
+        robot_line(h, *r, "a campaign", campaign.robot, campaign.robot_at);
       } else if (const auto* k = boost::get<ast::Case>(&item.get())) {
         if (auto lowered = case_of(h, *k)) campaign.cases.push_back(std::move(*lowered));
       } else {

@@ -349,10 +349,9 @@ int bench(const fs::path& file_arg, const CommonOptions& options_arg, const RunO
   }
   PluginRegistry registry;
   registry.load_from(PluginRegistry::search_path(options.plugin_path));
-  const dsl::LoadResult loaded = dsl::load_files({file}, load_options(options, false, registry));
-  for (const dsl::Diagnostic& d : loaded.diagnostics) std::cerr << dsl::format(d);
-  if (!loaded.ok()) return 2;
-  const dsl::Program& program = loaded.program;
+  const std::optional<dsl::LoadResult> loaded = load_to_run(file, options, registry);
+  if (!loaded) return 2;
+  const dsl::Program& program = loaded->program;
   const Campaign* found = nullptr;
   if (!bench_options.campaign.empty()) {
     found = program.find_campaign(bench_options.campaign);

@@ -89,6 +89,14 @@ void print_category(const Ontology& ontology, const CategoryNode& node, std::vec
 
 }  // namespace
 
+std::optional<dsl::LoadResult> load_to_run(const std::filesystem::path& file, const CommonOptions& options,
+                                           const PluginRegistry& plugins) {
+  dsl::LoadResult loaded = dsl::load_files({file}, load_options(options, false, plugins));
+  for (const dsl::Diagnostic& d : loaded.diagnostics) std::cerr << dsl::format(d);
+  if (!loaded.ok()) return std::nullopt;
+  return loaded;
+}
+
 int check(const std::vector<std::filesystem::path>& files, const CommonOptions& options) {
   const dsl::LoadResult result = dsl::load_files(files, load_options(options, false));
   print_diagnostics(result.diagnostics);

@@ -24,6 +24,11 @@ struct CommonOptions {
 /// How .act files are loaded: the --act-path folders first, and the primitives the plugins provide.
 dsl::LoadOptions load_options(const CommonOptions& options, bool with_std, const PluginRegistry& plugins);
 
+/// Loads a file with the plugins' primitives for a command that runs it, printing its diagnostics;
+/// nullopt when it has errors (the command exits 2).
+std::optional<dsl::LoadResult> load_to_run(const std::filesystem::path& file, const CommonOptions& options,
+                                           const PluginRegistry& plugins);
+
 int check(const std::vector<std::filesystem::path>& files, const CommonOptions& options);
 int list(const std::vector<std::filesystem::path>& files, const CommonOptions& options);
 int show(const std::string& action, const std::vector<std::filesystem::path>& files, const CommonOptions& options);

@@ -91,10 +91,9 @@ int run(const std::filesystem::path& file, const std::string& task_name, const C
         const RunOptions& run_options, const RunHooks& hooks) {
   PluginRegistry registry;
   registry.load_from(PluginRegistry::search_path(options.plugin_path));
-  const dsl::LoadResult loaded = dsl::load_files({file}, load_options(options, false, registry));
-  for (const dsl::Diagnostic& d : loaded.diagnostics) std::cerr << dsl::format(d);
-  if (!loaded.ok()) return 2;
-  const dsl::Program& program = loaded.program;
+  const std::optional<dsl::LoadResult> loaded = load_to_run(file, options, registry);
+  if (!loaded) return 2;
+  const dsl::Program& program = loaded->program;
 
   const Task* task = nullptr;
   if (!task_name.empty()) {
