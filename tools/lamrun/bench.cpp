@@ -46,13 +46,6 @@ struct TrialRun {
   double sim_time = 0.0, wall_time = 0.0;
 };
 
-std::string timestamp() {
-  const std::time_t now = std::time(nullptr);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", std::localtime(&now));
-  return buf;
-}
-
 /// A trial's process: lamrun on its .act file, output to its directory, its log beside it.
 pid_t start(const TrialRun& t, const CommonOptions& options, const RunOptions& run_options) {
   std::vector<std::string> args{"lamrun", "--quiet", "--out", t.dir.string(), "--backend", run_options.backend};

@@ -1,6 +1,7 @@
 #include "commands.hpp"
 
 #include <algorithm>
+#include <ctime>
 #include <iostream>
 
 #include <fmt/format.h>
@@ -88,6 +89,13 @@ void print_category(const Ontology& ontology, const CategoryNode& node, std::vec
 }
 
 }  // namespace
+
+std::string timestamp() {
+  const std::time_t now = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", std::localtime(&now));
+  return buf;
+}
 
 std::optional<dsl::LoadResult> load_to_run(const std::filesystem::path& file, const CommonOptions& options,
                                            const PluginRegistry& plugins) {

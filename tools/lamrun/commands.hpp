@@ -24,6 +24,9 @@ struct CommonOptions {
 /// How .act files are loaded: the --act-path folders first, and the primitives the plugins provide.
 dsl::LoadOptions load_options(const CommonOptions& options, bool with_std, const PluginRegistry& plugins);
 
+/// Now as YYYYMMDD-HHMMSS, local time: how default output directories are named.
+std::string timestamp();
+
 /// Loads a file with the plugins' primitives for a command that runs it, printing its diagnostics;
 /// nullopt when it has errors (the command exits 2).
 std::optional<dsl::LoadResult> load_to_run(const std::filesystem::path& file, const CommonOptions& options,

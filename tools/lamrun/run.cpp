@@ -78,13 +78,6 @@ nlohmann::json report_json(const TaskResult& r, const std::string& file, unsigne
           {"faults", faults}};
 }
 
-std::string timestamp() {
-  const std::time_t now = std::time(nullptr);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", std::localtime(&now));
-  return buf;
-}
-
 }  // namespace
 
 int run(const std::filesystem::path& file, const std::string& task_name, const CommonOptions& options,
