@@ -25,6 +25,7 @@ add_library(lam_core
   src/role_inference.cpp
   src/rules.cpp
   src/scene.cpp
+  src/scene_checks.cpp
   src/sec.cpp
   src/sec_extraction.cpp
   src/task_runner.cpp

@@ -45,6 +45,7 @@ lam_test_program(dsl_tests
   dsl/grammar_test.cpp
   dsl/import_test.cpp
   dsl/robustness_test.cpp
+  dsl/scene_checks_test.cpp
 )
 
 lam_test_program(library_tests

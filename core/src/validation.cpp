@@ -165,7 +165,9 @@ class Checker {
     for (std::size_t i = 0; i < a_.roles.size(); ++i) {
       const Role role = a_.roles[i].role;
       const bool used = std::any_of(rows.begin(), rows.end(), [&](const SecRow& r) {
-        return r.pair.involves(role) || a_.canonical(r.pair.a) == role || a_.canonical(r.pair.b) == role;
+        // A role declared the same object as another is related through that object's rows.
+        const Role object = a_.canonical(role);
+        return r.pair.involves(role) || a_.canonical(r.pair.a) == object || a_.canonical(r.pair.b) == object;
       });
       if (!used)
         add(Where::role, static_cast<int>(i), -1, "role '{}' is declared but no SEC row relates it",

@@ -45,6 +45,33 @@ namespace {
 /// Imports nested deeper than this are refused (a chain that long is a generated loop).
 constexpr std::size_t kMaxImportDepth = 64;
 
+/// Why `text` is not a text file (a NUL byte or bytes that are not UTF-8, with where), or "".
+std::string not_text(std::string_view text) {
+  int line = 1;
+  std::size_t line_start = 0;
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    const auto where = [&] { return fmt::format("line {}, byte {} of the line", line, i - line_start + 1); };
+    if (c == 0) return "a NUL byte at " + where();
+    if (c == '\n') {
+      ++line;
+      line_start = i + 1;
+    }
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    // A UTF-8 sequence: its lead byte says how many continuation bytes follow.
+    const std::size_t extra = c >= 0xf0 && c <= 0xf4 ? 3 : c >= 0xe0 && c < 0xf0 ? 2 : c >= 0xc2 && c < 0xe0 ? 1 : 0;
+    bool ok = extra > 0;
+    for (std::size_t k = 1; ok && k <= extra; ++k)
+      ok = i + k < text.size() && (static_cast<unsigned char>(text[i + k]) & 0xc0) == 0x80;
+    if (!ok) return "bytes that are not UTF-8 at " + where();
+    i += extra + 1;
+  }
+  return {};
+}
+
 class Loader {
  public:
   explicit Loader(const LoadOptions& options) : options_(options) {}
@@ -76,6 +103,10 @@ class Loader {
     const fs::path key = canonical(path);
     if (loaded_.count(key)) return;  // imported twice along different paths: once is enough
     loaded_.insert(key);
+    if (const std::string why = not_text(text); !why.empty()) {
+      diagnostics_.push_back({Diagnostic::Severity::error, path, 0, 0, fmt::format("not a text file ({})", why), {}});
+      return;
+    }
     chain_.push_back(key);
 
     auto file = std::make_unique<ParsedFile>();

@@ -7,6 +7,7 @@
 #include <functional>
 #include <map>
 #include <set>
+#include <tuple>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -14,6 +15,7 @@
 #include "ast_adapted.hpp"
 #include "declaration_checks.hpp"
 #include "lam/core/did_you_mean.hpp"
+#include "lam/core/scene_checks.hpp"
 #include "lam/core/validation.hpp"
 
 namespace lam::dsl {
@@ -145,6 +147,9 @@ class Lowerer {
       : primitives_(primitives), p_(program), robot_override_(std::move(robot)) {}
 
   void run(const std::vector<ParsedFile*>& files) {
+    std_loaded_ = std::any_of(files.begin(), files.end(), [](const ParsedFile* f) {
+      return std::filesystem::path(f->source->path()).filename() == "std.act";
+    });
     // Names of items that failed to parse: references to them are not reported again.
     for (ParsedFile* f : files) {
       for (const ParsedItem& item : f->items) {
@@ -476,6 +481,13 @@ class Lowerer {
             ok = false;
           }
           if (ok && !frame_ok(h, c, call, p_.classes)) ok = false;
+          if (ok && bound.name == "hand_preshape") {
+            // Where a named grasp type is written: a robot without it is reported there.
+            for (std::size_t k = 0; k < c.args.size(); ++k) {
+              if (call.args[k].value.symbol())
+                preshape_sites_[def.id].push_back({call.args[k].value.symbol()->name, {&h, h.where(c.args[k])}});
+            }
+          }
           if (ok) def.steps[index].push_back(std::move(bound));
           else structure_ok = false;
         }
@@ -536,7 +548,8 @@ class Lowerer {
       std::vector<std::string> names;
       for (const auto& [name, decl] : p_.robots) names.push_back(name);
       if (!broken_robots_.count(r.name.name))
-        h.error(h.where(r.name), fmt::format("unknown robot '{}'{}", r.name.name, did_you_mean(r.name.name, names)));
+        h.error(h.where(r.name), fmt::format("unknown robot '{}'{}{}", r.name.name, did_you_mean(r.name.name, names),
+                                             std_hint()));
       return;
     }
     robot = r.name.name;
@@ -569,6 +582,10 @@ class Lowerer {
       }
       scene.objects.push_back({"table", "kitchen_table", {0.5, 0.0, -thickness / 2}, std::nullopt, {}});
     }
+    for (const PlacementProblem& problem : check_placements(scene, p_.classes)) {
+      const Definition& site = object_sites_[scene.name][problem.object];
+      if (site.handler) site.handler->error(site.where, problem.message);
+    }
     p_.scenes.emplace(scene.name, std::move(scene));
   }
 
@@ -590,13 +607,14 @@ class Lowerer {
     SceneObject obj{o.name.name, o.cls.name, {}, std::nullopt, {}};
     if (!p_.classes.find(o.cls.name)) {
       if (!broken_classes_.count(o.cls.name))
-        h.error(h.where(o.cls), fmt::format("unknown class '{}'{}", o.cls.name,
-                                            did_you_mean(o.cls.name, p_.classes.names())));
+        h.error(h.where(o.cls), fmt::format("unknown class '{}'{}{}", o.cls.name,
+                                            did_you_mean(o.cls.name, p_.classes.names()), std_hint()));
       return;
     }
     auto at = position(h, o.at, true);
     if (!at) return;
     obj.at = *at;
+    object_sites_[scene.name][obj.name] = {&h, h.where(o.at)};
     if (o.yaw) {
       bool ok = true;
       const Quantity yaw = ValueLowering{h, ok}.number(*o.yaw, nullptr);
@@ -613,11 +631,16 @@ class Lowerer {
 
   // ---- tasks
 
+  /// Appended to an unknown name when the standard library is not loaded: the likely cause.
+  std::string std_hint() const {
+    return std_loaded_ ? "" : " (the standard library is not loaded: add import \"std.act\")";
+  }
+
   const ActionDef* action_named(ErrorHandler& h, const ast::Ident& name) {
     if (const ActionDef* a = p_.ontology.find(name.name)) return a;
     if (!broken_actions_.count(name.name))
-      h.error(h.where(name), fmt::format("unknown action '{}'{}", name.name,
-                                         did_you_mean(name.name, p_.ontology.names())));
+      h.error(h.where(name), fmt::format("unknown action '{}'{}{}", name.name,
+                                         did_you_mean(name.name, p_.ontology.names()), std_hint()));
     return nullptr;
   }
 
@@ -659,11 +682,44 @@ class Lowerer {
         continue;
       }
       task.invocations.push_back(invocation(h, inv, *action, *scene));
+      check_reach(h, inv, task.invocations.back(), *scene);
     }
     for (const ast::Fault* f : faults) {
       if (auto fault = fault_of(h, *f, actions, scene)) task.faults.push_back(std::move(*fault));
     }
     p_.tasks.push_back(std::move(task));
+  }
+
+  /// The objects an invocation binds, and its goal, must be on the table and within the reach of
+  /// the robot the task runs on: an error at the object (once per robot), or at the goal.
+  void check_reach(ErrorHandler& h, const ast::Invocation& inv, const Invocation& bound, const Scene& scene) {
+    const std::string robot_name = !robot_override_.empty() ? robot_override_ : scene.robot.value_or("");
+    auto decl = p_.robots.find(robot_name);
+    if (decl == p_.robots.end()) return;
+    const RobotDecl robot = decl->second.placed_at(scene.robot_at);
+    for (const auto& [role, name] : bound.roles) {
+      const SceneObject* o = scene.find(name);
+      if (!o || name == "table" || o->at.size() < 2) continue;
+      if (!off_table(scene, p_.classes, o->at[0], o->at[1]).empty()) continue;  // reported as that
+      const std::string why = beyond_reach(robot, o->at[0], o->at[1]);
+      if (why.empty() || !reach_reported_.insert({scene.name, name, robot.name}).second) continue;
+      const Definition& site = object_sites_[scene.name][name];
+      if (!site.handler) continue;
+      site.handler->error(site.where, fmt::format("{} is out of reach: {}", name, why));
+      h.note(h.where(inv.action), fmt::format("{} takes {} here", bound.action, name));
+    }
+    for (const ast::Property& b : inv.bindings) {
+      if (b.name.name != "goal") continue;
+      auto goal = bound.params.find("goal");
+      if (goal == bound.params.end() || !goal->second.vector() || goal->second.vector()->elements.size() < 2) continue;
+      const auto& e = goal->second.vector()->elements;
+      std::string why = off_table(scene, p_.classes, e[0].value, e[1].value);
+      if (why.empty()) {
+        why = beyond_reach(robot, e[0].value, e[1].value);
+        if (!why.empty()) why = fmt::format("({:.2f}, {:.2f}) is out of reach: {}", e[0].value, e[1].value, why);
+      }
+      if (!why.empty()) h.error(h.where(b.value), fmt::format("goal {}", why));
+    }
   }
 
   Invocation invocation(ErrorHandler& h, const ast::Invocation& inv, const ActionDef& action, const Scene& scene) {
@@ -766,6 +822,19 @@ class Lowerer {
     std::set<std::string> reported;
     auto require = [&](const std::string& shape, const std::string& why) {
       if (std::find(shapes.begin(), shapes.end(), shape) != shapes.end() || !reported.insert(shape).second) return;
+      if (why == "uses") {
+        // A grasp type named in an action of the task's own file: the mistake is at the
+        // hand_preshape call. (An action of a library used on a robot without the grasp type is
+        // the task's mistake, reported at the task below.)
+        for (const auto& [name, site] : preshape_sites_[action.id]) {
+          if (name != shape || site.handler != &h) continue;
+          if (preshapes_reported_.insert({action.id, robot.name, shape}).second)
+            site.handler->error(site.where, fmt::format("grasp type '{}' is not one of robot {}'s (it has {}){}", shape,
+                                                        robot.name, fmt::join(shapes, ", "), did_you_mean(shape, shapes)));
+          h.note(h.where(inv.action), fmt::format("{} is run here on robot {}", action.id, robot.name));
+          return;
+        }
+      }
       h.error(h.where(inv.action), fmt::format("{} {} grasp type '{}', which robot {} does not declare (it has {}){}",
                                                action.id, why, shape, robot.name, fmt::join(shapes, ", "),
                                                did_you_mean(shape, shapes)));
@@ -1147,6 +1216,14 @@ class Lowerer {
   std::map<std::string, Definition> classes_seen_, robots_seen_, actions_seen_, scenes_seen_, tasks_seen_, goals_seen_,
       campaigns_seen_;
   std::set<std::string> broken_actions_, broken_classes_, broken_robots_, broken_scenes_;
+  bool std_loaded_ = false;
+  /// Per scene, where each object's position is written: its geometry problems are reported there.
+  std::map<std::string, std::map<std::string, Definition>> object_sites_;
+  std::set<std::tuple<std::string, std::string, std::string>> reach_reported_;  ///< (scene, object, robot)  ///< whether std.act is among the files: if not, unknown names hint at it
+  /// Per action, where each named grasp type of a hand_preshape call is written.
+  std::map<std::string, std::vector<std::pair<std::string, Definition>>> preshape_sites_;
+  /// (action, robot, grasp type) already reported at its hand_preshape call.
+  std::set<std::tuple<std::string, std::string, std::string>> preshapes_reported_;
   std::map<std::string, std::set<std::string>> broken_objects_;  // by scene
 };
 

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "lam/core/campaign.hpp"
+#include "lam/core/scene_checks.hpp"
 #include "lam/dsl/load.hpp"
 
 namespace lam::dsl {
@@ -120,6 +121,29 @@ TEST(Campaign, DrawnPosesKeepApartStayInReachAndFollowTheirPlacements) {
       }
     }
   }
+}
+
+// Every trial the shipped campaigns draw passes the scene checks a run makes before it moves
+// (docs/dsl.md): nothing off the table, nothing resting on another's edge.
+TEST(Campaign, ShippedCampaignsDrawScenesThatPassTheSceneChecks) {
+  LoadOptions options;
+  options.act_path = {"actions", "robots"};
+  const LoadResult r = load_files({"examples/campaigns/appendix_b.act", "examples/campaigns/table_2_6.act"}, options);
+  ASSERT_TRUE(r.ok());
+  const RobotDecl& robot = r.program.robots.at("lwr_sdh");
+  int drawn = 0;
+  for (const Campaign& c : r.program.campaigns) {
+    for (std::size_t k = 0; k < c.cases.size(); ++k) {
+      for (int t = 1; t <= 20; ++t) {
+        Trial trial = draw_trial(c, k, t, r.program.classes, robot);
+        trial.scene.objects.push_back({"table", "kitchen_table", {0.5, 0.0, -0.02}, std::nullopt, {}});
+        for (const PlacementProblem& p : check_placements(trial.scene, r.program.classes))
+          ADD_FAILURE() << c.name << " case " << k + 1 << " trial " << t << ": " << p.message;
+        ++drawn;
+      }
+    }
+  }
+  EXPECT_GE(drawn, 2000);
 }
 
 TEST(Campaign, ARegionTooSmallForTheObjectsIsRefusedWithASentence) {

@@ -30,27 +30,29 @@ TEST(Robustness, DeeplyNestedCallsAreRefusedNotRecursedInto) {
   EXPECT_THAT(r.diagnostics[0].message, HasSubstr("nested more than 32 deep"));
 }
 
-TEST(Robustness, MegabytesOfNoiseGiveABoundedNumberOfErrors) {
+TEST(Robustness, MegabytesOfNoiseAreOneErrorNotATextFile) {
   std::mt19937 rng(42);
   std::uniform_int_distribution<int> byte(0, 255);
   std::string text(2 << 20, '\0');
   for (char& c : text) c = static_cast<char>(byte(rng));
   const LoadResult r = load(text);
   EXPECT_FALSE(r.ok());
-  EXPECT_LE(r.diagnostics.size(), 52u);
-  EXPECT_THAT(r.diagnostics.back().message, HasSubstr("too many errors"));
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  EXPECT_THAT(r.diagnostics[0].message, HasSubstr("not a text file"));
 }
 
-TEST(Robustness, NulBytesAndInvalidUtf8AreReportedAsCharacters) {
+TEST(Robustness, NulBytesAndInvalidUtf8SayWhereTheFileStopsBeingText) {
   const LoadResult nul = load(std::string("class a {}\n\0\0class b {}", 23));
   ASSERT_EQ(nul.diagnostics.size(), 1u);
-  EXPECT_EQ(nul.diagnostics[0].line, 2);
-  EXPECT_THAT(nul.diagnostics[0].message, HasSubstr("found the control character 0x00"));
-  EXPECT_THAT(format(nul.diagnostics[0]), HasSubstr("\n  class b {}\n^\n"));
+  EXPECT_EQ(nul.diagnostics[0].message, "not a text file (a NUL byte at line 2, byte 1 of the line)");
 
   const LoadResult utf = load("class \xff\xfe {}\n");
-  ASSERT_FALSE(utf.ok());
-  EXPECT_THAT(utf.diagnostics[0].message, HasSubstr("expected a name"));
+  ASSERT_EQ(utf.diagnostics.size(), 1u);
+  EXPECT_EQ(utf.diagnostics[0].message, "not a text file (bytes that are not UTF-8 at line 1, byte 7 of the line)");
+
+  const LoadResult cut = load("# caf\xc3");  // a sequence cut short by the end of the file
+  EXPECT_THAT(cut.diagnostics.at(0).message, HasSubstr("not UTF-8 at line 1"));
+  EXPECT_TRUE(load("# caf\xc3\xa9, \xe2\x86\x92 and \xf0\x9f\x8d\x8e are text\n").ok());
 }
 
 TEST(Robustness, LongInputsWithoutNewlinesAndUnclosedBlocks) {
