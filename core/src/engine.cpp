@@ -11,6 +11,7 @@ std::string_view engine_state_name(EngineState state) {
     case EngineState::GoToNextColumn: return "GoToNextColumn";
     case EngineState::SelectPrimitive: return "SelectPrimitive";
     case EngineState::ExecutePrimitive: return "ExecutePrimitive";
+    case EngineState::Settle: return "Settle";
     case EngineState::Error: return "Error";
     case EngineState::EvaluateRelations: return "EvaluateRelations";
     case EngineState::Failure: return "Failure";
@@ -45,9 +46,10 @@ bool ActionExecutor::matches_column(const std::vector<Rel>& u, std::size_t colum
 std::string ActionExecutor::mismatch(const std::vector<Rel>& u, std::size_t column) const {
   const std::vector<Rel> expected = action_.sec.column(column);
   for (std::size_t r = 0; r < expected.size() && r < u.size(); ++r) {
-    if (!matches(expected[r], u[r]))
-      return fmt::format("relation '{}' is {}, column {} expects {}", to_string(action_.sec.rows()[r].pair),
-                         to_char(u[r]), column + 1, to_char(expected[r]));
+    if (matches(expected[r], u[r])) continue;
+    const std::string why = world_.explain(r);
+    return fmt::format("relation '{}' is {}, column {} expects {}{}", to_string(action_.sec.rows()[r].pair),
+                       to_char(u[r]), column + 1, to_char(expected[r]), why.empty() ? "" : " (" + why + ")");
   }
   return {};
 }
@@ -57,13 +59,17 @@ std::optional<std::string> ActionExecutor::unexpected_change(const std::vector<R
   const std::vector<Rel> next = action_.sec.column(column_ + 1);
   for (std::size_t r = 0; r < now.size() && r < u.size(); ++r) {
     const SecRow& row = action_.sec.rows()[r];
+    const auto why = [&] {
+      const std::string s = world_.explain(r);
+      return s.empty() ? s : " (" + s + ")";
+    };
     if (row.type() == RowType::constant && !matches(now[r], u[r]))
-      return fmt::format("constant relation '{}' changed to {} in column {} (expected {})", to_string(row.pair),
-                         to_char(u[r]), column_ + 1, to_char(now[r]));
+      return fmt::format("constant relation '{}' changed to {} in column {} (expected {}){}", to_string(row.pair),
+                         to_char(u[r]), column_ + 1, to_char(now[r]), why());
     if (!matches(now[r], u[r]) && !matches(next[r], u[r]))
-      return fmt::format("relation '{}' changed to {} in column {}: column {} expects {} and column {} expects {}",
+      return fmt::format("relation '{}' changed to {} in column {}: column {} expects {} and column {} expects {}{}",
                          to_string(row.pair), to_char(u[r]), column_ + 1, column_ + 1, to_char(now[r]),
-                         column_ + 2, to_char(next[r]));
+                         column_ + 2, to_char(next[r]), why());
   }
   return std::nullopt;
 }
@@ -138,6 +144,19 @@ void ActionExecutor::tick(double dt) {
       const std::vector<Rel> u = world_.relations();
       observe(u);
       if (matches_column(u, column_ + 1)) {
+        if (column_ + 2 == action_.sec.columns() && config_.settle_time > 0) {
+          // The last column: the step that reached it goes on (the hand opening on, the arm
+          // moving away) while the end state is watched.
+          settle_step_ = column_;
+          ++column_;
+          if (column_entered_[column_] == std::string::npos) column_entered_[column_] = observed_.samples.size() - 1;
+          world_.enter_column(static_cast<int>(column_) + 1);
+          settle_left_ = config_.settle_time;
+          primitive_running_ = status.kind == PrimitiveStatus::Kind::running;
+          if (!primitive_running_) world_.stop_primitive();
+          state_ = EngineState::Settle;
+          return;
+        }
         world_.stop_primitive();  // the relations are there: end the primitive at once
         primitive_running_ = false;
         state_ = EngineState::GoToNextColumn;
@@ -147,7 +166,9 @@ void ActionExecutor::tick(double dt) {
         error(*change);
         return;
       }
-      if (status.kind == PrimitiveStatus::Kind::failed) {
+      if (status.kind == PrimitiveStatus::Kind::failed && status.permanent) {
+        fail(fmt::format("column {}: {} (not retried: trying again cannot change that)", column_ + 1, status.reason));
+      } else if (status.kind == PrimitiveStatus::Kind::failed) {
         error(fmt::format("{} failed in column {}: {}", action_.steps[column_][primitive_].name, column_ + 1,
                           status.reason));
       } else if (status.kind == PrimitiveStatus::Kind::done) {
@@ -155,6 +176,44 @@ void ActionExecutor::tick(double dt) {
         ++primitive_;
         state_ = EngineState::SelectPrimitive;
       }
+      return;
+    }
+    case EngineState::Settle: {
+      if (!primitive_running_ && settle_step_ < action_.steps.size() && ++primitive_ < action_.steps[settle_step_].size()) {
+        world_.start_primitive(action_.steps[settle_step_][primitive_]);
+        primitive_running_ = true;
+      }
+      if (primitive_running_) {
+        if (world_.tick_primitive(dt).kind != PrimitiveStatus::Kind::running) {
+          world_.stop_primitive();
+          primitive_running_ = false;
+        }
+      } else {
+        world_.idle(dt);
+      }
+      // The objects' relations must hold; the hand's may change as it lets go and moves away, and
+      // are not part of the record from here on.
+      std::vector<Rel> u = world_.relations();
+      const std::vector<Rel> expected = action_.sec.column(column_);
+      const std::vector<Rel>& reached = observed_.samples.back();
+      for (std::size_t r = 0; r < u.size() && r < reached.size(); ++r)
+        if (action_.sec.rows()[r].pair.involves(Role::manipulator)) u[r] = reached[r];
+      observe(u);
+      for (std::size_t r = 0; r < expected.size() && r < u.size(); ++r) {
+        const RolePair& pair = action_.sec.rows()[r].pair;
+        if (pair.involves(Role::manipulator) || matches(expected[r], u[r])) continue;
+        const std::string why = world_.explain(r);
+        fail(fmt::format("the end state did not hold: within {} s of reaching column {}, relation '{}' became {} "
+                         "(column {} expects {}){}",
+                         config_.settle_time, column_ + 1, to_string(pair), to_char(u[r]), column_ + 1,
+                         to_char(expected[r]), why.empty() ? "" : " (" + why + ")"));
+        return;
+      }
+      settle_left_ -= dt;
+      if (settle_left_ > 1e-9) return;
+      if (primitive_running_) world_.stop_primitive();
+      primitive_running_ = false;
+      state_ = EngineState::Success;
       return;
     }
     case EngineState::Error:
@@ -182,7 +241,10 @@ void ActionExecutor::tick(double dt) {
         observe(u);
         column_ = c;
         primitive_ = 0;
-        state_ = c + 1 == action_.sec.columns() ? EngineState::Success : EngineState::SelectPrimitive;
+        const bool last = c + 1 == action_.sec.columns();
+        state_ = !last ? EngineState::SelectPrimitive : config_.settle_time > 0 ? EngineState::Settle : EngineState::Success;
+        settle_left_ = config_.settle_time;
+        settle_step_ = action_.steps.size();  // resumed at the end: nothing more to run
         world_.enter_column(static_cast<int>(c) + 1);
         return;
       }

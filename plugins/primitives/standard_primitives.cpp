@@ -83,6 +83,7 @@ class ArmMove : public Primitive {
  public:
   void start(const PrimitiveCall& call, PrimitiveContext& ctx) override {
     error_.clear();
+    unreachable_ = false;
     const std::string target = symbol(call, "target");
     const RobotDecl* robot = ctx.robot();
     const Eigen::Vector3d base = robot ? robot->base() : Eigen::Vector3d::Zero();
@@ -146,9 +147,14 @@ class ArmMove : public Primitive {
     const motion::Pose goal = resolved.pose;
     const double reach = robot ? robot->reach() : RobotDecl::kDefaultReach;
     if (const double from_base = (goal.position - base).head<2>().norm(); from_base > reach) {
-      error_ = fmt::format("the goal ({:.2f}, {:.2f}, {:.2f}) m is out of reach: {:.2f} m from the base, the arm "
-                           "reaches {:.2f} m",
-                           goal.position.x(), goal.position.y(), goal.position.z(), from_base, reach);
+      // Where the target is cannot change by trying again: the action fails at once.
+      const std::string what = r.target == GoalRequest::Target::object
+                                   ? r.object->name
+                                   : fmt::format("({:.2f}, {:.2f}, {:.2f})", goal.position.x(), goal.position.y(),
+                                                 goal.position.z());
+      error_ = fmt::format("arm_move({}) to {}: {:.2f} m from the base, the arm reaches {:.2f} m", target, what,
+                           from_base, reach);
+      unreachable_ = true;
       return;
     }
     const double distance = (goal.position - ctx.arm().pose().position).norm();
@@ -161,7 +167,7 @@ class ArmMove : public Primitive {
     target_role_ = role_from_name(target);
   }
   PrimitiveStatus tick(PrimitiveContext& ctx, double dt) override {
-    if (!error_.empty()) return PrimitiveStatus::failed(error_);
+    if (!error_.empty()) return unreachable_ ? PrimitiveStatus::impossible(error_) : PrimitiveStatus::failed(error_);
     PrimitiveStatus status = motion_.tick(ctx.arm(), dt);
     // A guarded move stops where something pushes back harder than it may.
     const double force = ctx.arm().external_force().norm();
@@ -192,6 +198,7 @@ class ArmMove : public Primitive {
  private:
   DmpMotion motion_;
   std::string error_;
+  bool unreachable_ = false;
   ForceGuard guard_;
   double enter_ = 0.0;
   std::string target_;
@@ -335,10 +342,20 @@ class HandMove : public Primitive {
     ctx.hand().command_velocities(qdot_, close_ ? HandDriver::Motion::closing : HandDriver::Motion::opening);
     start_ = ctx.hand().positions();
     t_ = 0.0;
+    holding_ = false;
   }
   PrimitiveStatus tick(PrimitiveContext& ctx, double dt) override {
     t_ += dt;
     if (close_ && ctx.grasped()) return finish(ctx);
+    if (close_) {
+      // The fingers stop where the sensor first feels the grasp and squeeze there while it is
+      // confirmed; if the feeling goes (a knock, not a grasp), they close on.
+      const bool felt = ctx.grasp_felt();
+      if (felt && !holding_) ctx.hand().stop_fingers();
+      if (!felt && holding_) ctx.hand().command_velocities(qdot_, HandDriver::Motion::closing);
+      holding_ = felt;
+      if (felt) return PrimitiveStatus::running();
+    }
     const auto q = ctx.hand().positions();
     const bool leads = lead_ >= 0 && static_cast<std::size_t>(lead_) < q.size() && static_cast<std::size_t>(lead_) < start_.size();
     const double moved = leads ? std::abs(q[lead_] - start_[lead_]) : 0.0;
@@ -358,6 +375,7 @@ class HandMove : public Primitive {
   std::vector<double> qdot_, start_;
   int lead_ = -1;
   double t_ = 0.0;
+  bool holding_ = false;  ///< closing: stopped where the grasp is felt, until it is confirmed
 };
 
 }  // namespace

@@ -76,15 +76,21 @@ class Grasped : public Sensor {
 };
 
 /// The external force on the end effector along z over the threshold: the arm touches something.
+/// Once on, it stays on while the force is over kRelease of the threshold: a fingertip pressing a
+/// fruit feels the force dip for a millisecond as the contact bounces, and that dip is not the
+/// hand leaving it (a force sensor's signal is filtered the same way on a real arm).
 class ContactZ : public Sensor {
  public:
+  static constexpr double kRelease = 0.3;
   void configure(const RobotDecl& robot) override { threshold_ = robot.number("contact_threshold", 3.0); }
   bool read(const ArmDriver& arm, const HandDriver&) const override {
-    return std::abs(arm.external_force().z()) > threshold_;
+    on_ = std::abs(arm.external_force().z()) > (on_ ? kRelease * threshold_ : threshold_);
+    return on_;
   }
 
  private:
   double threshold_ = 3.0;
+  mutable bool on_ = false;
 };
 
 }  // namespace
@@ -99,7 +105,7 @@ void register_all(PluginRegistrar& registrar) {
   registrar.add(ComponentKind::sensor, "grasped", "mean tactile force of every finger over grasp_threshold, off when fewer than two fingers press; "
                 "without tactile pads, a finger drive pushing over grasp_threshold and stalled short of its end",
                 [] { return make("grasped"); });
-  registrar.add(ComponentKind::sensor, "contact_z", "external force along z over contact_threshold",
+  registrar.add(ComponentKind::sensor, "contact_z", "external force along z over contact_threshold, off once under 0.3 of it",
                 [] { return make("contact_z"); });
 }
 

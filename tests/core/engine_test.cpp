@@ -45,6 +45,10 @@ class ScriptedWorld : public ExecutionWorld {
     return PrimitiveStatus::done();
   }
   void stop_primitive() override { ++stops; }
+  void idle(double) override {
+    ++tick_;
+    if (auto f = faults_.find(tick_); f != faults_.end()) relations_ = f->second;
+  }
   void start_recovery(bool open_hand) override {
     hand_opened.push_back(open_hand);
     recovery_ticks_ = 0;
@@ -64,6 +68,16 @@ class ScriptedWorld : public ExecutionWorld {
   std::map<int, std::pair<int, std::vector<Rel>>> script_;
   std::map<int, std::vector<Rel>> faults_, reperceived_;
   int running_ = -1, ticks_ = 0, tick_ = 0, recovery_ticks_ = 0;
+};
+
+/// A world whose second primitive cannot be done at all (its target is out of reach).
+class ImpossibleWorld : public ScriptedWorld {
+ public:
+  using ScriptedWorld::ScriptedWorld;
+  PrimitiveStatus tick_primitive(double dt) override {
+    if (started.size() == 2) return PrimitiveStatus::impossible("out of reach");
+    return ScriptedWorld::tick_primitive(dt);
+  }
 };
 
 // Put on top's rows: R1 manip-main, R2, R3 (don't care), R4 main-secondary, R5 main-primary,
@@ -96,8 +110,9 @@ TEST(Engine, ANominalRunSucceedsAndProducesTheDefinedSec) {
   EXPECT_EQ(e.state(), EngineState::Success);
   EXPECT_EQ(e.current_column(), 5);
   EXPECT_EQ(e.retries(), 0);
+  // The last step's arm_move away runs while the end state settles.
   EXPECT_EQ(w.started, (std::vector<std::string>{"hand_preshape", "arm_move", "hand_grasp", "arm_move", "arm_move",
-                                                 "hand_release"}));
+                                                 "hand_release", "arm_move"}));
   EXPECT_TRUE(compare_sec(a.sec, extract_sec(e.observed())).equal);
 }
 
@@ -105,14 +120,66 @@ TEST(Engine, ReachingTheNextColumnEndsTheRunningPrimitiveAtOnce) {
   const ActionDef a = test::put_on_top();
   ScriptedWorld w(kColumn1);
   script_nominal(w);
-  w.on_primitive(5, 3, kColumn5);  // hand_release opens the hand: the column is reached…
-  ActionExecutor e(a, w);
+  w.on_primitive(3, 3, kColumn3);  // the lift reaches column 3 as it ends…
+  w.on_primitive(4, 2, kColumn4);  // …and the move to secondary reaches column 4 after 2 of 3 ticks
+  ActionExecutor e(a, w, EngineConfig{3, 0.0});
   run(e);
   ASSERT_EQ(e.state(), EngineState::Success);
-  // …so column 4's second primitive (arm_move away) never starts, and each reached column
-  // stopped the primitive that reached it.
+  // Each reached column stopped the primitive that reached it, and without settling the last
+  // step's arm_move away never starts.
   EXPECT_EQ(w.started.back(), "hand_release");
   EXPECT_EQ(w.stops, 4);
+}
+
+TEST(Engine, TheEndStateMustHoldWhileTheSceneSettles) {
+  const ActionDef a = test::put_on_top();
+  ScriptedWorld w(kColumn1);
+  script_nominal(w);
+  // Released, the object rolls off the box: main stops touching secondary 10 ticks later.
+  w.on_primitive(5, 3, kColumn5);
+  ActionExecutor settled(a, w);
+  run(settled);
+  ASSERT_EQ(settled.state(), EngineState::Success);
+
+  ScriptedWorld rolling(kColumn1);
+  script_nominal(rolling);
+  rolling.at_tick(12 + 10, rels("N NN N N T N"));
+  ActionExecutor e(a, rolling);
+  run(e);
+  EXPECT_EQ(e.state(), EngineState::Failure);
+  EXPECT_THAT(e.failure_reason(), HasSubstr("the end state did not hold"));
+  EXPECT_THAT(e.failure_reason(), HasSubstr("relation 'main, secondary' became N (column 5 expects T)"));
+}
+
+TEST(Engine, TheHandMayLetGoWhileTheSceneSettles) {
+  const ActionDef a = test::put_on_top();
+  ScriptedWorld w(kColumn1);
+  script_nominal(w);
+  w.at_tick(12 + 10, rels("T NN T N T N"));  // a fingertip brushes the released object
+  ActionExecutor e(a, w);
+  run(e);
+  EXPECT_EQ(e.state(), EngineState::Success);
+  EXPECT_TRUE(compare_sec(a.sec, extract_sec(e.observed())).equal);
+}
+
+TEST(Engine, AnImpossiblePrimitiveFailsTheActionWithoutRetries) {
+  const ActionDef a = test::put_on_top();
+  ImpossibleWorld w(kColumn1);
+  ActionExecutor e(a, w);
+  run(e);
+  EXPECT_EQ(e.state(), EngineState::Failure);
+  EXPECT_EQ(e.retries(), 0);
+  EXPECT_THAT(e.failure_reason(), HasSubstr("column 1: out of reach (not retried"));
+}
+
+TEST(Engine, WithoutASettlingTimeTheLastColumnIsASuccessAtOnce) {
+  const ActionDef a = test::put_on_top();
+  ScriptedWorld rolling(kColumn1);
+  script_nominal(rolling);
+  rolling.at_tick(12 + 10, rels("N NN N N T N"));
+  ActionExecutor e(a, rolling, EngineConfig{3, 0.0});
+  run(e);
+  EXPECT_EQ(e.state(), EngineState::Success);
 }
 
 TEST(Engine, TheActionDoesNotStartWhenTheSceneDoesNotMatchTheFirstColumn) {

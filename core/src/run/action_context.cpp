@@ -5,7 +5,20 @@
 namespace lam::run {
 
 ActionContext::ActionContext(Bindings bindings, Backend& backend, const Sensor& grasped)
-    : b_(std::move(bindings)), backend_(backend), grasped_(grasped) {}
+    : b_(std::move(bindings)), backend_(backend), grasped_(grasped) {
+  // What the hand holds as the action begins (a tool kept from the last one) is held already.
+  grasp_held_ = grasped_.read(backend_.arm(), backend_.hand());
+}
+
+void ActionContext::sense(double now) {
+  if (!grasp_felt()) {
+    stalled_since_.reset();
+    grasp_held_ = false;
+    return;
+  }
+  if (!stalled_since_) stalled_since_ = now;
+  if (now - *stalled_since_ + 1e-9 >= kGraspSettle) grasp_held_ = true;
+}
 
 void ActionContext::aim_by(std::vector<PerceivedObject> picture, bool first) {
   snapshot_ = std::move(picture);

@@ -33,6 +33,11 @@ class ActionContext : public PrimitiveContext {
 
   /// A new picture to aim by (the action's first is also its start picture).
   void aim_by(std::vector<PerceivedObject> picture, bool first);
+  /// Follows the grasp sensor once a tick (at simulated time `now`). grasped() turns on once the
+  /// sensor has said so for kGraspSettle, and off at once: a finger knocked by the object as the
+  /// hand comes down feels a stall for a few milliseconds, and that is no grasp.
+  void sense(double now);
+  static constexpr double kGraspSettle = 0.02;  ///< s
   /// This tick's picture; the hand's orientation as it took hold follows the grasp.
   void see(std::vector<PerceivedObject> picture);
   const std::vector<PerceivedObject>& aimed() const { return snapshot_; }
@@ -46,7 +51,8 @@ class ActionContext : public PrimitiveContext {
   std::vector<double> preshape(const std::string& name) const override { return b_.robot.preshape(name); }
   std::optional<Eigen::Vector3d> goal() const override;
   std::string default_preshape() const override;
-  bool grasped() const override { return grasped_.read(backend_.arm(), backend_.hand()); }
+  bool grasped() const override { return grasp_held_; }
+  bool grasp_felt() const override { return grasped_.read(backend_.arm(), backend_.hand()); }
   const RobotDecl* robot() const override { return &b_.robot; }
   std::string preshape_in_use() const override { return preshape_in_use_; }
   void use_preshape(const std::string& name) override { preshape_in_use_ = name; }
@@ -57,6 +63,8 @@ class ActionContext : public PrimitiveContext {
   Bindings b_;
   Backend& backend_;
   const Sensor& grasped_;
+  bool grasp_held_ = false;
+  std::optional<double> stalled_since_;  ///< when the sensor last began to say "grasped"
   std::vector<PerceivedObject> snapshot_, initial_, latest_;  ///< as aimed at, at the start, this tick
   std::string preshape_in_use_;
   std::optional<Eigen::Quaterniond> grip_orientation_;  ///< the hand's, as it took hold of what it holds

@@ -102,6 +102,41 @@ void ActionWorld::retract(double height, double clearance, double duration) {
   }
 }
 
+std::string ActionWorld::explain(std::size_t row) const {
+  if (row >= monitor_.rows().size()) return {};
+  const RelationMonitor::Row& r = monitor_.rows()[row];
+  const std::vector<PerceivedObject>& now = context_.latest();
+  for (const std::string* name : {&r.a, &r.b}) {
+    if (!name->empty() && *name != kHand && !find(now, *name))
+      return fmt::format("{} is not seen: it was taken away, or left the camera's view", *name);
+  }
+  // A row with a support (or the table) in it: where the object it should hold up is.
+  const auto support_row = [&](Role support, const std::string& support_object) -> std::optional<Role> {
+    if (is_support(support)) return supported_by(support);
+    if (support_object == "table") return support == r.pair.a ? r.pair.b : r.pair.a;
+    return std::nullopt;
+  };
+  std::optional<Role> held_up = support_row(r.pair.b, r.b);
+  if (!held_up) held_up = support_row(r.pair.a, r.a);
+  if (!held_up || *held_up == Role::manipulator) return {};
+  const auto object = context_.bindings().objects.find(*held_up);
+  if (object == context_.bindings().objects.end()) return {};
+  const PerceivedObject* o = find(now, object->second);
+  if (!o) return fmt::format("{} is not seen", object->second);
+  const PerceivedObject* table = find(now, "table");
+  const bool off = table && (std::abs(o->position.x() - table->position.x()) > table->extent.x() ||
+                             std::abs(o->position.y() - table->position.y()) > table->extent.y() ||
+                             o->position.z() < table->top);
+  if (off)
+    return fmt::format("{} rests on nothing: it fell off the table at ({:.2f}, {:.2f})", o->name, o->position.x(),
+                       o->position.y());
+  const bool unbound = r.a.empty() || r.b.empty();
+  if (unbound)
+    return fmt::format("{} rests on nothing at ({:.2f}, {:.2f}, {:.2f})", o->name, o->position.x(), o->position.y(),
+                       o->position.z());
+  return {};
+}
+
 std::shared_ptr<Primitive> ActionWorld::primitive(const std::string& name) {
   auto it = cache_.find(name);
   if (it != cache_.end()) return it->second;
@@ -113,6 +148,7 @@ std::shared_ptr<Primitive> ActionWorld::primitive(const std::string& name) {
 
 void ActionWorld::advance(double dt) {
   backend_.step(dt);
+  context_.sense(backend_.time());
   context_.see(backend_.perception().perceive());  // one picture a tick
   const std::vector<PerceivedObject>& now = context_.latest();
   monitor_.update(now, backend_.perception(), backend_.arm().pose().position, SensorFlags{context_.grasped(), contact_z()});

@@ -32,6 +32,8 @@ class ActionWorld : public ExecutionWorld {
   bool tick_recovery(double dt) override;
   void reperceive() override;
   void enter_column(int column) override;
+  void idle(double dt) override { advance(dt); }
+  std::string explain(std::size_t row) const override;
 
   /// What the arm is doing: the running primitive, "(recovery)", "(retract)", or nothing.
   const std::string& primitive_name() const { return primitive_name_; }

@@ -7,9 +7,14 @@
 //   - a relation takes a value that neither the current nor the next column allows, or a constant
 //     relation changes: Error;
 //   - a primitive finishes and nothing changed: the next primitive; none left: Error.
+// Once the last column is reached the engine keeps observing for a settling time while the step
+// that reached it runs on (the hand opening further, the arm moving away): a relation between
+// objects that falls back meanwhile (a released object rolling off) fails the action, since its
+// end state did not hold; the hand's own relations may change as it lets go.
 // Error stops everything, opens the hand unless it still holds what it should, retracts, asks for
 // a new perception and goes to EvaluateRelations, which resumes from the last column the relations
-// match or fails. Recoveries are bounded; every failure names the action, the column, the
+// match or fails. A primitive's failure that no recovery can mend (a target out of reach) fails
+// the action at once. Recoveries are bounded; every failure names the action, the column, the
 // relation and the expected and observed values.
 //
 // The engine decides; an ExecutionWorld carries out (a backend with its primitives, drivers and
@@ -31,6 +36,7 @@ enum class EngineState {
   GoToNextColumn,
   SelectPrimitive,
   ExecutePrimitive,
+  Settle,
   Error,
   EvaluateRelations,
   Failure,
@@ -59,10 +65,19 @@ class ExecutionWorld {
   /// The engine now works in this column (1-based): at the start, after each change of column,
   /// and where it resumes after a recovery. Forces exerted for a transition end here.
   virtual void enter_column(int column) { (void)column; }
+  /// Advances the world by dt with no primitive running (the robot holds still).
+  virtual void idle(double dt) { (void)dt; }
+  /// Why row `row`'s relation is not what a column expects, in words naming the objects (an
+  /// object not seen, one that rests on nothing or fell off the table); "" when nothing is known.
+  virtual std::string explain(std::size_t row) const {
+    (void)row;
+    return {};
+  }
 };
 
 struct EngineConfig {
   int max_retries = 3;  ///< recoveries before the action fails
+  double settle_time = 0.5;  ///< s the last column must hold after it is reached
 };
 
 /// One recovery: where the error happened, why, and the column execution resumed from.
@@ -108,6 +123,8 @@ class ActionExecutor {
   bool primitive_running_ = false;
   std::string pending_cause_;
   int error_column_ = 0;
+  double settle_left_ = 0;  // s of settling still to observe
+  std::size_t settle_step_ = 0;  // the step whose primitives go on while settling
   std::vector<Recovery> recoveries_;
   std::string failure_;
   RelationSeries observed_;

@@ -20,10 +20,14 @@ struct PrimitiveStatus {
   enum class Kind { running, done, failed };
   Kind kind = Kind::running;
   std::string reason;  ///< why it failed
+  /// A failure no recovery can mend (a target out of the arm's reach): the action fails at once
+  /// instead of retrying what would fail the same way.
+  bool permanent = false;
 
   static PrimitiveStatus running() { return {}; }
   static PrimitiveStatus done() { return {Kind::done, {}}; }
   static PrimitiveStatus failed(std::string why) { return {Kind::failed, std::move(why)}; }
+  static PrimitiveStatus impossible(std::string why) { return {Kind::failed, std::move(why), true}; }
 };
 
 /// What a primitive may use while it runs.
@@ -42,8 +46,11 @@ class PrimitiveContext {
   virtual std::optional<Eigen::Vector3d> goal() const = 0;
   /// The preshape hand_preshape() uses without a shape: the `grasp` of the handled object's class.
   virtual std::string default_preshape() const = 0;
-  /// The mean tactile force of every finger over the robot's threshold (thesis 2.1.2.2).
+  /// The hand holds something (the `grasped` sensor, thesis 2.1.2.2), confirmed: the sensor has
+  /// said so for a short while (a fingertip knocked by an object stalls for a few milliseconds).
   virtual bool grasped() const = 0;
+  /// What the `grasped` sensor says this instant, unconfirmed: where closing fingers stop.
+  virtual bool grasp_felt() const { return grasped(); }
   /// The role of the object in the hand — the action's handled object (main, or the tool) while
   /// the hand holds it — and where it sits: its centre as perceived in the latest picture (not
   /// the one primitives aim by: it moves with the hand). Nothing while the hand holds nothing.
