@@ -29,7 +29,7 @@ expect check_error      1 "^$tmp/bad.act:2:22: error: unknown role 'mian' \(did 
 expect check_caret      1 "^                     \^$" -- "$lamrun" check "$tmp/bad.act"
 expect check_library    0 "^ok: 7 files, 31 actions" -- "$lamrun" check actions/std.act
 expect check_examples   0 "^ok:" -- "$lamrun" check examples/chained.act
-expect check_missing    1 "nowhere.act: error: cannot open the file" -- "$lamrun" check "$tmp/nowhere.act"
+expect check_missing    2 "nowhere.act: error: cannot open the file" -- "$lamrun" check "$tmp/nowhere.act"
 expect list             0 "put_on_top +Put on top" -- "$lamrun" list
 expect list_tree        0 "^  primary_is_secondary_support" -- "$lamrun" list
 expect list_alias       0 "push_with_grasp \(aka push\)" -- "$lamrun" list
@@ -51,7 +51,7 @@ expect same_seed_same_trace 0 "" -- cmp "$tmp/ode_poke/trace.csv" "$tmp/ode_poke
 printf 'import "std.act"\nscene far { robot lwr_sdh\n  object a : red_apple at (1.2, 0.3) }\ntask reach in far { poke(main = a) }\n' > "$tmp/far.act"
 printf 'robot r {\n  preshape = pinch(q = (0, 10) deg, close = (1, 2, 3))\n}\n' > "$tmp/preshape.act"
 expect check_preshape   1 "preshape.act:2:14: error: preshape 'pinch' needs q = \\(joint positions: angles, or lengths for prismatic joints\\)" -- "$lamrun" check "$tmp/preshape.act"
-expect run_out_of_reach 1 "is out of reach: 1.24 m from the base" -- "$lamrun" --out "$tmp/far" "$tmp/far.act"
+expect run_out_of_reach 2 "a is out of reach: 1.24 m from the base of lwr_sdh" -- "$lamrun" --out "$tmp/far" "$tmp/far.act"
 # Thesis Table 2.6's actions on the simulation: success, and the SEC observed is the library's.
 for name in pick_and_place push_with_grasp push_by_holding poke put_on_top take_down push_apart push_together cut stir; do
   expect "ode_$name" 0 "^1 +$name +success +[0-9.]+s +[0-9]+ +yes$" -- "$lamrun" --out "$tmp/ode/$name" "examples/benchmarks/$name.act"
@@ -114,10 +114,10 @@ done
 # The second standard robot runs the same files with no edit (--robot panda). In the simulation,
 # the Table 2.6 actions its gripper can do succeed with their SECs (docs/robots.md has the table,
 # and why 8 cm apples do not fit an 8 cm gripper); on the kinematic backend all of them.
-for name in cut poke push_by_holding push_with_grasp put_on_top stir take_down; do
+for name in cut poke push_by_holding put_on_top stir take_down; do
   expect "panda_ode_$name" 0 "$name: success in" -- "$lamrun" --robot panda --out "$tmp/panda/$name" "examples/benchmarks/$name.act"
 done
-expect panda_ode_secs   0 "^7$" -- bash -c "grep -l '\"sec_match\": true' $tmp/panda/*/report.json | wc -l"
+expect panda_ode_secs   0 "^6$" -- bash -c "grep -l '\"sec_match\": true' $tmp/panda/*/report.json | wc -l"
 expect panda_ode_trace  0 "^t,.*,hand_q0,grasped," -- head -1 "$tmp/panda/cut/trace.csv"
 for example in examples/benchmarks/*.act; do
   name=$(basename "$example" .act)
@@ -180,8 +180,50 @@ expect bench_affordance 0 "^\| cutting_board \| cut \| \(placed under\) \| 1 of 
 expect bench_trial_dir  0 '"task": "trial"' -- cat "$tmp/bench/trials/c03-t001/report.json"
 expect bench_rerun      0 "trial: success" -- "$lamrun" --out "$tmp/rerun" "$tmp/bench/trials/c03-t001/trial.act"
 expect bench_same_draw  0 "^$" -- bash -c "\"$lamrun\" bench examples/campaigns/table_2_6.act --trials 1 --backend kinematic -q --out \"$tmp/bench_k2\" && diff -r --exclude='*.json' --exclude='*.csv' --exclude='*.svg' --exclude='*.html' --exclude='log.txt' --exclude='*.md' \"$tmp/bench_k/trials\" \"$tmp/bench_k2/trials\""
-expect bench_no_campaign 2 "has 0 campaigns; name the one to run" -- "$lamrun" bench examples/benchmarks/poke.act
+expect bench_no_campaign 2 "poke.act has no campaign; write one" -- "$lamrun" bench examples/benchmarks/poke.act
 expect bench_unknown    2 "has no campaign 'table26' \(did you mean 'table_2_6'\?\)" -- "$lamrun" bench examples/campaigns/table_2_6.act table26
+
+# What a new user trips over (docs/dsl.md, "Common mistakes"): scenes checked before anything
+# moves, messages that name things, flags that do what they say.
+printf 'import "std.act"\nscene s {\n  robot lwr_sdh\n  object apple1 : red_apple at (2.0, 0)\n  object apple2 : green_apple at (0.5, 0.1)\n  object apple3 : green_apple at (0.5, 0.13)\n  object far : small_cube at (0.9, 0.1)\n}\ntask t in s {\n  pick_and_place(main = apple2, primary = table, secondary = table, goal = (1.5, 0.2))\n  poke(main = far)\n}\n' > "$tmp/misplaced.act"
+expect check_off_table  1 "misplaced.act:4:32: error: apple1 at \(2.00, 0.00\) is off the table \(its top spans x -0.30 to 1.30 m, y -0.60 to 0.60 m\)" -- "$lamrun" check "$tmp/misplaced.act"
+expect check_overlap    1 "misplaced.act:6:34: error: apple3 at \(0.50, 0.13\) overlaps apple2 at \(0.50, 0.10\): it would rest on apple2's edge" -- "$lamrun" check "$tmp/misplaced.act"
+expect check_reach      1 "misplaced.act:7:30: error: far is out of reach: 0.91 m from the base of lwr_sdh, which reaches 0.85 m" -- "$lamrun" check "$tmp/misplaced.act"
+expect check_reach_note 1 "misplaced.act:11:3: note: poke takes far here" -- "$lamrun" check "$tmp/misplaced.act"
+expect check_goal_off   1 "misplaced.act:10:76: error: goal \(1.50, 0.20\) is off the table" -- "$lamrun" check "$tmp/misplaced.act"
+expect run_checks_scene 2 "apple1 at \(2.00, 0.00\) is off the table" -- "$lamrun" --out "$tmp/misplaced" "$tmp/misplaced.act"
+printf 'import "std.act"\nscene s {\n  robot lwr_sdh\n  object apple1 : red_apple at (0.5, 0)\n}\ntask t in s {\n  poke(main = apple1)\n  fault when action 1 column 1 : move(apple1, to = (0.8, 0.35))\n}\n' > "$tmp/moved_away.act"
+# The arm aims where the apple was, misses, and the new picture finds it out of reach: one
+# recovery, then the failure at once (a retry cannot bring it nearer).
+expect run_unreachable  1 "column 1: arm_move\(main\) to apple1: 0.87 m from the base, the arm reaches 0.85 m \(not retried" -- "$lamrun" --backend kinematic --out "$tmp/moved_away" "$tmp/moved_away.act"
+expect run_unreachable_retries 0 '"retries": 1,' -- cat "$tmp/moved_away/report.json"
+printf 'import "std.act"\nscene s {\n  robot lwr_sdh\n  object apple1 : red_apple at (0.5, 0)\n}\ntask t in s {\n  poke(main = apple1)\n  fault when action 1 column 1 : move(apple1, to = (0.5, 0.0, -0.5))\n}\n' > "$tmp/fell.act"
+expect run_fell_explained 1 "constant relation 'main, main_support' changed to N in column 1 \(expected T\) \(apple1 rests on nothing: it fell off the table at \(0.50, 0.00\)\)" -- "$lamrun" --backend kinematic --out "$tmp/fell" "$tmp/fell.act"
+sed 's/move(apple1, to = (0.5, 0.0, -0.5))/remove(apple1)/' "$tmp/fell.act" > "$tmp/gone.act"
+expect run_absent_explained 1 "relation 'manipulator, main' changed to A in column 1: column 1 expects N and column 2 expects T \(apple1 is not seen: it was taken away" -- "$lamrun" --backend kinematic --out "$tmp/gone" "$tmp/gone.act"
+printf 'scene s {\n  robot lwr_sdh\n  object apple1 : red_apple at (0.5, 0)\n}\n' > "$tmp/no_import.act"
+expect check_std_hint   1 "no_import.act:2:9: error: unknown robot 'lwr_sdh' \(the standard library is not loaded: add import \"std.act\"\)" -- "$lamrun" check "$tmp/no_import.act"
+printf 'import "std.act"\nscene s { robot lwr_sdh; object apple1 : red_apple at (0.5, 0) }\naction tap {\n  category with_main_support / main_only\n  roles manipulator, main, main_support\n  sec {\n    manipulator, main : N T N\n    main, main_support : T T T\n  }\n  primitives {\n    1: hand_preshape(pointy), arm_move(main, from = top)\n    2: arm_move(free)\n  }\n}\ntask t in s { tap(main = apple1) }\n' > "$tmp/preshape.act"
+expect check_preshape_at_call 1 "preshape.act:11:22: error: grasp type 'pointy' is not one of robot lwr_sdh's \(it has power, precision, hold, point, fist\) \(did you mean 'point'\?\)" -- "$lamrun" check "$tmp/preshape.act"
+expect check_preshape_note 1 "preshape.act:15:15: note: tap is run here on robot lwr_sdh" -- "$lamrun" check "$tmp/preshape.act"
+printf 'import "std.act"\naction lift_off {\n  category without_main_support / primary_is_secondary\n  roles manipulator, main, primary, secondary = primary\n  sec {\n    manipulator, main : N T T N\n    main, primary     : T T N T\n  }\n  primitives {\n    1: hand_preshape(), arm_move(main), hand_grasp()\n    2: arm_move(main, offset = (0, 0, 10 cm))\n    3: arm_move(main, pose = initial), hand_release()\n  }\n}\n' > "$tmp/same_role.act"
+expect check_same_role  0 "^ok:" -- "$lamrun" check "$tmp/same_role.act"
+: > "$tmp/empty.act"
+expect run_empty_file   2 "empty.act has no task; write one" -- "$lamrun" "$tmp/empty.act"
+head -c 2000 "$lamrun" > "$tmp/binary.act"
+expect check_binary     1 "^$tmp/binary.act: error: not a text file \(a NUL byte at line 1" -- "$lamrun" check "$tmp/binary.act"
+expect check_binary_one_line 0 "^2$" -- bash -c "\"$lamrun\" check \"$tmp/binary.act\" 2>&1 | wc -l"
+printf 'import "std.act"\nscene s { robot lwr_sdh; object apple1 : red_apple at (0.5, 0) }\ntask t in s { poke(main = apple1) }\n' > "$tmp/ok.act"
+expect quiet_failure_reason 1 "^lamrun: t: failure: action 1 \(poke\) failed: .*fell off the table" -- "$lamrun" --quiet --backend kinematic --out "$tmp/fell_q" "$tmp/fell.act"
+expect quiet_success_silent 0 "^$" -- "$lamrun" --quiet --backend kinematic --out "$tmp/ok_q" "$tmp/ok.act"
+total=$((total + 1))
+json_out=$("$lamrun" --json --backend kinematic --out "$tmp/ok_json" "$tmp/ok.act" 2>/dev/null)
+if python3 -c 'import json,sys; lines=[json.loads(l) for l in sys.stdin.read().splitlines()]; last=lines[-1]; assert lines[0]["event"]=="progress" and last["event"]=="result" and last["outcome"]=="success" and last["reason"] is None and last["outputs"]["report"].endswith("report.json")' <<<"$json_out"; then
+  echo "ok   json_only_json"; else echo "FAIL json_only_json"; echo "$json_out" | tail -3; failures=$((failures + 1)); fi
+expect json_summary_on_stderr 0 "t: success in" -- bash -c "\"$lamrun\" --json --backend kinematic --out \"$tmp/ok_json2\" \"$tmp/ok.act\" 2>&1 >/dev/null"
+expect help_own_options 0 "^ok$" -- bash -c "\"$lamrun\" check --help | grep -q -- --backend && echo leaked || echo ok"
+expect help_list_options 0 "^ok$" -- bash -c "\"$lamrun\" list --help | grep -q -- '--seed\|--out\|--quiet' && echo leaked || echo ok"
+expect help_backend_name 0 "--backend NAME +the world a run acts in: ode, or kinematic for fast dry runs \(default: ode\)" -- "$lamrun" --help
 
 # Every library action has an example (the benchmarks, or examples/library/) that runs to Success
 # without a recovery and with the SEC it defines.

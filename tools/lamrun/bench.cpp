@@ -84,12 +84,15 @@ void finish(TrialRun& t, int code, int signal) {
     t.sim_time = report.value("sim_time", 0.0);
     return;
   }
-  // No report: the trial could not be set up. Its log's last line says why.
+  // No report: the trial could not be set up. Its log's first error (else its last line) says why.
   t.outcome = "error";
   std::ifstream log(t.dir / "log.txt");
-  std::string line, last;
-  while (std::getline(log, line))
+  std::string line, last, first_error;
+  while (std::getline(log, line)) {
     if (!line.empty()) last = line;
+    if (first_error.empty() && line.find(": error: ") != std::string::npos) first_error = line;
+  }
+  if (!first_error.empty()) last = first_error;
   t.cause = last.empty() ? fmt::format("lamrun exited with {}", code) : last;
 }
 
@@ -357,6 +360,10 @@ int bench(const fs::path& file_arg, const CommonOptions& options_arg, const RunO
     }
   } else if (program.campaigns.size() == 1) {
     found = &program.campaigns.front();
+  } else if (program.campaigns.empty()) {
+    std::cerr << fmt::format("lamrun bench: {} has no campaign; write one (campaign NAME {{ ... }}, docs/campaigns.md)\n",
+                             file.string());
+    return 2;
   } else {
     std::cerr << fmt::format("lamrun bench: {} has {} campaigns; name the one to run: lamrun bench {} CAMPAIGN\n",
                              file.string(), program.campaigns.size(), file.string());

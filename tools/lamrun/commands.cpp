@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <ctime>
+#include <fstream>
 #include <iostream>
 
 #include <fmt/format.h>
@@ -106,6 +107,15 @@ std::optional<dsl::LoadResult> load_to_run(const std::filesystem::path& file, co
 }
 
 int check(const std::vector<std::filesystem::path>& files, const CommonOptions& options) {
+  // A file that is not there is a wrong input (exit 2, as a run), not a file with errors.
+  for (const std::filesystem::path& f : files) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(f, ec) || !std::ifstream(f)) {
+      std::cerr << fmt::format("{}: error: {}\n", f.string(),
+                               std::filesystem::is_directory(f, ec) ? "is a folder, not an .act file" : "cannot open the file");
+      return 2;
+    }
+  }
   const dsl::LoadResult result = dsl::load_files(files, load_options(options, false));
   print_diagnostics(result.diagnostics);
   if (!options.robot.empty() && dsl::error_count(result.diagnostics) == 0 && !result.program.robots.count(options.robot)) {

@@ -25,8 +25,9 @@ int main(int argc, char** argv) {
 
   CommonOptions common;
   RunOptions run_options;
-  // The common options, on the main command and on every subcommand alike.
-  auto add_common = [&](CLI::App& cmd) {
+  // Options shared by several commands; each command gets only those it uses, so that its
+  // --help lists what it reads.
+  auto add_library = [&](CLI::App& cmd) {
     cmd.add_option("--act-path", common.act_path, "a folder searched for imports and std.act (repeatable)")
         ->type_name("DIR")
         ->expected(1)
@@ -37,17 +38,27 @@ int main(int argc, char** argv) {
         ->expected(1)
         ->allow_extra_args(false)
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-    cmd.add_flag("-q,--quiet", common.quiet, "print nothing but errors");
+  };
+  auto add_quiet = [&](CLI::App& cmd) { cmd.add_flag("-q,--quiet", common.quiet, "print nothing but errors"); };
+  auto add_robot = [&](CLI::App& cmd, const char* what) {
+    cmd.add_option("--robot", common.robot, what)->type_name("NAME");
+  };
+  auto add_run = [&](CLI::App& cmd) {
     cmd.add_option("--out", run_options.out, "where a run writes trace.csv and report.json "
                                               "(default lam-out/TASK-TIMESTAMP)")->type_name("DIR");
-    cmd.add_option("--seed", run_options.seed, "random seed of a run (default: the scene's seed, else 1)");
-    cmd.add_option("--backend", run_options.backend, "the world a run acts in: ode, or kinematic for fast dry runs")
-        ->capture_default_str();
-    cmd.add_option("--robot", common.robot, "the robot a task runs on (and check checks it against), whatever the "
-                                            "scene names (std.act declares the standard robots: docs/robots.md)")->type_name("NAME");
-    cmd.add_flag("--json", run_options.json, "progress of a run as JSON lines");
+    cmd.add_option("--seed", run_options.seed, "random seed of a run (default: the scene's seed, else 1)")
+        ->type_name("UINT");
+    cmd.add_option("--backend", run_options.backend,
+                   "the world a run acts in: ode, or kinematic for fast dry runs (default: ode)")
+        ->type_name("NAME");
+    add_robot(cmd, "the robot a task runs on, whatever the scene names (std.act declares the standard robots: "
+                   "docs/robots.md)");
+    cmd.add_flag("--json", run_options.json,
+                 "JSON lines on stdout: progress, then the result as the last line (the summary goes to stderr)");
   };
-  add_common(app);
+  add_library(app);
+  add_quiet(app);
+  add_run(app);
 
   std::filesystem::path run_file;
   std::string run_task;
@@ -111,7 +122,11 @@ int main(int argc, char** argv) {
                         "write a campaign directory's results from its trials (after a Slurm job ended by other means)")
       ->type_name("DIR");
 
-  for (CLI::App* sub : {check_cmd, list_cmd, show_cmd, fsm_cmd, plugins_cmd, view_cmd, bench_cmd}) add_common(*sub);
+  for (CLI::App* sub : {check_cmd, list_cmd, show_cmd, fsm_cmd, plugins_cmd, view_cmd, bench_cmd}) add_library(*sub);
+  for (CLI::App* sub : {check_cmd, view_cmd, bench_cmd}) add_quiet(*sub);
+  add_robot(*check_cmd, "check every task against this robot, whatever its scene names");
+  add_run(*view_cmd);
+  add_run(*bench_cmd);
 
   try {
     app.parse(argc, argv);

@@ -99,6 +99,10 @@ int run(const std::filesystem::path& file, const std::string& task_name, const C
     }
   } else if (program.tasks.size() == 1) {
     task = &program.tasks.front();
+  } else if (program.tasks.empty()) {
+    std::cerr << fmt::format("lamrun: {} has no task; write one (task NAME in SCENE {{ ... }}, docs/dsl.md)\n",
+                             file.string());
+    return 2;
   } else {
     std::cerr << fmt::format("lamrun: {} has {} tasks; name the one to run: lamrun {} TASK\n", file.string(),
                              program.tasks.size(), file.string());
@@ -148,7 +152,7 @@ int run(const std::filesystem::path& file, const std::string& task_name, const C
       const double done = (p.action - 1) + (p.columns > 0 ? static_cast<double>(p.column - 1) / p.columns : 0.0);
       const double eta = done > 0.2 && rtf > 0 ? p.sim_time / done * (p.actions - done) / rtf : -1.0;
       if (run_options.json) {
-        nlohmann::json j{{"action", p.action}, {"actions", p.actions}, {"id", p.action_id}, {"column", p.column},
+        nlohmann::json j{{"event", "progress"}, {"action", p.action}, {"actions", p.actions}, {"id", p.action_id}, {"column", p.column},
                          {"columns", p.columns}, {"primitive", p.primitive}, {"sim_time", p.sim_time},
                          {"real_time_factor", rtf}};
         if (eta >= 0) j["eta_s"] = eta;
@@ -197,17 +201,34 @@ int run(const std::filesystem::path& file, const std::string& task_name, const C
   replay::write(trace, result, {file.string(), robot_name, run_options.backend, seed}, out);
   if (hooks.on_end) hooks.on_end(trace, result, out);
 
+  // The summary: on stdout, or on stderr with --json (stdout holds only JSON lines). --quiet
+  // leaves it out but still says why a task did not succeed.
+  std::ostream& summary = run_options.json ? std::cerr : std::cout;
+  const char* outcome = result.interrupted ? "interrupted" : result.success ? "success" : "failure";
   if (!options.quiet) {
-    std::cout << fmt::format("\n{:<3} {:<18} {:<9} {:>9} {:>8}  {}\n", "#", "action", "outcome", "duration", "retries",
-                             "SEC as defined");
+    summary << fmt::format("\n{:<3} {:<18} {:<9} {:>9} {:>8}  {}\n", "#", "action", "outcome", "duration", "retries",
+                           "SEC as defined");
     for (const ActionResult& a : result.actions)
-      std::cout << fmt::format("{:<3} {:<18} {:<9} {:>8.1f}s {:>8}  {}\n", a.index, a.action, a.outcome,
-                               a.t_end - a.t_start, a.recoveries.size(),
-                               a.outcome == "not_run" ? "-" : a.sec_match ? "yes" : "no");
-    std::cout << fmt::format("\n{}: {} in {:.1f} s simulated, {:.2f} s wall ({:.0f}x real time). Output: {}\n",
-                             task->name, result.success ? "success" : "FAILURE", result.sim_time, wall,
-                             wall > 0 ? result.sim_time / wall : 0.0, out.string());
-    if (!result.success) std::cout << result.reason << "\n";
+      summary << fmt::format("{:<3} {:<18} {:<9} {:>8.1f}s {:>8}  {}\n", a.index, a.action, a.outcome,
+                             a.t_end - a.t_start, a.recoveries.size(),
+                             a.outcome == "not_run" ? "-" : a.sec_match ? "yes" : "no");
+    summary << fmt::format("\n{}: {} in {:.1f} s simulated, {:.2f} s wall ({:.0f}x real time). Output: {}\n",
+                           task->name, result.success ? "success" : result.interrupted ? "INTERRUPTED" : "FAILURE",
+                           result.sim_time, wall, wall > 0 ? result.sim_time / wall : 0.0, out.string());
+    if (!result.success) summary << result.reason << "\n";
+  } else if (!result.success) {
+    std::cerr << fmt::format("lamrun: {}: {}: {}\n", task->name, outcome, result.reason);
+  }
+  if (run_options.json) {
+    nlohmann::json outputs{{"dir", out.string()}, {"report", (out / "report.json").string()},
+                           {"trace", (out / "trace.csv").string()}, {"replay", (out / "replay.html").string()}};
+    std::cout << nlohmann::json{{"event", "result"},
+                                {"outcome", outcome},
+                                {"task", task->name},
+                                {"reason", result.reason.empty() ? nlohmann::json(nullptr) : nlohmann::json(result.reason)},
+                                {"outputs", outputs}}
+                     .dump()
+              << std::endl;
   }
   return result.interrupted ? 130 : result.success ? 0 : 1;
 }
