@@ -218,9 +218,15 @@ expect quiet_failure_reason 1 "^lamrun: t: failure: action 1 \(poke\) failed: .*
 expect quiet_success_silent 0 "^$" -- "$lamrun" --quiet --backend kinematic --out "$tmp/ok_q" "$tmp/ok.act"
 total=$((total + 1))
 json_out=$("$lamrun" --json --backend kinematic --out "$tmp/ok_json" "$tmp/ok.act" 2>/dev/null)
-if python3 -c 'import json,sys; lines=[json.loads(l) for l in sys.stdin.read().splitlines()]; last=lines[-1]; assert lines[0]["event"]=="progress" and last["event"]=="result" and last["outcome"]=="success" and last["reason"] is None and last["outputs"]["report"].endswith("report.json")' <<<"$json_out"; then
+# Only JSON objects on stdout: progress lines first, the result last.
+if [[ -n $json_out ]] && ! grep -qv '^{.*}$' <<<"$json_out" && head -1 <<<"$json_out" | grep -q '"event":"progress"' &&
+   tail -1 <<<"$json_out" | grep -q '"event":"result".*"outcome":"success".*"reason":null' &&
+   tail -1 <<<"$json_out" | grep -q '"report":"[^"]*report.json"'; then
   echo "ok   json_only_json"; else echo "FAIL json_only_json"; echo "$json_out" | tail -3; failures=$((failures + 1)); fi
 expect json_summary_on_stderr 0 "t: success in" -- bash -c "\"$lamrun\" --json --backend kinematic --out \"$tmp/ok_json2\" \"$tmp/ok.act\" 2>&1 >/dev/null"
+expect run_png          0 "^ok$" -- bash -c "\"$lamrun\" --quiet --png --backend kinematic --out \"$tmp/png\" \"$tmp/ok.act\" && for f in timeline trajectory; do [[ \$(head -c 4 \"$tmp/png/\$f.png\" | tail -c 3) == PNG ]] || exit 1; done && echo ok"
+expect plot_png         0 "^ok$" -- bash -c "rm \"$tmp/png/\"*.png && \"$lamrun\" plot \"$tmp/png\" && test -s \"$tmp/png/timeline.png\" && test -s \"$tmp/png/trajectory.png\" && echo ok"
+expect plot_no_run_dir  2 "lamrun plot: $tmp has no timeline.svg or trajectory.svg" -- "$lamrun" plot "$tmp"
 expect help_own_options 0 "^ok$" -- bash -c "\"$lamrun\" check --help | grep -q -- --backend && echo leaked || echo ok"
 expect help_list_options 0 "^ok$" -- bash -c "\"$lamrun\" list --help | grep -q -- '--seed\|--out\|--quiet' && echo leaked || echo ok"
 expect help_backend_name 0 "--backend NAME +the world a run acts in: ode, or kinematic for fast dry runs \(default: ode\)" -- "$lamrun" --help
@@ -240,8 +246,10 @@ else echo "ok   library_examples"; fi
 # The examples in the README and the language guide are real, checked files.
 sed -n '/^import "std.act"/,/^task tap_it/p' README.md > "$tmp/readme.act"
 expect readme_example   0 "^ok: 8 files, 32 actions" -- "$lamrun" check "$tmp/readme.act"
-sed -n '/^action put_on_top "Put on top" aka place_on/,/^}/p' docs/dsl.md > "$tmp/dsl_action.act"
+sed -n '/^action put_on_top "Put on top" {/,/^}/p' docs/dsl.md > "$tmp/dsl_action.act"
 expect dsl_md_action    0 "^ok: 1 file, 1 actions" -- "$lamrun" check "$tmp/dsl_action.act"
+# The language guide's example is the library's own put_on_top, word for word.
+expect dsl_md_is_library 0 "^$" -- bash -c "diff <(sed -n '/^action put_on_top \"Put on top\" {/,/^}/p' actions/without_main_support.act) \"$tmp/dsl_action.act\""
 
 echo "$((total - failures)) passed, $failures failed"
 [[ $failures -eq 0 ]]

@@ -1,9 +1,13 @@
 find_package(nlohmann_json 3 REQUIRED)
 find_package(ZLIB REQUIRED)
 # The SVG plots of a run, a library of their own so that tests can check them.
+# The plots, and their PNGs rendered with librsvg (Debian's librsvg2-dev: the SVG renderer GNOME
+# uses, so the PNG shows what a browser shows).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0 cairo)
 add_library(lamrun_plots STATIC plots.cpp)
 target_include_directories(lamrun_plots PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lamrun_plots PUBLIC lam::core PRIVATE fmt::fmt lam_warnings)
+target_link_libraries(lamrun_plots PUBLIC lam::core PRIVATE fmt::fmt PkgConfig::RSVG lam_warnings)
 
 # The replay page (docs/output.md): its HTML, CSS and JavaScript and three.js from Debian's
 # libjs-three, built into lamrun so that every page it writes stands alone.
@@ -33,7 +37,6 @@ target_link_libraries(lamrun_replay PUBLIC lam::core nlohmann_json::nlohmann_jso
                       PRIVATE lamrun_replay_assets ZLIB::ZLIB fmt::fmt lam_warnings)
 
 # lamrun view's HTTP server: cpp-httplib, from Debian (libcpp-httplib-dev).
-find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(Threads REQUIRED)
 add_executable(lamrun main.cpp commands.cpp run.cpp view.cpp bench.cpp)

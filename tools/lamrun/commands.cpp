@@ -13,6 +13,7 @@
 #include "lam/core/planning.hpp"
 #include "lam/core/plugin_registry.hpp"
 #include "lam/dsl/load.hpp"
+#include "plots.hpp"
 
 namespace lam::tools {
 
@@ -104,6 +105,27 @@ std::optional<dsl::LoadResult> load_to_run(const std::filesystem::path& file, co
   for (const dsl::Diagnostic& d : loaded.diagnostics) std::cerr << dsl::format(d);
   if (!loaded.ok()) return std::nullopt;
   return loaded;
+}
+
+int plot_pngs(const std::filesystem::path& run_dir) {
+  int rendered = 0;
+  for (const char* name : {"timeline", "trajectory"}) {
+    const std::filesystem::path svg = run_dir / (std::string(name) + ".svg");
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(svg, ec)) continue;
+    const std::filesystem::path png = run_dir / (std::string(name) + ".png");
+    if (const std::string why = plots::render_png(svg, png); !why.empty()) {
+      std::cerr << fmt::format("lamrun plot: {}: {}\n", svg.string(), why);
+      return 2;
+    }
+    ++rendered;
+  }
+  if (rendered == 0) {
+    std::cerr << fmt::format("lamrun plot: {} has no timeline.svg or trajectory.svg (is it a run's output directory?)\n",
+                             run_dir.string());
+    return 2;
+  }
+  return 0;
 }
 
 int check(const std::vector<std::filesystem::path>& files, const CommonOptions& options) {

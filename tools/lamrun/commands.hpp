@@ -44,6 +44,7 @@ struct RunOptions {
   unsigned seed = 1;
   bool seed_given = false;
   bool json = false;
+  bool png = false;   ///< --png: the plots as PNG too
 };
 
 /// What a caller of run() may follow (lamrun view --live): the run's own settings hooks, and the
@@ -57,6 +58,8 @@ struct RunHooks {
 };
 
 int plugins(const CommonOptions& options);
+/// lamrun plot RUN_DIR: renders the run's timeline.svg and trajectory.svg to PNG beside them.
+int plot_pngs(const std::filesystem::path& run_dir);
 int run(const std::filesystem::path& file, const std::string& task, const CommonOptions& options,
         const RunOptions& run_options, const RunHooks& hooks = {});
 

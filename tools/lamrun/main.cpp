@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
                "  lamrun show ACTION       an action's SEC, roles, primitives and planning operator\n"
                "  lamrun fsm ACTION        the action's Moore machine (--dot for Graphviz)\n"
                "  lamrun plugins           the plugins found, their components, and refusals\n"
+               "  lamrun plot RUN_DIR      render a run's plots to PNG (or run with --png)\n"
                "  lamrun view RUN_DIR      serve a run's replay.html on 127.0.0.1 (--live FILE.act: run and watch)\n"
                "  lamrun bench FILE.act    run a campaign's trials in parallel; results, summary, affordances\n\n"
                "Exit codes: 0 success, 1 an action failed or a checked file has errors,\n"
@@ -56,6 +57,7 @@ int main(int argc, char** argv) {
     cmd.add_flag("--json", run_options.json,
                  "JSON lines on stdout: progress, then the result as the last line (the summary goes to stderr)");
   };
+  app.add_flag("--png", run_options.png, "also render the plots to timeline.png and trajectory.png");
   add_library(app);
   add_quiet(app);
   add_run(app);
@@ -85,6 +87,11 @@ int main(int argc, char** argv) {
   fsm_cmd->add_option("files", extra, "more .act files whose actions to include")->type_name("FILE");
 
   auto* plugins_cmd = app.add_subcommand("plugins", "the plugins found, their components, and refusals");
+
+  std::filesystem::path plot_dir;
+  auto* plot_cmd = app.add_subcommand("plot", "render a run directory's plots to PNG (timeline.png, trajectory.png)");
+  plot_cmd->add_option("run_dir", plot_dir, "the run's output directory")->required()->type_name("RUN_DIR");
+  plot_cmd->add_flag("--png", run_options.png, "PNG, the one format it renders (the default)");
 
   std::filesystem::path view_target;
   std::string view_task;
@@ -147,6 +154,7 @@ int main(int argc, char** argv) {
     if (*show_cmd) return show(action, extra, common);
     if (*fsm_cmd) return fsm(action, dot, extra, common);
     if (*plugins_cmd) return plugins(common);
+    if (*plot_cmd) return plot_pngs(plot_dir);
     if (*bench_cmd) {
       if (bench_cmd->count("--seed")) bench_options.seed = run_options.seed;
       if (bench_file.empty() == bench_options.merge.empty()) {

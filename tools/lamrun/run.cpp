@@ -197,7 +197,10 @@ int run(const std::filesystem::path& file, const std::string& task_name, const C
   std::ofstream(out / "report.json") << report_json(result, file.string(), seed, run_options.backend, wall).dump(2) << "\n";
   std::ofstream csv(out / "trace.csv");
   trace.write_csv(csv);
-  if (!trace.samples().empty()) plots::write(trace, result, out);
+  if (!trace.samples().empty()) {
+    plots::write(trace, result, {placed.base(), placed.reach()}, out);
+    if (run_options.png && plot_pngs(out) != 0) return 2;
+  }
   replay::write(trace, result, {file.string(), robot_name, run_options.backend, seed}, out);
   if (hooks.on_end) hooks.on_end(trace, result, out);
 
