@@ -57,7 +57,7 @@ std::string column_text(const std::vector<Rel>& col) {
   return s;
 }
 std::string calls_text(const std::vector<PrimitiveCall>& calls) {
-  if (calls.empty()) return "(none: goal state)";
+  if (calls.empty()) return "(none: the final state)";
   std::string s;
   for (std::size_t i = 0; i < calls.size(); ++i) s += (i ? ", " : "") + to_string(calls[i]);
   return s;

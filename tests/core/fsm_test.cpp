@@ -18,7 +18,7 @@ TEST(MooreMachine, PutOnTopHasTheStatesInputsAndOutputsOfFigure2_13) {
                                         {Role::main, Role::primary},     {Role::primary, Role::secondary},
                                         {Role::main, Role::secondary_support}};
   EXPECT_EQ(m.inputs, inputs);
-  // Y(1) … Y(4) of thesis 2.3.1.3; the goal state has no output.
+  // Y(1) … Y(4) of thesis 2.3.1.3; the final state has no output.
   auto names = [&](std::size_t s) {
     std::vector<std::string> out;
     for (const auto& c : m.output(s)) out.push_back(c.name);

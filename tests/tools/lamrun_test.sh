@@ -180,6 +180,8 @@ expect bench_affordance 0 "^\| cutting_board \| cut \| \(placed under\) \| 1 of 
 expect bench_trial_dir  0 '"task": "trial"' -- cat "$tmp/bench/trials/c03-t001/report.json"
 expect bench_rerun      0 "trial: success" -- "$lamrun" --out "$tmp/rerun" "$tmp/bench/trials/c03-t001/trial.act"
 expect bench_same_draw  0 "^$" -- bash -c "\"$lamrun\" bench examples/campaigns/table_2_6.act --trials 1 --backend kinematic -q --out \"$tmp/bench_k2\" && diff -r --exclude='*.json' --exclude='*.csv' --exclude='*.svg' --exclude='*.html' --exclude='log.txt' --exclude='*.md' \"$tmp/bench_k/trials\" \"$tmp/bench_k2/trials\""
+expect bench_json       0 '^\{"campaign":"table_2_6","event":"result","outcome":"done","outputs":.*"total":10\}$' -- bash -c "\"$lamrun\" bench examples/campaigns/table_2_6.act --trials 1 --backend kinematic --json --out \"$tmp/bench_json\" 2>/dev/null | tail -1"
+expect bench_json_only  0 "^0$" -- bash -c "\"$lamrun\" bench examples/campaigns/table_2_6.act --trials 1 --backend kinematic --json --out \"$tmp/bench_json2\" 2>/dev/null | grep -vc '^{.*}$'"
 expect bench_no_campaign 2 "poke.act has no campaign; write one" -- "$lamrun" bench examples/benchmarks/poke.act
 expect bench_unknown    2 "has no campaign 'table26' \(did you mean 'table_2_6'\?\)" -- "$lamrun" bench examples/campaigns/table_2_6.act table26
 

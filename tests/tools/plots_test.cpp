@@ -130,7 +130,7 @@ TEST(Plots, EverySeriesHasALegendAboveItsPanel) {
   tinyxml2::XMLDocument doc;
   ASSERT_EQ(doc.Parse(plots::timeline_svg(trace, result).c_str()), tinyxml2::XML_SUCCESS);
   const auto position = texts(by_id(doc.RootElement(), "legend_position"));
-  EXPECT_EQ(position, (std::vector<std::string>{"x", "y", "z", "goal of the running move (x, y, z)"}));
+  EXPECT_EQ(position, (std::vector<std::string>{"x", "y", "z", "target of the running move (x, y, z)"}));
   const auto tactile = texts(by_id(doc.RootElement(), "legend_tactile"));
   ASSERT_EQ(tactile.size(), 6u);
   EXPECT_EQ(tactile[5], "pad 5");

@@ -464,7 +464,8 @@ int bench(const fs::path& file_arg, const CommonOptions& options_arg, const RunO
     const double rate = wall > 0 ? finished / wall : 0.0;
     const double eta = rate > 0 ? (runs.size() - finished) / rate : -1;
     if (run_options.json) {
-      nlohmann::json j{{"done", finished}, {"total", runs.size()}, {"successes", successes}, {"trials_per_s", rate}};
+      nlohmann::json j{{"event", "progress"}, {"done", finished}, {"total", runs.size()}, {"successes", successes},
+                       {"trials_per_s", rate}};
       if (eta >= 0) j["eta_s"] = eta;
       std::cout << j.dump() << std::endl;
       return;
@@ -528,9 +529,21 @@ int bench(const fs::path& file_arg, const CommonOptions& options_arg, const RunO
   std::ofstream(out / "affordances.json") << affordances.dump(2) << "\n";
   write_markdown(out, results, affordances);
   std::ofstream(out / "summary.svg") << summary_svg(results);
+  // With --json, stdout holds only JSON lines: the result last, the summary on stderr.
   if (!options.quiet)
-    std::cout << fmt::format("\n{}: {} of {} trials succeeded in {:.1f} s{}. Output: {}\n", campaign.name, successes,
-                             runs.size(), wall, g_bench_stop ? " (interrupted)" : "", out.string());
+    (run_options.json ? std::cerr : std::cout)
+        << fmt::format("\n{}: {} of {} trials succeeded in {:.1f} s{}. Output: {}\n", campaign.name, successes,
+                       runs.size(), wall, g_bench_stop ? " (interrupted)" : "", out.string());
+  if (run_options.json)
+    std::cout << nlohmann::json{{"event", "result"},
+                                {"campaign", campaign.name},
+                                {"outcome", g_bench_stop ? "interrupted" : "done"},
+                                {"successes", successes},
+                                {"total", runs.size()},
+                                {"outputs", {{"dir", out.string()}, {"results", (out / "results.json").string()},
+                                             {"summary", (out / "summary.md").string()}}}}
+                     .dump()
+              << std::endl;
   return g_bench_stop ? 130 : 0;
 }
 

@@ -282,7 +282,7 @@ std::string timeline_svg(const Trace& trace, const TaskResult& result) {
   frame(svg, position, "end effector", "m");
   legend(svg, "position", position.top - 8,
          {{Key::Mark::line, "#d62728", "x"}, {Key::Mark::line, "#2ca02c", "y"}, {Key::Mark::line, "#1f77b4", "z"},
-          {Key::Mark::circle, "#333", "goal of the running move (x, y, z)"}});
+          {Key::Mark::circle, "#333", "target of the running move (x, y, z)"}});
   line(svg, s, ax, position, "ee_x", "#d62728", [](const TraceSample& x) { return x.ee.position.x(); });
   line(svg, s, ax, position, "ee_y", "#2ca02c", [](const TraceSample& x) { return x.ee.position.y(); });
   line(svg, s, ax, position, "ee_z", "#1f77b4", [](const TraceSample& x) { return x.ee.position.z(); });
