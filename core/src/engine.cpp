@@ -152,6 +152,7 @@ void ActionExecutor::tick(double dt) {
           if (column_entered_[column_] == std::string::npos) column_entered_[column_] = observed_.samples.size() - 1;
           world_.enter_column(static_cast<int>(column_) + 1);
           settle_left_ = config_.settle_time;
+          world_.start_settling();
           primitive_running_ = status.kind == PrimitiveStatus::Kind::running;
           if (!primitive_running_) world_.stop_primitive();
           state_ = EngineState::Settle;
@@ -246,6 +247,7 @@ void ActionExecutor::tick(double dt) {
         settle_left_ = config_.settle_time;
         settle_step_ = action_.steps.size();  // resumed at the end: nothing more to run
         world_.enter_column(static_cast<int>(c) + 1);
+        if (last && config_.settle_time > 0) world_.start_settling();
         return;
       }
       observe(u);

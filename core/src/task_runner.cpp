@@ -64,7 +64,8 @@ TaskResult run_task(const RunInputs& in, Backend& backend, const PrimitiveFactor
         break;
       }
       if (backend.time() - r.t_start > settings.action_time_limit) break;
-      if (engine.state() == EngineState::SelectPrimitive || engine.state() == EngineState::ExecutePrimitive)
+      if (engine.state() == EngineState::SelectPrimitive || engine.state() == EngineState::ExecutePrimitive ||
+          engine.state() == EngineState::Settle)
         faults.apply_due(i + 1, engine.current_column(), backend.time());
       faults.apply_due(0, 0, backend.time());  // timed faults
       engine.tick(settings.dt);

@@ -181,7 +181,7 @@ expect bench_trial_dir  0 '"task": "trial"' -- cat "$tmp/bench/trials/c03-t001/r
 expect bench_rerun      0 "trial: success" -- "$lamrun" --out "$tmp/rerun" "$tmp/bench/trials/c03-t001/trial.act"
 expect bench_same_draw  0 "^$" -- bash -c "\"$lamrun\" bench examples/campaigns/table_2_6.act --trials 1 --backend kinematic -q --out \"$tmp/bench_k2\" && diff -r --exclude='*.json' --exclude='*.csv' --exclude='*.svg' --exclude='*.html' --exclude='log.txt' --exclude='*.md' \"$tmp/bench_k/trials\" \"$tmp/bench_k2/trials\""
 expect bench_json       0 '^\{"campaign":"table_2_6","event":"result","outcome":"done","outputs":.*"total":10\}$' -- bash -c "\"$lamrun\" bench examples/campaigns/table_2_6.act --trials 1 --backend kinematic --json --out \"$tmp/bench_json\" 2>/dev/null | tail -1"
-expect bench_json_only  0 "^0$" -- bash -c "\"$lamrun\" bench examples/campaigns/table_2_6.act --trials 1 --backend kinematic --json --out \"$tmp/bench_json2\" 2>/dev/null | grep -vc '^{.*}$'"
+expect bench_json_only  0 "^0$" -- bash -c "\"$lamrun\" bench examples/campaigns/table_2_6.act --trials 1 --backend kinematic --json --out \"$tmp/bench_json2\" 2>/dev/null | grep -v '^{.*}$' | wc -l"
 expect bench_no_campaign 2 "poke.act has no campaign; write one" -- "$lamrun" bench examples/benchmarks/poke.act
 expect bench_unknown    2 "has no campaign 'table26' \(did you mean 'table_2_6'\?\)" -- "$lamrun" bench examples/campaigns/table_2_6.act table26
 
@@ -229,6 +229,12 @@ expect json_summary_on_stderr 0 "t: success in" -- bash -c "\"$lamrun\" --json -
 expect run_png          0 "^ok$" -- bash -c "\"$lamrun\" --quiet --png --backend kinematic --out \"$tmp/png\" \"$tmp/ok.act\" && for f in timeline trajectory; do [[ \$(head -c 4 \"$tmp/png/\$f.png\" | tail -c 3) == PNG ]] || exit 1; done && echo ok"
 expect plot_png         0 "^ok$" -- bash -c "rm \"$tmp/png/\"*.png && \"$lamrun\" plot \"$tmp/png\" && test -s \"$tmp/png/timeline.png\" && test -s \"$tmp/png/trajectory.png\" && echo ok"
 expect plot_no_run_dir  2 "lamrun plot: $tmp has no timeline.svg or trajectory.svg" -- "$lamrun" plot "$tmp"
+# A released object that rolls off is not a success: the orange set on the apple's crest stays
+# there; nudged by 1 cm as the hand lets go, it rolls off onto the table within the settling time.
+printf 'import "std.act"\nscene s {\n  robot lwr_sdh\n  object orange1 : orange at (0.45, -0.15)\n  object apple1 : red_apple at (0.5, 0.1)\n}\ntask t in s {\n  put_on_top(main = orange1, primary = table, secondary = apple1)\n}\n' > "$tmp/balanced.act"
+expect run_balanced     0 "t: success in" -- "$lamrun" --out "$tmp/balanced" "$tmp/balanced.act"
+printf 'import "std.act"\nscene s {\n  robot lwr_sdh\n  object orange1 : orange at (0.45, -0.15)\n  object apple1 : red_apple at (0.5, 0.1)\n}\ntask t in s {\n  put_on_top(main = orange1, primary = table, secondary = apple1)\n  fault when action 1 column 5 : move(orange1, by = (0, 1 cm, 0))\n}\n' > "$tmp/rolls_off.act"
+expect run_rolls_off    1 "the end state did not hold: within 0.5 s of reaching column 5, relation 'main, primary' became T \(column 5 expects N\)" -- "$lamrun" --out "$tmp/rolls_off" "$tmp/rolls_off.act"
 expect help_own_options 0 "^ok$" -- bash -c "\"$lamrun\" check --help | grep -q -- --backend && echo leaked || echo ok"
 expect help_list_options 0 "^ok$" -- bash -c "\"$lamrun\" list --help | grep -q -- '--seed\|--out\|--quiet' && echo leaked || echo ok"
 expect help_backend_name 0 "--backend NAME +the world a run acts in: ode, or kinematic for fast dry runs \(default: ode\)" -- "$lamrun" --help

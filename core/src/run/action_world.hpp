@@ -33,6 +33,7 @@ class ActionWorld : public ExecutionWorld {
   void reperceive() override;
   void enter_column(int column) override;
   void idle(double dt) override { advance(dt); }
+  void start_settling() override { monitor_.also_by_vision(true); }
   std::string explain(std::size_t row) const override;
 
   /// What the arm is doing: the running primitive, "(recovery)", "(retract)", or nothing.

@@ -80,7 +80,13 @@ void RelationMonitor::update(const std::vector<PerceivedObject>& now, const Perc
       input.manip_a = hand_relation(r.a);
       input.manip_b = hand_relation(r.b);
     }
-    relations_[i] = apply_rules(relations_[i], pair_rules_[i], input, d_);
+    if (vision_too_ && r.a != kHand && !pair_rules_[i].empty()) {
+      std::vector<int> rules = pair_rules_[i];
+      rules.insert(rules.end(), {8, 9});
+      relations_[i] = apply_rules(relations_[i], rules, input, d_);
+    } else {
+      relations_[i] = apply_rules(relations_[i], pair_rules_[i], input, d_);
+    }
   }
 }
 

@@ -43,6 +43,9 @@ class RelationMonitor {
   void update(const std::vector<PerceivedObject>& now, const Perception& perception, const Eigen::Vector3d& ee,
               const SensorFlags& flags);
 
+  /// Judge relations between objects by vision (rules 8 and 9) as well as by their own rules.
+  void also_by_vision(bool on) { vision_too_ = on; }
+
   const std::vector<Rel>& relations() const { return relations_; }
   const std::vector<Row>& rows() const { return rows_; }
   const RuleThresholds& thresholds() const { return d_; }
@@ -54,6 +57,7 @@ class RelationMonitor {
   std::vector<Row> rows_;
   std::vector<std::vector<int>> pair_rules_;  ///< per row: the rules of every row of its object pair
   std::vector<Rel> relations_;
+  bool vision_too_ = false;
 };
 
 }  // namespace lam::run

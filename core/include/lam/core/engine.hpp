@@ -67,6 +67,10 @@ class ExecutionWorld {
   virtual void enter_column(int column) { (void)column; }
   /// Advances the world by dt with no primitive running (the robot holds still).
   virtual void idle(double dt) { (void)dt; }
+  /// The end state is being watched from now on: relations between objects are judged by vision
+  /// as well as by the action's rules (a rule that only detects touching would never see a
+  /// released object roll off).
+  virtual void start_settling() {}
   /// Why row `row`'s relation is not what a column expects, in words naming the objects (an
   /// object not seen, one that rests on nothing or fell off the table); "" when nothing is known.
   virtual std::string explain(std::size_t row) const {
