@@ -32,6 +32,10 @@ class OdeVision final : public Perception {
       if ((o.body || !o.particles.empty()) && w_.position_noise > 0)
         p.position += w_.position_noise * Eigen::Vector3d(noise(w_.rng), noise(w_.rng), noise(w_.rng));
       if (o.handle && o.body) p.handle = body_pose(o.body) * *o.handle;
+      if (o.vessel && o.body && body_pose(o.body).linear()(2, 2) > 0.9) {  // standing, open side up
+        p.floor = lo.z() + o.wall;
+        p.opening = o.inner_radius;
+      }
       if (o.elongated && o.body) {
         // The yaw of the major axis (thesis 2.1.2.1).
         const Eigen::Vector3d major = body_pose(o.body).linear() * Eigen::Vector3d::UnitX();

@@ -28,7 +28,7 @@ std::optional<Frame> object_frame(const PerceivedObject& o, std::string_view nam
   f.heading = own_heading(o);
   f.origin = o.position;
   if (name == "center") return f;
-  if (name == "top") {
+  if (name == "top" || name == "rest") {  // rest: the floor of a vessel is arm_move's choice
     f.origin.z() = o.top;
     return f;
   }
@@ -49,7 +49,7 @@ std::optional<Frame> object_frame(const PerceivedObject& o, std::string_view nam
 }
 
 std::vector<std::string> frame_names(const PerceivedObject& o, const std::optional<DeclaredFrame>& declared) {
-  std::vector<std::string> out = {"center", "top", "bottom"};
+  std::vector<std::string> out = {"center", "top", "bottom", "rest"};
   if (o.handle) out.insert(out.end(), {"handle", "head"});
   if (declared) out.push_back(declared->name);
   return out;

@@ -35,7 +35,8 @@ ResolvedGoal resolve_goal(const GoalRequest& r) {
   }
   // Which point of the held object goes to the target (its lowest onto a `top` surface): the
   // hand aims its centre that high above the target point.
-  const std::string held_point = r.held_point.value_or(r.from == "top" ? "bottom" : "center");
+  const bool onto = r.from == "top" || r.from == "rest";
+  const std::string held_point = r.held_point.value_or(onto ? "bottom" : "center");
   const double held_above = held && held_point == "bottom" ? held->position.z() - bottom_of(*held) : 0.0;
   std::optional<Frame> frame;
   if (r.target == Target::object) {
@@ -46,9 +47,13 @@ ResolvedGoal resolve_goal(const GoalRequest& r) {
                               fmt::join(frame_names(*r.object, r.declared), ", "));
       return out;
     }
+    // Put onto an open vessel, what fits through its opening comes to rest on its floor.
+    if (r.from == "rest" && r.object->floor && held &&
+        std::hypot(held->extent.x(), held->extent.y()) <= r.object->opening)
+      frame->origin.z() = *r.object->floor;
     point = frame->origin;
     point.z() += held_above;
-  } else if (r.from == "top") {
+  } else if (onto) {
     point.z() = top + held_above;
   }
   if (r.over) point = {r.over->position.x(), r.over->position.y(), top};

@@ -131,6 +131,7 @@ PrimitiveCatalog PrimitiveCatalog::standard() {
                       "on a long object (a knife's handle) the hand goes"),
              optional("from", K::symbol, D::none, sym("center"),
                       "the target's frame the move aims at (docs/dsl.md, Frames): center, top, bottom, "
+                      "rest (where a held object put on it comes to rest: an open vessel's floor), "
                       "handle, head, or the frame its class declares; a handle on an object without "
                       "one is its centre"),
              choice("axes", {"world", "own"}, "world",

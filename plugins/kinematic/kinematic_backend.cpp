@@ -165,6 +165,10 @@ class KinematicBackend::Vision : public Perception {
       if (w_.position_noise_ > 0)
         o.position += w_.position_noise_ * Eigen::Vector3d(pos(w_.rng_), pos(w_.rng_), pos(w_.rng_));
       if (b.elongated) o.yaw = b.yaw + (w_.yaw_noise_ > 0 ? w_.yaw_noise_ * pos(w_.rng_) : 0.0);
+      if (b.opens_up()) {
+        o.floor = b.bottom() + b.wall;
+        o.opening = std::min(b.box().x(), b.box().y()) - b.wall;
+      }
       out.push_back(std::move(o));
     }
     return out;

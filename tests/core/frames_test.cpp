@@ -59,7 +59,7 @@ TEST(Frames, ADeclaredFrameTurnsWithTheObject) {
   EXPECT_NEAR(f->origin.x(), 0.45, 1e-12);
   EXPECT_NEAR(f->origin.y(), -0.32, 1e-12);  // 7 cm behind its middle, along its own x
   EXPECT_NEAR(f->origin.z(), 0.006, 1e-12);
-  EXPECT_EQ(frame_names(knife, grip), (std::vector<std::string>{"center", "top", "bottom", "grip"}));
+  EXPECT_EQ(frame_names(knife, grip), (std::vector<std::string>{"center", "top", "bottom", "rest", "grip"}));
 }
 
 }  // namespace

@@ -59,7 +59,7 @@ TEST(GoalResolver, TheFramePlusTheOffsetInWorldOrOwnAxes) {
 TEST(GoalResolver, AFrameTheTargetLacksIsAnErrorNamingItsFrames) {
   GoalRequest r = at_object(box_at("box1", {0.5, 0.0, 0.05}, 0.05));
   r.from = "grip";
-  EXPECT_THAT(resolve_goal(r).error, ::testing::HasSubstr("arm_move(main): box1 has no frame 'grip'; its frames are center, top, bottom"));
+  EXPECT_THAT(resolve_goal(r).error, ::testing::HasSubstr("arm_move(main): box1 has no frame 'grip'; its frames are center, top, bottom, rest"));
   r.from = "handle";  // the older meaning: no handle, its centre
   EXPECT_TRUE(resolve_goal(r).error.empty());
   EXPECT_TRUE(resolve_goal(r).pose.position.isApprox(Eigen::Vector3d(0.5, 0.0, 0.05), kEps));
@@ -74,6 +74,30 @@ TEST(GoalResolver, WhatTheHandHoldsGoesThereByThePointAsked) {
   EXPECT_TRUE(resolve_goal(r).pose.position.isApprox(Eigen::Vector3d(0.6, 0.2, 0.02 + 0.04 + 0.03), kEps));
   r.held_point = "center";  // its centre onto the board's top instead
   EXPECT_TRUE(resolve_goal(r).pose.position.isApprox(Eigen::Vector3d(0.6, 0.2, 0.02 + 0.03), kEps));
+}
+
+TEST(GoalResolver, WhatFitsThroughAVesselsOpeningRestsOnItsFloor) {
+  // A bucket 12 cm tall, its floor 5 mm up, its opening 8.5 cm across from the middle.
+  PerceivedObject bucket = box_at("bucket1", {0.5, 0.1, 0.06}, 0.06);
+  bucket.extent = {0.09, 0.09, 0.06};
+  bucket.floor = 0.005;
+  bucket.opening = 0.085;
+  GoalRequest r = at_object(bucket);
+  PerceivedObject orange = box_at("orange1", r.hand.position - Eigen::Vector3d(0, 0, 0.03), 0.04);
+  orange.extent = {0.04, 0.04, 0.04};
+  r.in_hand = PrimitiveContext::Held{Role::main, orange, r.hand.orientation};
+  r.from = "rest";  // the orange's bottom onto the floor: its centre 4 cm over it, the hand 3 cm more
+  EXPECT_TRUE(resolve_goal(r).pose.position.isApprox(Eigen::Vector3d(0.5, 0.1, 0.005 + 0.04 + 0.03), kEps));
+  r.from = "top";  // the rim
+  EXPECT_TRUE(resolve_goal(r).pose.position.isApprox(Eigen::Vector3d(0.5, 0.1, 0.12 + 0.04 + 0.03), kEps));
+  // What does not fit through the opening rests on the rim; so does anything on a flat object.
+  r.from = "rest";
+  r.in_hand->now.extent = {0.07, 0.07, 0.04};
+  EXPECT_TRUE(resolve_goal(r).pose.position.isApprox(Eigen::Vector3d(0.5, 0.1, 0.12 + 0.04 + 0.03), kEps));
+  GoalRequest flat = at_object(box_at("board1", {0.6, 0.2, 0.01}, 0.01));
+  flat.in_hand = r.in_hand;
+  flat.from = "rest";
+  EXPECT_TRUE(resolve_goal(flat).pose.position.isApprox(Eigen::Vector3d(0.6, 0.2, 0.02 + 0.04 + 0.03), kEps));
 }
 
 TEST(GoalResolver, OverAndAwayFromPlaceTheGoalByTwoObjects) {

@@ -147,7 +147,7 @@ expect check_hand_unknown  1 "unknown setting 'touch' of the hand; it takes urdf
 # Frames (docs/dsl.md): arm_move aims at a frame of its target; a name no shape has and no class
 # declares is refused at the argument; a class's declared frame must be a length vector.
 printf 'import "std.act"\naction nudge {\n  category with_main_support / main_only\n  roles manipulator, main, main_support\n  sec {\n    manipulator, main : N T N\n    main, main_support : T T T\n  }\n  primitives {\n    1: arm_move(main, from = tpo)\n    2: arm_move(free)\n  }\n}\n' > "$tmp/frame_name.act"
-expect check_frame_name  1 "frame_name.act:10:23: error: 'from' must be a frame: center, top, bottom, handle, head, grip, not 'tpo' \(did you mean 'top'\?\)" -- "$lamrun" check "$tmp/frame_name.act"
+expect check_frame_name  1 "frame_name.act:10:23: error: 'from' must be a frame: center, top, bottom, rest, handle, head, grip, not 'tpo' \(did you mean 'top'\?\)" -- "$lamrun" check "$tmp/frame_name.act"
 printf 'import "std.act"\nclass peeler : knife { frame = top(at = (1 cm, 0, 0)) }\nclass ladle : spoon { frame = lip(at = (1 cm, 0)) }\n' > "$tmp/frame_class.act"
 expect check_frame_shape 1 "frame_class.act:2:32: error: frame 'top' is one every shape has" -- "$lamrun" check "$tmp/frame_class.act"
 expect check_frame_at    1 "frame_class.act:3:31: error: frame 'lip' needs at = \(x, y, z\)" -- "$lamrun" check "$tmp/frame_class.act"
@@ -235,6 +235,10 @@ printf 'import "std.act"\nscene s {\n  robot lwr_sdh\n  object orange1 : orange 
 expect run_balanced     0 "t: success in" -- "$lamrun" --out "$tmp/balanced" "$tmp/balanced.act"
 printf 'import "std.act"\nscene s {\n  robot lwr_sdh\n  object orange1 : orange at (0.45, -0.15)\n  object apple1 : red_apple at (0.5, 0.1)\n}\ntask t in s {\n  put_on_top(main = orange1, primary = table, secondary = apple1)\n  fault when action 1 column 5 : move(orange1, by = (0, 1 cm, 0))\n}\n' > "$tmp/rolls_off.act"
 expect run_rolls_off    1 "the end state did not hold: within 0.5 s of reaching column 5, relation 'main, primary' became T \(column 5 expects N\)" -- "$lamrun" --out "$tmp/rolls_off" "$tmp/rolls_off.act"
+# Put on top into a vessel: what fits through the bucket's opening is set down on its floor
+# (the frame `rest`), not held in the opening under the rim (thesis Table B.5 no. 3).
+printf 'import "std.act"\nscene s {\n  robot lwr_sdh\n  object orange1 : orange at (0.4442, -0.0790) yaw 3.66 deg\n  object bucket1 : orange_bucket at (0.5287, 0.1684) yaw 7.47 deg\n}\ntask t in s {\n  put_on_top(main = orange1, primary = table, secondary = bucket1)\n}\n' > "$tmp/into_bucket.act"
+expect run_into_bucket  0 "t: success in" -- "$lamrun" --out "$tmp/into_bucket" "$tmp/into_bucket.act"
 expect help_own_options 0 "^ok$" -- bash -c "\"$lamrun\" check --help | grep -q -- --backend && echo leaked || echo ok"
 expect help_list_options 0 "^ok$" -- bash -c "\"$lamrun\" list --help | grep -q -- '--seed\|--out\|--quiet' && echo leaked || echo ok"
 expect help_backend_name 0 "--backend NAME +the world a run acts in: ode, or kinematic for fast dry runs \(default: ode\)" -- "$lamrun" --help

@@ -33,9 +33,11 @@ struct DeclaredFrame {
 };
 
 /// The frames every object's shape gives it: center, top (the middle of its top), bottom (the
-/// middle of its lowest point), and for an object with a handle, handle (the handle's middle) and
-/// head (what the handle holds: the object's centre).
-inline const std::vector<std::string> kShapeFrames = {"center", "top", "bottom", "handle", "head"};
+/// middle of its lowest point), rest (where an object put on it comes to rest: its top, or an
+/// open vessel's inner floor; arm_move takes the floor when what the hand holds fits through the
+/// opening), and for an object with a handle, handle (the handle's middle) and head (what the
+/// handle holds: the object's centre).
+inline const std::vector<std::string> kShapeFrames = {"center", "top", "bottom", "rest", "handle", "head"};
 
 /// Which way an object's own x axis points about the vertical: from its handle to its head, else
 /// along its major axis; 0 when it has neither.

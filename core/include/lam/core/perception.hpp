@@ -21,6 +21,9 @@ struct PerceivedObject {
   std::optional<double> bottom;                         ///< height of its lowest point (else as far below as top is above)
   Eigen::Vector3d extent = Eigen::Vector3d::Zero();     ///< half sizes of its axis-aligned bounding box
   std::optional<Eigen::Vector3d> handle;                ///< the middle of its handle, if it has one
+  /// An open vessel's inner floor: its height, and the half width of the opening above it.
+  std::optional<double> floor;
+  double opening = 0.0;
 };
 
 class BOOST_SYMBOL_VISIBLE Perception : public Component {
