@@ -690,13 +690,21 @@ class Lowerer {
     p_.tasks.push_back(std::move(task));
   }
 
+  /// The robot a task in `scene` runs on: --robot when it is declared, else the scene's; nullptr
+  /// when neither names a declared robot.
+  const RobotDecl* task_robot(const Scene& scene) const {
+    const std::string name = !robot_override_.empty() && p_.robots.count(robot_override_) ? robot_override_
+                                                                                             : scene.robot.value_or("");
+    auto it = p_.robots.find(name);
+    return it == p_.robots.end() ? nullptr : &it->second;
+  }
+
   /// The objects an invocation binds, and its goal, must be on the table and within the reach of
   /// the robot the task runs on: an error at the object (once per robot), or at the goal.
   void check_reach(ErrorHandler& h, const ast::Invocation& inv, const Invocation& bound, const Scene& scene) {
-    const std::string robot_name = !robot_override_.empty() ? robot_override_ : scene.robot.value_or("");
-    auto decl = p_.robots.find(robot_name);
-    if (decl == p_.robots.end()) return;
-    const RobotDecl robot = decl->second.placed_at(scene.robot_at);
+    const RobotDecl* decl = task_robot(scene);
+    if (!decl) return;
+    const RobotDecl robot = decl->placed_at(scene.robot_at);
     for (const auto& [role, name] : bound.roles) {
       const SceneObject* o = scene.find(name);
       if (!o || name == "table" || o->at.size() < 2) continue;
@@ -815,9 +823,9 @@ class Lowerer {
   /// hand_preshape() the `grasp` of the class of the object the hand takes.
   void check_preshapes(ErrorHandler& h, const ast::Invocation& inv, const ActionDef& action, const Scene& scene,
                        const Invocation& bound) {
-    const std::string robot_name = !robot_override_.empty() && p_.robots.count(robot_override_) ? robot_override_ : scene.robot.value_or("");
-    if (robot_name.empty()) return;
-    const RobotDecl& robot = p_.robots.at(robot_name);
+    const RobotDecl* decl = task_robot(scene);
+    if (!decl) return;
+    const RobotDecl& robot = *decl;
     const std::vector<std::string> shapes = robot.preshapes();
     std::set<std::string> reported;
     auto require = [&](const std::string& shape, const std::string& why) {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 #include <stdexcept>
 
@@ -235,6 +236,7 @@ std::string timeline_svg(const Trace& trace, const TaskResult& result) {
 
   // Recoveries: the stretches the arm spent recovering, across every panel.
   int recovery = 0;
+  std::map<int, int> recoveries_seen;  // per action: its recoveries drawn so far
   for (std::size_t i = 0; i < s.size();) {
     if (s[i].primitive != "(recovery)") {
       ++i;
@@ -243,9 +245,7 @@ std::string timeline_svg(const Trace& trace, const TaskResult& result) {
     std::size_t j = i;
     while (j + 1 < s.size() && s[j + 1].primitive == "(recovery)") ++j;
     std::string cause;
-    int nth = 0;  // which recovery of its action this is
-    for (std::size_t k = 0; k < i; ++k)
-      if (s[k].action == s[i].action && s[k].primitive == "(recovery)" && (k == 0 || s[k - 1].primitive != "(recovery)")) ++nth;
+    const int nth = recoveries_seen[s[i].action]++;  // which recovery of its action this is
     for (const ActionResult& a : result.actions)
       if (a.index == s[i].action && nth < static_cast<int>(a.recoveries.size())) cause = a.recoveries[nth].cause;
     svg += fmt::format(R"(<rect id="recovery_{}" x="{:.1f}" y="{:.0f}" width="{:.1f}" height="{:.0f}" fill="{}" opacity="0.25"><title>recovery: {}</title></rect>)"

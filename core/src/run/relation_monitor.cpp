@@ -29,7 +29,10 @@ RelationMonitor::RelationMonitor(const ActionDef& action, const std::map<Role, s
       const RowRules* own = action.rules_for(o.pair);
       if (same && own) rules.insert(rules.end(), own->rules.begin(), own->rules.end());
     }
+    std::vector<int> with_vision = rules;
+    with_vision.insert(with_vision.end(), {8, 9});
     pair_rules_.push_back(std::move(rules));
+    pair_rules_with_vision_.push_back(std::move(with_vision));
   }
 }
 
@@ -80,13 +83,8 @@ void RelationMonitor::update(const std::vector<PerceivedObject>& now, const Perc
       input.manip_a = hand_relation(r.a);
       input.manip_b = hand_relation(r.b);
     }
-    if (vision_too_ && r.a != kHand && !pair_rules_[i].empty()) {
-      std::vector<int> rules = pair_rules_[i];
-      rules.insert(rules.end(), {8, 9});
-      relations_[i] = apply_rules(relations_[i], rules, input, d_);
-    } else {
-      relations_[i] = apply_rules(relations_[i], pair_rules_[i], input, d_);
-    }
+    const bool by_vision_too = vision_too_ && r.a != kHand && !pair_rules_[i].empty();
+    relations_[i] = apply_rules(relations_[i], by_vision_too ? pair_rules_with_vision_[i] : pair_rules_[i], input, d_);
   }
 }
 

@@ -56,6 +56,7 @@ class RelationMonitor {
   RuleThresholds d_;
   std::vector<Row> rows_;
   std::vector<std::vector<int>> pair_rules_;  ///< per row: the rules of every row of its object pair
+  std::vector<std::vector<int>> pair_rules_with_vision_;  ///< the same and rules 8, 9: while settling
   std::vector<Rel> relations_;
   bool vision_too_ = false;
 };
