@@ -68,6 +68,46 @@ class OdeHand final : public HandDriver {
   }
   std::vector<double> tactile() const override { return w_.tactile ? w_.pad_force : std::vector<double>{}; }
   std::vector<int> pad_fingers() const override { return w_.tactile ? w_.pad_fingers : std::vector<int>{}; }
+  std::optional<FingerReach> finger_reach() const override {
+    // The fingers' collision shapes as they are now, their corners measured from the grasp axis.
+    const Eigen::Vector3d centre = w_.tcp.position, axis = w_.tcp.orientation * Eigen::Vector3d::UnitZ();
+    const dBodyID palm = w_.palm_group >= 0 ? w_.groups[w_.palm_group].body : nullptr;
+    FingerReach reach{0.0, -1e9};
+    bool any = false;
+    for (dGeomID g : w_.robot_geoms) {
+      const auto* info = static_cast<const World::GeomInfo*>(dGeomGetData(g));
+      if (!info || !info->hand || dGeomGetBody(g) == palm) continue;
+      const Eigen::Vector3d at = vec(dGeomGetPosition(g));
+      const Eigen::Matrix3d turn = rotation(dGeomGetRotation(g));
+      Eigen::Vector3d half = Eigen::Vector3d::Zero();
+      double round = 0.0;  // spheres and cylinders: their radius beyond the corners
+      switch (dGeomGetClass(g)) {
+        case dBoxClass: {
+          dVector3 l;
+          dGeomBoxGetLengths(g, l);
+          half = vec(l) / 2;
+          break;
+        }
+        case dCylinderClass: {
+          dReal r = 0, len = 0;
+          dGeomCylinderGetParams(g, &r, &len);
+          half = {0, 0, len / 2};
+          round = r;
+          break;
+        }
+        case dSphereClass: round = dGeomSphereGetRadius(g); break;
+        default: continue;
+      }
+      for (int c = 0; c < 8; ++c) {
+        const Eigen::Vector3d corner(c & 1 ? half.x() : -half.x(), c & 2 ? half.y() : -half.y(), c & 4 ? half.z() : -half.z());
+        const Eigen::Vector3d d = at + turn * corner - centre;
+        reach.out = std::max(reach.out, (d - d.dot(axis) * axis).norm() + round);
+        reach.down = std::max(reach.down, d.dot(axis) + round);
+      }
+      any = true;
+    }
+    return any ? std::optional<FingerReach>(reach) : std::nullopt;
+  }
 
  private:
   World& w_;

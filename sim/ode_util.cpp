@@ -44,12 +44,10 @@ double geom_gap(dGeomID a, dGeomID b) {
   auto box = [](dGeomID g) {
     Box out;
     const dReal* p = dGeomGetPosition(g);
-    const dReal* m = dGeomGetRotation(g);  // row-major 3 × 4
     dVector3 size;
     dGeomBoxGetLengths(g, size);
     out.c = Eigen::Vector3d(p[0], p[1], p[2]);
-    for (int row = 0; row < 3; ++row)
-      for (int col = 0; col < 3; ++col) out.r(row, col) = m[4 * row + col];
+    out.r = rotation(dGeomGetRotation(g));
     out.h = Eigen::Vector3d(size[0], size[1], size[2]) / 2;
     return out;
   };

@@ -15,6 +15,13 @@ namespace lam::sim {
 /// dInitODE2, once per process.
 void init_ode();
 inline Eigen::Vector3d vec(const dReal* v) { return {v[0], v[1], v[2]}; }
+/// ODE's rotation (row-major 3 × 4, as dGeomGetRotation gives it) as a matrix.
+inline Eigen::Matrix3d rotation(const dReal* m) {
+  Eigen::Matrix3d r;
+  for (int row = 0; row < 3; ++row)
+    for (int col = 0; col < 3; ++col) r(row, col) = m[4 * row + col];
+  return r;
+}
 /// A geom's rotation (`offset`: relative to its body).
 void set_rotation(dGeomID g, const Eigen::Matrix3d& r, bool offset);
 /// A body's pose, at rest.

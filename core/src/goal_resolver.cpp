@@ -76,6 +76,9 @@ ResolvedGoal resolve_goal(const GoalRequest& r) {
   // that far above the object's bottom, so that the fingertips clear what it lies on.
   if (!r.in_hand && r.target == Target::object && !r.initial && r.object_now && r.grasp_height)
     point.z() = std::max(point.z(), r.object_now->position.z() - (r.object_now->top - r.object_now->position.z()) + *r.grasp_height);
+  // Fingers narrowed to fit into a vessel reach deeper than the preshape's: the grasp centre rises
+  // by as much, so that they close where the preshape's would (at an orange's equator, not under it).
+  if (!r.in_hand && r.target == Target::object) point.z() += r.fingers_deeper;
 
   motion::Pose goal = r.hand;
   // The object in the hand taken back to where it was goes back as it was, turned as when taken.

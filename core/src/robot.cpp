@@ -85,12 +85,23 @@ const Call* preshape_call(const RobotDecl& r, std::string_view name) {
 }
 }  // namespace
 
-std::vector<double> RobotDecl::preshape_closing(std::string_view name) const {
-  const Call* c = preshape_call(*this, name);
-  const Value* close = c ? c->arg("close") : nullptr;
+namespace {
+std::vector<double> preshape_vector(const RobotDecl& r, std::string_view name, std::string_view arg) {
+  const Call* c = preshape_call(r, name);
+  const Value* v = c ? c->arg(arg) : nullptr;
   std::vector<double> out;
-  if (close && close->vector())
-    for (const Quantity& x : close->vector()->elements) out.push_back(x.value);
+  if (v && v->vector())
+    for (const Quantity& x : v->vector()->elements) out.push_back(x.value);
+  return out;
+}
+}  // namespace
+
+std::vector<double> RobotDecl::preshape_closing(std::string_view name) const { return preshape_vector(*this, name, "close"); }
+
+std::vector<double> RobotDecl::narrowing(std::string_view name, std::size_t joints) const {
+  std::vector<double> out = preshape_vector(*this, name, "narrow");
+  if (out.empty()) return closing(name, joints);
+  out.resize(joints, 0.0);
   return out;
 }
 

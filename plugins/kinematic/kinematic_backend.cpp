@@ -161,7 +161,7 @@ class KinematicBackend::Vision : public Perception {
     std::vector<PerceivedObject> out;
     std::normal_distribution<double> pos(0.0, 1.0);
     for (const Body& b : w_.bodies_) {
-      PerceivedObject o{b.name, b.position, std::nullopt, b.top(), b.bottom(), b.extent(), b.handle_position()};
+      PerceivedObject o{b.name, b.position, std::nullopt, b.top(), b.bottom(), b.extent(), b.handle_position(), std::nullopt, 0.0};
       if (w_.position_noise_ > 0)
         o.position += w_.position_noise_ * Eigen::Vector3d(pos(w_.rng_), pos(w_.rng_), pos(w_.rng_));
       if (b.elongated) o.yaw = b.yaw + (w_.yaw_noise_ > 0 ? w_.yaw_noise_ * pos(w_.rng_) : 0.0);

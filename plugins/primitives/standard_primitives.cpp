@@ -1,5 +1,6 @@
 #include "standard_primitives.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -139,6 +140,7 @@ class ArmMove : public Primitive {
     if (const Value* heading = arg(call, "heading"); heading && heading->quantity()) r.heading = heading->quantity()->value;
     if (const double extra = number(call, "yaw", 0.0); extra != 0.0) r.yaw = extra;
     if (robot) r.grasp_height = robot->preshape_height(ctx.preshape_in_use());
+    r.fingers_deeper = ctx.preshape_deeper();
     const ResolvedGoal resolved = resolve_goal(r);
     if (!resolved.error.empty()) {
       error_ = resolved.error;
@@ -295,6 +297,32 @@ class ArmExert : public Primitive {
   double duration_ = 0.0, t_ = 0.0;
 };
 
+/// How far the fingers may reach out from the grasp axis to go down into an open vessel the
+/// handled object lies in (an object of the action's that has a floor): the opening's half width,
+/// less how far the object lies off the vessel's axis and a clearance. Nothing when it lies in none.
+struct RoomInVessel {
+  double room = 0.0;
+  std::string vessel, object;
+};
+std::optional<RoomInVessel> room_in_vessel(const PrimitiveContext& ctx) {
+  constexpr double kClearance = 0.005;  // m
+  const PerceivedObject* o = ctx.object(ctx.handled(), false);
+  if (!o) return std::nullopt;
+  std::optional<RoomInVessel> tightest;
+  for (Role role : kAllRoles) {
+    const PerceivedObject* v = ctx.object(role, false);
+    if (!v || !v->floor || v->name == o->name) continue;
+    const double off = (o->position - v->position).head<2>().norm();
+    if (off >= v->opening || bottom_of(*o) >= v->top) continue;  // not in it
+    const double room = v->opening - off - kClearance;
+    if (!tightest || room < tightest->room) tightest = RoomInVessel{room, v->name, o->name};
+  }
+  return tightest;
+}
+
+/// Puts the hand in a preshape. When what it is to take lies in an open vessel, the fingers then
+/// narrow from the preshape, the way the robot says it narrows (else as it closes), until they
+/// fit through the opening: a hand opened wider than the vessel would come down on its rim.
 class HandPreshape : public Primitive {
  public:
   void start(const PrimitiveCall& call, PrimitiveContext& ctx) override {
@@ -304,23 +332,73 @@ class HandPreshape : public Primitive {
     if (error_.empty()) {
       ctx.hand().command_positions(q_, 1.0);
       ctx.use_preshape(shape);
+      if (ctx.robot()) narrowing_dir_ = ctx.robot()->narrowing(shape, q_.size());
     }
     t_ = 0.0;
+    narrowed_ = 0.0;
+    narrowing_ = false;
   }
   PrimitiveStatus tick(PrimitiveContext& ctx, double dt) override {
     if (!error_.empty()) return PrimitiveStatus::failed(error_);
     t_ += dt;
+    if (narrowing_) return narrow(ctx, dt);
     const auto q = ctx.hand().positions();
     double worst = 0.0;
     for (std::size_t j = 0; j < q.size() && j < q_.size(); ++j) worst = std::max(worst, std::abs(q[j] - q_[j]));
-    return worst < 0.01 || t_ > 4.0 ? PrimitiveStatus::done() : PrimitiveStatus::running();
+    if (worst >= 0.01 && t_ <= 4.0) return PrimitiveStatus::running();
+    room_ = room_in_vessel(ctx);
+    const std::optional<HandDriver::FingerReach> reach = ctx.hand().finger_reach();
+    if (!room_ || !reach || reach->out <= room_->room || narrowing_dir_.empty()) return PrimitiveStatus::done();
+    preshape_down_ = reach->down;
+    narrowing_ = true;
+    return PrimitiveStatus::running();
   }
   void stop(PrimitiveContext& ctx) override { ctx.hand().command_positions(ctx.hand().positions(), 1.0); }
 
  private:
-  std::vector<double> q_;
+  /// One step of closing from the preshape: at 0.5 rad/s (a sliding finger: 5 cm/s), until the
+  /// fingers fit or every joint is at its limit.
+  PrimitiveStatus narrow(PrimitiveContext& ctx, double dt) {
+    const std::optional<HandDriver::FingerReach> reach = ctx.hand().finger_reach();
+    if (!reach || reach->out <= room_->room) return finish(ctx, reach);
+    if (t_ > 10.0) return too_wide(ctx, *reach);
+    narrowed_ += dt;
+    const std::vector<HandJoint> joints = ctx.hand().joints();
+    std::vector<double> q = q_;
+    bool moves = false;
+    for (std::size_t j = 0; j < q.size() && j < joints.size() && j < narrowing_dir_.size(); ++j) {
+      const double speed = joints[j].kind == HandJoint::Kind::revolute ? 0.5 : 0.05;
+      const double lo = std::min(joints[j].lower, joints[j].upper), hi = std::max(joints[j].lower, joints[j].upper);
+      const double to = std::clamp(q_[j] + narrowing_dir_[j] * speed * narrowed_, lo, hi);
+      moves = moves || (narrowing_dir_[j] != 0.0 && to != q[j] && (to > lo && to < hi));
+      q[j] = to;
+    }
+    if (!moves) return too_wide(ctx, *reach);
+    ctx.hand().command_positions(q, 1.0);
+    return PrimitiveStatus::running();
+  }
+
+  PrimitiveStatus finish(PrimitiveContext& ctx, const std::optional<HandDriver::FingerReach>& reach) {
+    ctx.hand().command_positions(ctx.hand().positions(), 1.0);  // where they fit, not where the last step aimed
+    if (reach) ctx.use_preshape(ctx.preshape_in_use(), std::max(0.0, reach->down - preshape_down_));
+    return PrimitiveStatus::done();
+  }
+
+  /// Narrowed as far as it goes, the hand would still come down on the rim: trying again cannot
+  /// change that.
+  PrimitiveStatus too_wide(PrimitiveContext& ctx, const HandDriver::FingerReach& reach) {
+    ctx.hand().command_positions(ctx.hand().positions(), 1.0);
+    return PrimitiveStatus::impossible(fmt::format(
+        "hand_preshape({}): the fingers do not fit into {} to take {}: narrowed as far as they go, they reach "
+        "{:.1f} cm from the grasp axis, and the opening leaves {:.1f} cm",
+        ctx.preshape_in_use(), room_->vessel, room_->object, reach.out * 100, room_->room * 100));
+  }
+
+  std::vector<double> q_, narrowing_dir_;  ///< the preshape, and how it narrows
   std::string error_;
-  double t_ = 0.0;
+  double t_ = 0.0, narrowed_ = 0.0, preshape_down_ = 0.0;
+  bool narrowing_ = false;
+  std::optional<RoomInVessel> room_;
 };
 
 /// Closes (grasp) or opens (release) the fingers by velocity until the sensors say so. Each joint
@@ -343,6 +421,7 @@ class HandMove : public Primitive {
     start_ = ctx.hand().positions();
     t_ = 0.0;
     holding_ = false;
+    room_ = close_ ? std::nullopt : room_in_vessel(ctx);
   }
   PrimitiveStatus tick(PrimitiveContext& ctx, double dt) override {
     t_ += dt;
@@ -360,6 +439,11 @@ class HandMove : public Primitive {
     const bool leads = lead_ >= 0 && static_cast<std::size_t>(lead_) < q.size() && static_cast<std::size_t>(lead_) < start_.size();
     const double moved = leads ? std::abs(q[lead_] - start_[lead_]) : 0.0;
     if (!close_ && !ctx.grasped() && leads && moved > release_travel(joints_[lead_].kind)) return finish(ctx);
+    // Letting go inside a vessel, the fingers open no wider than its opening: they must come out.
+    if (!close_ && !ctx.grasped() && room_) {
+      const std::optional<HandDriver::FingerReach> reach = ctx.hand().finger_reach();
+      if (reach && reach->out >= room_->room) return finish(ctx);
+    }
     const bool end = leads && at_limit(joints_[lead_], q[lead_], qdot_[lead_]);
     return end || t_ > 5.0 ? finish(ctx) : PrimitiveStatus::running();
   }
@@ -376,6 +460,7 @@ class HandMove : public Primitive {
   int lead_ = -1;
   double t_ = 0.0;
   bool holding_ = false;  ///< closing: stopped where the grasp is felt, until it is confirmed
+  std::optional<RoomInVessel> room_;  ///< opening: the vessel the fingers let go in, if any
 };
 
 }  // namespace

@@ -529,15 +529,55 @@ TEST(OdeContainment, AnAppleInABucketIsNotSeenTouchingTheTable) {
   EXPECT_EQ(vision.support_of("apple"), "bucket");
 }
 
+// The hand knows its own footprint: the SDH-2's open power preshape reaches out about 12.7 cm
+// from the grasp axis (the fingers' outer corners), straight fingers about their roots' 3.8 cm
+// plus their box's half diagonal; spread fingers reach 2 cm less far down than straight ones.
+TEST(OdeHand, KnowsHowFarItsFingersReach) {
+  auto w = world("");
+  sim::OdeBackend& b = w->backend;
+  const RobotDecl& robot = w->program.program.robots.at("lwr_sdh");
+  b.hand().command_positions(robot.preshape("power"), 1.0);
+  run(b, 1.5);
+  const auto power = b.hand().finger_reach();
+  ASSERT_TRUE(power);
+  EXPECT_NEAR(power->out, 0.127, 0.01);
+  b.hand().command_positions(std::vector<double>(7, 0.0), 1.0);
+  run(b, 1.5);
+  const auto straight = b.hand().finger_reach();
+  ASSERT_TRUE(straight);
+  EXPECT_NEAR(straight->out, 0.038 + 0.014, 0.006) << "a finger's root and its box's half diagonal";
+  EXPECT_GT(straight->down, power->down + 0.015) << "straight fingers reach farther down than the spread ones";
+}
+
 // Before, take_down out of the bucket failed at its first column ("relation 'main, secondary'
-// is T"). It now starts and reaches for the cup; the grasp inside the bucket is not yet held
-// (docs/results.md), so this pins the start, not the success.
-TEST(OdeContainment, TakeDownOutOfTheBucketMatchesItsFirstColumn) {
-  auto w = world_with_task("object bucket1 : orange_bucket at (0.52, 0.05)\nobject cup1 : blue_cup at (0.52, 0.05)",
-                           "take_down(main = cup1, primary = bucket1, secondary = table, goal = (0.45, -0.2))");
+// is T"), then at the grasp: the open power preshape (12.7 cm from the grasp axis) came down on
+// the bucket's rim (8.5 cm inside). The hand now narrows into the vessel and takes what is in it,
+// at poses drawn across the workspace.
+TEST(OdeContainment, TakeDownOutOfTheBucketSucceedsAcrossTheWorkspace) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> x(0.42, 0.60), y(-0.22, 0.22);
+  for (const char* what : {"blue_cup", "orange"}) {
+    for (int trial = 0; trial < 2; ++trial) {
+      const double bx = x(rng), by = y(rng);
+      const double gx = bx > 0.5 ? bx - 0.1 : bx + 0.1, gy = by > 0 ? by - 0.2 : by + 0.2;
+      auto w = world_with_task(fmt::format("object bucket1 : orange_bucket at ({:.3f}, {:.3f})\nobject m1 : {} at ({:.3f}, {:.3f})",
+                                           bx, by, what, bx, by),
+                               fmt::format("take_down(main = m1, primary = bucket1, secondary = table, goal = ({:.3f}, {:.3f}))", gx, gy));
+      const TaskResult r = run_task(*w);
+      EXPECT_TRUE(r.success) << what << " at (" << bx << ", " << by << "): " << r.reason;
+    }
+  }
+}
+
+// Where the fingers cannot fit, narrowed as far as they go (the SDH-2's roots alone stand 3.8 cm
+// from the axis; a yellow cup leaves 3.6 cm around an apple), the action fails at once and says so.
+TEST(OdeContainment, AHandThatDoesNotFitIntoTheCupSaysSo) {
+  auto w = world_with_task("object cup1 : yellow_cup at (0.5, 0.1)\nobject apple1 : green_apple at (0.5, 0.1)",
+                           "take_down(main = apple1, primary = cup1, secondary = table, goal = (0.45, -0.15))");
   const TaskResult r = run_task(*w);
-  EXPECT_EQ(r.actions.at(0).reason.find("does not match the first column"), std::string::npos) << r.reason;
-  EXPECT_GE(r.actions.at(0).column_reached, 2);
+  EXPECT_FALSE(r.success);
+  EXPECT_THAT(r.reason, ::testing::HasSubstr("hand_preshape(power): the fingers do not fit into cup1 to take apple1"));
+  EXPECT_THAT(r.reason, ::testing::HasSubstr("not retried"));
 }
 
 }  // namespace

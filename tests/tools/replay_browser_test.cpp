@@ -207,8 +207,9 @@ TEST_F(ReplayInBrowser, CanvasIsDrawnAndTheRobotIsWhereTheTraceSaysItIs) {
   EXPECT_LT(((vec(sb["hand"]) - vec(sa["hand"])) - (b->ee - a.ee)).norm(), 0.02);
   for (const auto& [s, r] : {std::pair{&sa, &a}, std::pair{&sb, b}}) {
     ASSERT_EQ((*s)["objects"].size(), r->objects.size() - 1) << "every object but the table: " << (*s)["objects"].dump();
-    for (const auto& [name, at] : r->objects)
+    for (const auto& [name, at] : r->objects) {
       if (name != "table") EXPECT_LT((vec((*s)["objects"][name]) - at).norm(), 0.01) << name << " at t = " << r->t;
+    }
   }
 
   const std::vector<std::uint8_t> first = screenshot(dir, a.t), second = screenshot(dir, b->t);

@@ -51,11 +51,16 @@ class ActionContext : public PrimitiveContext {
   std::vector<double> preshape(const std::string& name) const override { return b_.robot.preshape(name); }
   std::optional<Eigen::Vector3d> goal() const override;
   std::string default_preshape() const override;
+  Role handled() const override { return b_.action.handled(); }
   bool grasped() const override { return grasp_held_; }
   bool grasp_felt() const override { return grasped_.read(backend_.arm(), backend_.hand()); }
   const RobotDecl* robot() const override { return &b_.robot; }
   std::string preshape_in_use() const override { return preshape_in_use_; }
-  void use_preshape(const std::string& name) override { preshape_in_use_ = name; }
+  void use_preshape(const std::string& name, double deeper) override {
+    preshape_in_use_ = name;
+    preshape_deeper_ = deeper;
+  }
+  double preshape_deeper() const override { return preshape_deeper_; }
   std::optional<Held> held() const override;
   std::optional<DeclaredFrame> declared_frame(Role role) const override;
 
@@ -67,6 +72,7 @@ class ActionContext : public PrimitiveContext {
   std::optional<double> stalled_since_;  ///< when the sensor last began to say "grasped"
   std::vector<PerceivedObject> snapshot_, initial_, latest_;  ///< as aimed at, at the start, this tick
   std::string preshape_in_use_;
+  double preshape_deeper_ = 0.0;
   std::optional<Eigen::Quaterniond> grip_orientation_;  ///< the hand's, as it took hold of what it holds
 };
 

@@ -5,6 +5,7 @@
 // simulation, or a real robot cell. Nothing here names a robot, a finger count or a joint index:
 // a hand says what joints it has (docs/robots.md, "Embodiments").
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,14 @@ class BOOST_SYMBOL_VISIBLE HandDriver : public Component {
   virtual std::vector<double> tactile() const = 0;
   /// For each pad, the finger it is on (0-based), so flags can average per finger.
   virtual std::vector<int> pad_fingers() const = 0;
+  /// How far the fingers reach now, m: `out` from the grasp axis (the line through the grasp
+  /// centre along the hand's approach), the footprint that must pass through an opening, and
+  /// `down` beyond the grasp centre along the approach. Nothing when the hand does not know its
+  /// own shape; a preshape is then never narrowed.
+  struct FingerReach {
+    double out = 0.0, down = 0.0;
+  };
+  virtual std::optional<FingerReach> finger_reach() const { return std::nullopt; }
 };
 
 }  // namespace lam

@@ -46,6 +46,8 @@ class PrimitiveContext {
   virtual std::optional<Eigen::Vector3d> goal() const = 0;
   /// The preshape hand_preshape() uses without a shape: the `grasp` of the handled object's class.
   virtual std::string default_preshape() const = 0;
+  /// The role of the object the action's hand takes: main, or the tool.
+  virtual Role handled() const { return Role::main; }
   /// The hand holds something (the `grasped` sensor, thesis 2.1.2.2), confirmed: the sensor has
   /// said so for a short while (a fingertip knocked by an object stalls for a few milliseconds).
   virtual bool grasped() const = 0;
@@ -66,7 +68,10 @@ class PrimitiveContext {
   virtual const RobotDecl* robot() const { return nullptr; }
   /// The preshape the hand was last put in by hand_preshape, in this action; empty if none.
   virtual std::string preshape_in_use() const { return {}; }
-  virtual void use_preshape(const std::string& name) { (void)name; }
+  /// `deeper`: how much farther the fingers reach along the approach than in the preshape as
+  /// declared, after narrowing it into a vessel; a grasp from above then aims that much higher.
+  virtual void use_preshape(const std::string& name, double deeper = 0.0) { (void)name, (void)deeper; }
+  virtual double preshape_deeper() const { return 0.0; }
 };
 
 class BOOST_SYMBOL_VISIBLE Primitive : public Component {

@@ -40,6 +40,9 @@ struct RobotDecl {
   /// The relative speed of each of `joints` hand joints when the hand closes from that preshape:
   /// its `close = (…)`, joints it leaves out at 0; every joint at 1 when it does not say.
   std::vector<double> closing(std::string_view name, std::size_t joints) const;
+  /// How the joints move when the open hand narrows from that preshape to fit into a vessel
+  /// (`narrow = (…)`): a relative speed per joint; as it closes when the preshape does not say.
+  std::vector<double> narrowing(std::string_view name, std::size_t joints) const;
   /// The height above an object's bottom at which the grasp centre takes it from above
   /// (`height = …`): for flat objects, so that the fingertips clear what the object lies on.
   std::optional<double> preshape_height(std::string_view name) const;
