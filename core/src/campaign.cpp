@@ -51,6 +51,13 @@ Eigen::Vector3d shape_half_extents(const Value& shape) {
   return Eigen::Vector3d::Constant(0.02);
 }
 
+Eigen::Vector3d shape_box_centre(const Value& shape) {
+  const Call* s = shape.call();
+  const Value* h = s && s->name == "box" ? s->arg("handle") : nullptr;
+  if (!h || !h->vector()) return Eigen::Vector3d::Zero();
+  return {-h->vector()->elements[0].value / 2, 0.0, 0.0};
+}
+
 Trial draw_trial(const Campaign& campaign, std::size_t case_index, int trial, const ClassLibrary& classes,
                  const RobotDecl& robot) {
   const CampaignCase& c = campaign.cases.at(case_index);
@@ -69,10 +76,11 @@ Trial draw_trial(const Campaign& campaign, std::size_t case_index, int trial, co
   const double reach = robot.reach() - kReachMargin;
   auto reachable = [&](double x, double y) { return std::hypot(x - base.x(), y - base.y()) <= reach; };
 
-  std::vector<Eigen::Vector3d> half(c.objects.size());
+  std::vector<Eigen::Vector3d> half(c.objects.size()), centre(c.objects.size(), Eigen::Vector3d::Zero());
   for (std::size_t k = 0; k < c.objects.size(); ++k) {
     const Value* shape = classes.property(c.objects[k].cls, "shape");
     half[k] = shape ? shape_half_extents(*shape) : Eigen::Vector3d::Constant(0.02);
+    if (shape) centre[k] = shape_box_centre(*shape);
   }
   // Whole draws until every object fits: objects on the table, then what stands beside them.
   std::map<std::string, int> used;
@@ -104,7 +112,9 @@ Trial draw_trial(const Campaign& campaign, std::size_t case_index, int trial, co
         yaw[k] = uyaw(rng);
         continue;
       }
-      Footprint f{at[k].first, at[k].second, r, static_cast<int>(k)};
+      // The circle goes round the object's box, which a handle moves off the object's position.
+      const double cx = centre[k].x() * std::cos(yaw[k]), cy = centre[k].x() * std::sin(yaw[k]);
+      Footprint f{at[k].first + cx, at[k].second + cy, r, static_cast<int>(k)};
       if (!reachable(f.x, f.y)) ok = false;
       for (std::size_t j = 0; j < placed.size() && ok; ++j) {
         // The side-by-side pair touches on purpose; everything else keeps its distance.

@@ -44,6 +44,11 @@ Footprint footprint(const SceneObject& o, const ClassLibrary& classes) {
   f.yaw = o.yaw.value_or(0.0);
   const Value* shape = object_property(o, classes, "shape");
   const Eigen::Vector3d half = shape ? shape_half_extents(*shape) : Eigen::Vector3d::Constant(0.02);
+  if (shape) {  // a handle moves the box off the object's position
+    const Eigen::Vector3d c = shape_box_centre(*shape);
+    f.x += c.x() * std::cos(f.yaw) - c.y() * std::sin(f.yaw);
+    f.y += c.x() * std::sin(f.yaw) + c.y() * std::cos(f.yaw);
+  }
   f.hx = half.x();
   f.hy = half.y();
   if (shape && shape->call()) f.flat = shape->call()->name != "sphere" && shape->call()->name != "capsule";

@@ -107,11 +107,18 @@ TEST(Campaign, DrawnPosesKeepApartStayInReachAndFollowTheirPlacements) {
           const double d = std::hypot(p[0] - objects[o.target].at[0], p[1] - objects[o.target].at[1]);
           EXPECT_TRUE(std::abs(d - (hi.x() + ht.x())) < 1e-9 || std::abs(d - (hi.y() + ht.y())) < 1e-9) << d;
         }
-        // Objects on the table that are not placed together keep 1 cm between their footprints.
+        // Objects on the table that are not placed together keep 1 cm between their footprints:
+        // the circles round their boxes, handles included (a spoon's handle reaches 14.5 cm
+        // from its head).
+        auto middle = [&](std::size_t n) {
+          const Eigen::Vector3d off = shape_box_centre(*classes.property(cs.objects[n].cls, "shape"));
+          const double yaw = *objects[n].yaw;
+          return Eigen::Vector2d(objects[n].at[0] + off.x() * std::cos(yaw), objects[n].at[1] + off.x() * std::sin(yaw));
+        };
         for (std::size_t j = 0; j < i; ++j) {
           if (o.placement != CaseObject::Placement::table || cs.objects[j].placement != CaseObject::Placement::table) continue;
           const Eigen::Vector3d hj = shape_half_extents(*classes.property(cs.objects[j].cls, "shape"));
-          const double d = std::hypot(p[0] - objects[j].at[0], p[1] - objects[j].at[1]);
+          const double d = (middle(i) - middle(j)).norm();
           EXPECT_GE(d, std::hypot(hi.x(), hi.y()) + std::hypot(hj.x(), hj.y()) + 0.01 - 1e-9);
         }
       }
