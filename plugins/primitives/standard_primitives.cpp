@@ -306,7 +306,9 @@ struct RoomInVessel {
 };
 std::optional<RoomInVessel> room_in_vessel(const PrimitiveContext& ctx) {
   constexpr double kClearance = 0.005;  // m
-  const PerceivedObject* o = ctx.object(ctx.handled(), false);
+  // What the hand holds is where the latest picture sees it (it moved since the aimed-by one).
+  const std::optional<PrimitiveContext::Held> in_hand = ctx.held();
+  const PerceivedObject* o = in_hand && in_hand->role == ctx.handled() ? &in_hand->now : ctx.object(ctx.handled(), false);
   if (!o) return std::nullopt;
   std::optional<RoomInVessel> tightest;
   for (Role role : kAllRoles) {

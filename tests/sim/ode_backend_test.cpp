@@ -569,6 +569,23 @@ TEST(OdeContainment, TakeDownOutOfTheBucketSucceedsAcrossTheWorkspace) {
   }
 }
 
+// The hand that sets a cup down in the bucket lets go no wider than the opening: before, it
+// opened against the wall and tipped the bucket off the table ("relation 'primary, secondary'
+// became N" as it settled).
+TEST(OdeContainment, PutOnTopIntoTheBucketLetsGoInsideItAcrossTheWorkspace) {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> x(0.42, 0.60), y(-0.22, 0.22);
+  for (int trial = 0; trial < 3; ++trial) {
+    const double bx = x(rng), by = y(rng);
+    const double cx = bx > 0.5 ? bx - 0.16 : bx + 0.16, cy = by > 0 ? by - 0.12 : by + 0.12;
+    auto w = world_with_task(fmt::format("object bucket1 : orange_bucket at ({:.3f}, {:.3f})\nobject cup1 : blue_cup at ({:.3f}, {:.3f})",
+                                         bx, by, cx, cy),
+                             "put_on_top(main = cup1, primary = table, secondary = bucket1)");
+    const TaskResult r = run_task(*w);
+    EXPECT_TRUE(r.success) << "bucket at (" << bx << ", " << by << "), cup at (" << cx << ", " << cy << "): " << r.reason;
+  }
+}
+
 // Where the fingers cannot fit, narrowed as far as they go (the SDH-2's roots alone stand 3.8 cm
 // from the axis; a yellow cup leaves 3.6 cm around an apple), the action fails at once and says so.
 TEST(OdeContainment, AHandThatDoesNotFitIntoTheCupSaysSo) {
