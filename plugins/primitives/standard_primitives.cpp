@@ -335,6 +335,7 @@ class HandPreshape : public Primitive {
       ctx.hand().command_positions(q_, 1.0);
       ctx.use_preshape(shape);
       if (ctx.robot()) narrowing_dir_ = ctx.robot()->narrowing(shape, q_.size());
+      joints_ = ctx.hand().joints();
     }
     t_ = 0.0;
     narrowed_ = 0.0;
@@ -365,15 +366,14 @@ class HandPreshape : public Primitive {
     if (!reach || reach->out <= room_->room) return finish(ctx, reach);
     if (t_ > 10.0) return too_wide(ctx, *reach);
     narrowed_ += dt;
-    const std::vector<HandJoint> joints = ctx.hand().joints();
     std::vector<double> q = q_;
-    bool moves = false;
-    for (std::size_t j = 0; j < q.size() && j < joints.size() && j < narrowing_dir_.size(); ++j) {
-      const double speed = joints[j].kind == HandJoint::Kind::revolute ? 0.5 : 0.05;
-      const double lo = std::min(joints[j].lower, joints[j].upper), hi = std::max(joints[j].lower, joints[j].upper);
-      const double to = std::clamp(q_[j] + narrowing_dir_[j] * speed * narrowed_, lo, hi);
-      moves = moves || (narrowing_dir_[j] != 0.0 && to != q[j] && (to > lo && to < hi));
-      q[j] = to;
+    bool moves = false;  // some joint that narrows is not yet at its limit
+    for (std::size_t j = 0; j < q.size() && j < joints_.size() && j < narrowing_dir_.size(); ++j) {
+      const HandJoint& joint = joints_[j];
+      const double speed = joint.kind == HandJoint::Kind::revolute ? 0.5 : 0.05;
+      const double lo = std::min(joint.lower, joint.upper), hi = std::max(joint.lower, joint.upper);
+      q[j] = std::clamp(q_[j] + narrowing_dir_[j] * speed * narrowed_, lo, hi);
+      moves = moves || (narrowing_dir_[j] != 0.0 && q[j] > lo && q[j] < hi);
     }
     if (!moves) return too_wide(ctx, *reach);
     ctx.hand().command_positions(q, 1.0);
@@ -397,6 +397,7 @@ class HandPreshape : public Primitive {
   }
 
   std::vector<double> q_, narrowing_dir_;  ///< the preshape, and how it narrows
+  std::vector<HandJoint> joints_;
   std::string error_;
   double t_ = 0.0, narrowed_ = 0.0, preshape_down_ = 0.0;
   bool narrowing_ = false;
