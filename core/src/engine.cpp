@@ -144,6 +144,12 @@ void ActionExecutor::tick(double dt) {
       const std::vector<Rel> u = world_.relations();
       observe(u);
       if (matches_column(u, column_ + 1)) {
+        // Reached too early: an unexpected change (thesis 4.1), whatever the column after says.
+        if (auto why = world_.primitive_unfinished()) {
+          error(fmt::format("the relations reached column {} before {} was done: {}", column_ + 2,
+                            action_.steps[column_][primitive_].name, *why));
+          return;
+        }
         if (column_ + 2 == action_.sec.columns() && config_.settle_time > 0) {
           // The last column: the step that reached it goes on (the hand opening on, the arm
           // moving away) while the end state is watched.

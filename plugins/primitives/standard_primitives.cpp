@@ -85,6 +85,7 @@ class ArmMove : public Primitive {
   void start(const PrimitiveCall& call, PrimitiveContext& ctx) override {
     error_.clear();
     unreachable_ = false;
+    main_to_.reset();
     const std::string target = symbol(call, "target");
     const RobotDecl* robot = ctx.robot();
     const Eigen::Vector3d base = robot ? robot->base() : Eigen::Vector3d::Zero();
@@ -112,6 +113,7 @@ class ArmMove : public Primitive {
       }
       r.target = GoalRequest::Target::goal;
       r.place = *g;
+      main_to_ = *g;
       const PerceivedObject* main = ctx.object(Role::main, true);
       r.place_top = g->z() + (main ? main->top - main->position.z() : 0.0);  // main's top, once there
     } else {
@@ -177,7 +179,11 @@ class ArmMove : public Primitive {
       motion_.hold(ctx.arm());
       status = PrimitiveStatus::done();
     }
-    if (status.kind != PrimitiveStatus::Kind::done || enter_ <= 0.0) return status;
+    if (status.kind != PrimitiveStatus::Kind::done) return status;
+    // The hand at the goal has brought main there (thesis Table 2.6: "pushed to the goal
+    // position"), or it slipped from under the hand on the way (thesis Figure 4.3).
+    if (auto off = off_goal(ctx)) return PrimitiveStatus::failed("arm_move(goal): " + *off);
+    if (enter_ <= 0.0) return status;
     // What the hand holds must have gone into the target (a spoon into a cup), not been held
     // back on it (on the rim).
     const std::optional<PrimitiveContext::Held> in_hand = ctx.held();
@@ -196,8 +202,18 @@ class ArmMove : public Primitive {
     if (!error_.empty()) return std::nullopt;
     return motion_.goal();
   }
+  std::optional<std::string> unfinished(const PrimitiveContext& ctx) const override { return off_goal(ctx); }
 
  private:
+  /// arm_move(goal): how far main is from where it goes, in words, when that is too far.
+  std::optional<std::string> off_goal(const PrimitiveContext& ctx) const {
+    const PerceivedObject* main = main_to_ ? ctx.seen(Role::main) : nullptr;
+    if (!main) return std::nullopt;
+    const double off = (main->position - *main_to_).head<2>().norm();
+    if (off <= kGoalTolerance) return std::nullopt;
+    return fmt::format("{} is {:.1f} cm from the goal, it did not come with the hand", main->name, off * 100);
+  }
+
   DmpMotion motion_;
   std::string error_;
   bool unreachable_ = false;
@@ -205,6 +221,10 @@ class ArmMove : public Primitive {
   double enter_ = 0.0;
   std::string target_;
   std::optional<Role> target_role_;
+  std::optional<Eigen::Vector3d> main_to_;  ///< arm_move(goal): where main's centre goes
+  /// How far main's centre may end from the goal: more is the object slipping or lagging, not
+  /// the hand's own settling (millimetres) or the picture's noise.
+  static constexpr double kGoalTolerance = 0.02;  // m
 };
 
 class ArmMovePeriodic : public Primitive {

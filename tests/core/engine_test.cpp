@@ -292,6 +292,44 @@ TEST(Engine, APrimitiveThatFailsIsAnErrorNamingIt) {
   EXPECT_THAT(e.failure_reason(), HasSubstr("hand_preshape failed in column 1: the target is out of reach"));
 }
 
+TEST(Engine, RelationsThatArriveBeforeTheirPrimitiveIsDoneAreAnError) {
+  // The move to secondary (the 5th primitive started) reaches column 4 after 2 of 3 ticks, but
+  // says it has not done its work yet, as an object pushed to a goal that slipped from under the
+  // hand and left it early (thesis Figure 4.3). After the recovery the move gets there.
+  class EarlyWorld : public ScriptedWorld {
+   public:
+    using ScriptedWorld::ScriptedWorld;
+    std::optional<std::string> primitive_unfinished() const override {
+      if (started.size() == 5) return "main is 8.0 cm from the goal";
+      return std::nullopt;
+    }
+  };
+  const ActionDef a = test::put_on_top();
+  const auto script = [](ScriptedWorld& w) {
+    w.on_primitive(2, 3, kColumn2);
+    w.on_primitive(3, 3, kColumn3);
+    w.on_primitive(4, 2, kColumn4);
+    w.after_recovery(0, kColumn3);
+    w.on_primitive(5, 3, kColumn4);
+    w.on_primitive(6, 3, kColumn5);
+  };
+  EarlyWorld w(kColumn1);
+  script(w);
+  ActionExecutor e(a, w);
+  run(e, 10000);
+  ASSERT_EQ(e.state(), EngineState::Success) << e.failure_reason();
+  ASSERT_EQ(e.recoveries().size(), 1u);
+  EXPECT_EQ(e.recoveries()[0].cause, "the relations reached column 4 before arm_move was done: main is 8.0 cm from the goal");
+  EXPECT_EQ(e.recoveries()[0].resumed_at, 3);
+
+  EarlyWorld once(kColumn1);
+  script(once);
+  ActionExecutor refused(a, once, EngineConfig{0});
+  run(refused, 10000);
+  ASSERT_EQ(refused.state(), EngineState::Failure);
+  EXPECT_THAT(refused.failure_reason(), HasSubstr("before arm_move was done: main is 8.0 cm from the goal"));
+}
+
 TEST(Engine, StatesHaveTheThesissNames) {
   EXPECT_EQ(engine_state_name(EngineState::CheckInitialRelations), "CheckInitialRelations");
   EXPECT_EQ(engine_state_name(EngineState::EvaluateRelations), "EvaluateRelations");

@@ -41,6 +41,11 @@ const PerceivedObject* ActionContext::object(Role role, bool at_start) const {
   return find(at_start ? initial_ : snapshot_, it->second);
 }
 
+const PerceivedObject* ActionContext::seen(Role role) const {
+  auto it = b_.objects.find(role);
+  return it == b_.objects.end() ? nullptr : find(latest_, it->second);
+}
+
 std::optional<Eigen::Vector3d> ActionContext::goal() const {
   const PerceivedObject* main = object(Role::main, true);
   if (!main) return std::nullopt;

@@ -48,6 +48,7 @@ class ActionContext : public PrimitiveContext {
   ArmDriver& arm() override { return backend_.arm(); }
   HandDriver& hand() override { return backend_.hand(); }
   const PerceivedObject* object(Role role, bool at_start) const override;
+  const PerceivedObject* seen(Role role) const override;
   std::vector<double> preshape(const std::string& name) const override { return b_.robot.preshape(name); }
   std::optional<Eigen::Vector3d> goal() const override;
   std::string default_preshape() const override;

@@ -60,6 +60,10 @@ void ActionWorld::stop_primitive() {
   primitive_name_.clear();
 }
 
+std::optional<std::string> ActionWorld::primitive_unfinished() const {
+  return running_ ? running_->unfinished(context_) : std::nullopt;
+}
+
 void ActionWorld::start_recovery(bool open_hand) {
   const std::vector<double> closing =
       context_.bindings().robot.closing(context_.preshape_in_use(), backend_.hand().joints().size());

@@ -28,6 +28,7 @@ class ActionWorld : public ExecutionWorld {
   void start_primitive(const PrimitiveCall& call) override;
   PrimitiveStatus tick_primitive(double dt) override;
   void stop_primitive() override;
+  std::optional<std::string> primitive_unfinished() const override;
   void start_recovery(bool open_hand) override;
   bool tick_recovery(double dt) override;
   void reperceive() override;

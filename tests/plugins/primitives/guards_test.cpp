@@ -3,35 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include "fake_drivers.hpp"
 #include "standard_primitives.hpp"
 
 namespace lam {
 namespace {
-
-class Arm : public ArmDriver {
- public:
-  motion::Pose pose() const override { return pose_; }
-  Eigen::Vector3d velocity() const override { return Eigen::Vector3d::Zero(); }
-  void command_pose(const motion::Pose& desired) override { pose_ = desired; }  // follows at once
-  void command_force(const Eigen::Vector3d&) override {}
-  Eigen::Vector3d external_force() const override { return force; }
-  Eigen::Vector3d force = Eigen::Vector3d::Zero();
-
- private:
-  motion::Pose pose_{Eigen::Vector3d(0.4, 0, 0.3), Eigen::Quaterniond::Identity()};
-};
-
-class Hand : public HandDriver {
- public:
-  std::vector<HandJoint> joints() const override { return {}; }
-  std::vector<double> positions() const override { return {}; }
-  void command_positions(const std::vector<double>&, double) override {}
-  void command_velocities(const std::vector<double>&, Motion) override {}
-  void stop_fingers() override {}
-  std::vector<double> efforts() const override { return {}; }
-  std::vector<double> tactile() const override { return {}; }
-  std::vector<int> pad_fingers() const override { return {}; }
-};
 
 class Context : public PrimitiveContext {
  public:
@@ -42,8 +18,8 @@ class Context : public PrimitiveContext {
   std::optional<Eigen::Vector3d> goal() const override { return std::nullopt; }
   std::string default_preshape() const override { return "power"; }
   bool grasped() const override { return false; }
-  Arm arm_;
-  Hand hand_;
+  test::FollowingArm arm_;
+  test::NoHand hand_;
 };
 
 PrimitiveCall call(std::string name, std::vector<std::pair<std::string, Value>> args) {

@@ -34,7 +34,7 @@ class Gripper : public HandDriver {
   double q = 0.0, speed = 0.0;
 };
 
-PerceivedObject seen(std::string name, Eigen::Vector3d at, double top) {
+PerceivedObject perceived(std::string name, Eigen::Vector3d at, double top) {
   PerceivedObject o;
   o.name = std::move(name);
   o.position = at;
@@ -72,7 +72,7 @@ class Context : public PrimitiveContext {
   Arm arm_;
   Gripper hand_;
   RobotDecl robot_;
-  PerceivedObject main_ = seen("cube1", {0.5, 0.0, 0.03}, 0.055);
+  PerceivedObject main_ = perceived("cube1", {0.5, 0.0, 0.03}, 0.055);
   std::optional<PerceivedObject> vessel_;
   std::string preshape_;
   double deeper_ = 0.0;
@@ -85,7 +85,7 @@ PrimitiveStatus run(Primitive& p, Context& ctx) {
 }
 
 PerceivedObject bucket(double opening) {
-  PerceivedObject v = seen("bucket1", {0.5, 0.0, 0.06}, 0.12);
+  PerceivedObject v = perceived("bucket1", {0.5, 0.0, 0.06}, 0.12);
   v.floor = 0.005;
   v.opening = opening;
   return v;

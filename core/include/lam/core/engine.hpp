@@ -56,6 +56,9 @@ class ExecutionWorld {
   virtual PrimitiveStatus tick_primitive(double dt) = 0;
   /// Ends the running primitive now (its relations were reached, or an error stops it).
   virtual void stop_primitive() = 0;
+  /// Why the running primitive may not be cut short by the next column's relations (see
+  /// Primitive::unfinished); nothing when it may.
+  virtual std::optional<std::string> primitive_unfinished() const { return std::nullopt; }
   /// Starts the recovery motion of thesis 4.1: open the hand if asked, retract to a safe pose.
   virtual void start_recovery(bool open_hand) = 0;
   /// Advances the recovery motion; true once it is complete.

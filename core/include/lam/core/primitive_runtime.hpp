@@ -36,9 +36,13 @@ class PrimitiveContext {
   virtual ~PrimitiveContext() = default;
   virtual ArmDriver& arm() = 0;
   virtual HandDriver& hand() = 0;
-  /// The object bound to a role as perceived now, or at the start of the action; nullptr when the
-  /// role is not bound or the object is not seen.
+  /// The object bound to a role in the picture the primitives aim by (taken as the action began
+  /// or after its last recovery), or at the start of the action; nullptr when the role is not
+  /// bound or the object is not seen.
   virtual const PerceivedObject* object(Role role, bool at_start = false) const = 0;
+  /// The object bound to a role as this tick's picture sees it: vision runs through the action
+  /// (thesis Table 2.3, rules 8 and 9), so a primitive can tell whether an object followed the hand.
+  virtual const PerceivedObject* seen(Role role) const { return object(role, false); }
   /// The joint angles of one of the robot's preshapes; empty when it has none of that name.
   virtual std::vector<double> preshape(const std::string& name) const = 0;
   /// Where arm_move(goal) takes the main object's centre: the invocation's `goal = (x, y)` on
@@ -82,6 +86,13 @@ class BOOST_SYMBOL_VISIBLE Primitive : public Component {
   virtual void stop(PrimitiveContext& context) = 0;
   /// Where the primitive is taking the end effector, for traces and plots; none by default.
   virtual std::optional<Eigen::Vector3d> goal() const { return std::nullopt; }
+  /// Why the relations may not move on to the next column while this primitive runs: it has not
+  /// yet done what the column is for (arm_move(goal) before main is at the goal: a pushed object
+  /// that slips from under the hand leaves it early, thesis Figure 4.3). Nothing by default.
+  virtual std::optional<std::string> unfinished(const PrimitiveContext& context) const {
+    (void)context;
+    return std::nullopt;
+  }
 };
 
 }  // namespace lam
