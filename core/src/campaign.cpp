@@ -162,7 +162,9 @@ std::string trial_act(const Trial& trial, const Campaign& campaign, const std::s
   if (campaign.robot_at.size() >= 2)
     out += fmt::format(" at ({:.4f}, {:.4f}{})", campaign.robot_at[0], campaign.robot_at[1],
                        campaign.robot_at.size() > 2 ? fmt::format(", {:.4f}", campaign.robot_at[2]) : "");
-  out += fmt::format("; seed = {}\n", trial.seed);
+  out += fmt::format("; seed = {}", trial.seed);
+  if (campaign.retries) out += fmt::format("; retries = {}", *campaign.retries);
+  out += "\n";
   for (const SceneObject& o : trial.scene.objects)
     out += fmt::format("  object {} : {} at ({:.4f}, {:.4f}) yaw {:.2f} deg\n", o.name, o.cls, o.at[0], o.at[1],
                        o.yaw.value_or(0.0) * 180.0 / M_PI);

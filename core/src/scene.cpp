@@ -32,7 +32,9 @@ std::span<const ParamSpec> scene_property_specs() {
         spec("noise", ParamKind::quantity, Dimension::length, "std. deviation of perceived positions"),
         spec("yaw_noise", ParamKind::quantity, Dimension::angle, "std. deviation of perceived yaw"),
         spec("seed", ParamKind::quantity, Dimension::none, "random seed of the run"),
-        spec("time_limit", ParamKind::quantity, Dimension::time, "simulated time after which a task stops"),
+        spec("time_limit", ParamKind::quantity, Dimension::time, "simulated time an action may take before it fails"),
+        spec("retries", ParamKind::quantity, Dimension::none,
+             "recoveries an action may make before it fails (thesis 4.1); 0: no error handling"),
     };
   }();
   return kProps;

@@ -573,6 +573,11 @@ class Lowerer {
       }
     }
     properties(h, settings, scene_property_specs(), {}, "a scene", scene.properties);
+    for (const ast::Property& p : settings) {
+      const ast::Number* n = boost::get<ast::Number>(&p.value.get());
+      if (n && (p.name.name == "seed" || p.name.name == "retries") && !whole(h, *n, p.name.name.c_str(), 0))
+        scene.properties.erase(p.name.name);
+    }
     if (!scene.find("table") && p_.classes.find("kitchen_table")) {
       // The implicit table: its top face at z = 0 under the robot's workspace.
       double thickness = 0.04;
@@ -1032,7 +1037,7 @@ class Lowerer {
           if (name == "x") std::tie(campaign.x_min, campaign.x_max) = *r;
           else if (name == "y") std::tie(campaign.y_min, campaign.y_max) = *r;
           else std::tie(campaign.yaw_min, campaign.yaw_max) = *r;
-        } else if (name == "trials" || name == "seed") {
+        } else if (name == "trials" || name == "seed" || name == "retries") {
           const ast::Number* n = boost::get<ast::Number>(&p.value.get());
           if (!n) {
             h.error(h.where(p.value), fmt::format("{} is a whole number", name));
@@ -1041,10 +1046,11 @@ class Lowerer {
           auto w = whole(h, *n, name.c_str(), name == "trials" ? 1 : 0);
           if (!w) continue;
           if (name == "trials") campaign.trials = *w;
+          else if (name == "retries") campaign.retries = *w;
           else campaign.seed = static_cast<unsigned>(*w);
         } else {
           h.error(h.where(p.name), fmt::format("a campaign has no setting '{}'{}", name,
-                                               did_you_mean(name, std::vector<std::string>{"x", "y", "yaw", "trials", "seed"})));
+                                               did_you_mean(name, std::vector<std::string>{"x", "y", "yaw", "trials", "seed", "retries"})));
         }
       }
     }

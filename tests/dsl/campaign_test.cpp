@@ -153,6 +153,31 @@ TEST(Campaign, ShippedCampaignsDrawScenesThatPassTheSceneChecks) {
   EXPECT_GE(drawn, 2000);
 }
 
+TEST(Campaign, RetriesReachEachTrialsSceneAsItsErrorHandlingBound) {
+  LoadOptions options;
+  options.act_path = {"actions", "robots"};
+  const LoadResult r = load_source(R"(
+import "std.act"
+campaign plain { robot lwr_sdh; retries = 0
+  case poke(main = red_apple) }
+)", "plain.act", options);
+  ASSERT_TRUE(r.ok());
+  const Campaign& c = r.program.campaigns.at(0);
+  ASSERT_TRUE(c.retries);
+  EXPECT_EQ(*c.retries, 0);
+  const Trial trial = draw_trial(c, 0, 1, r.program.classes, r.program.robots.at("lwr_sdh"));
+  // The trial file, with the campaign's import swapped for the library, lowers to a scene that has it.
+  std::string act = trial_act(trial, c, "plain.act", "lwr_sdh");
+  act.replace(act.find("import \"plain.act\""), 18, "import \"std.act\"");
+  const LoadResult t = load_source(act, "trial.act", options);
+  for (const Diagnostic& d : t.diagnostics) ADD_FAILURE() << format(d);
+  const auto& properties = t.program.scenes.at("trial").properties;
+  const auto retries = properties.find("retries");
+  ASSERT_NE(retries, properties.end());
+  ASSERT_TRUE(retries->second.quantity());
+  EXPECT_EQ(retries->second.quantity()->value, 0.0);
+}
+
 TEST(Campaign, ARegionTooSmallForTheObjectsIsRefusedWithASentence) {
   LoadOptions options;
   options.act_path = {"actions", "robots"};

@@ -66,6 +66,12 @@ expect ode_cut_cup_why  0 "relation 'tool, main_support' is N, column 4 expects 
 expect ode_cut_pieces   0 "cucumber1.1" -- head -1 "$tmp/ode/cut/trace.csv"
 # Thesis Figures 4.1 and 4.4 in the simulation: success after a recovery.
 expect ode_apple_moved    0 "^1 +put_on_top +success +[0-9.]+s +[1-9] +yes$" -- "$lamrun" --out "$tmp/ode/moved" examples/faults/apple_moved.act
+# The scene's error-handling bound and action time: with retries = 0 (thesis Appendix B, "without
+# error handling") the moved apple is a failure; an action past its time_limit fails.
+sed 's/seed = 1$/seed = 1; retries = 0/' examples/faults/apple_moved.act > "$tmp/apple_moved_plain.act"
+expect ode_retries_0      1 "action 1 \(put_on_top\) failed: .*\(after 0 recoveries\)" -- "$lamrun" --out "$tmp/ode/moved_plain" "$tmp/apple_moved_plain.act"
+sed 's/seed = 1$/seed = 1; time_limit = 3 s/' examples/faults/apple_moved.act > "$tmp/apple_moved_slow.act"
+expect ode_time_limit     1 "put_on_top: it took longer than 3 s of simulated time" -- "$lamrun" --out "$tmp/ode/moved_slow" "$tmp/apple_moved_slow.act"
 expect ode_apple_snatched 0 "^1 +put_on_top +success +[0-9.]+s +[1-9] +yes$" -- "$lamrun" --out "$tmp/ode/snatched" examples/faults/apple_snatched.act
 # Figures 4.2 and 4.3: the board moved before placing; the apple not where the hand comes down.
 expect ode_board_moved  0 "^1 +put_on_top +success +[0-9.]+s +[1-9] +yes$" -- "$lamrun" --out "$tmp/ode/board_moved" examples/faults/board_moved.act

@@ -42,6 +42,9 @@ struct Campaign {
   std::vector<double> robot_at;
   int trials = 3;            ///< per case
   unsigned seed = 1;
+  /// Recoveries each trial's action may make (a scene's `retries`); none given: lamrun's default.
+  /// 0 measures as thesis Appendix B did, "without error handling".
+  std::optional<int> retries;
   double x_min = 0.35, x_max = 0.65, y_min = -0.3, y_max = 0.3;  ///< m, where poses are drawn
   double yaw_min = 0.0, yaw_max = 0.0;                           ///< rad
   std::vector<CampaignCase> cases;
