@@ -62,6 +62,12 @@ void World::drive_hand() {
   }
 }
 
+bool World::hand_touches_loose_object() const {
+  const auto loose = [&](const GeomInfo* g) { return g->kind == GeomInfo::Kind::object && g->object != attached; };
+  return std::any_of(contacts.begin(), contacts.end(),
+                     [&](const Contact& c) { return (c.a->hand && loose(c.b)) || (c.b->hand && loose(c.a)); });
+}
+
 void World::step_once() {
   read_arm();
   const Eigen::Vector3d force = force_control->command(force_cmd, -wrist, kStep);
@@ -74,7 +80,12 @@ void World::step_once() {
   drive_hand();
   contacts.clear();
   dSpaceCollide(space, this, &near_callback);
+  // An object the hand presses and drags creeps out from under the pads unless the solver sweeps
+  // long enough for friction to hold through the pads and the object's own support.
+  const bool pressing = hand_touches_loose_object();
+  if (pressing) dWorldSetQuickStepNumIterations(world, kPressingSolverSweeps);
   dWorldQuickStep(world, kStep);
+  if (pressing) dWorldSetQuickStepNumIterations(world, kSolverSweeps);
   sense();
   cut();
   update_attachment();

@@ -24,7 +24,7 @@ void OdeBackend::load(const WorldSpec& spec) {
   dWorldSetGravity(w.world, 0, 0, -9.81);
   dWorldSetERP(w.world, 0.2);
   dWorldSetCFM(w.world, 1e-6);
-  dWorldSetQuickStepNumIterations(w.world, 30);
+  dWorldSetQuickStepNumIterations(w.world, kSolverSweeps);
   dWorldSetContactSurfaceLayer(w.world, 5e-4);
   dWorldSetContactMaxCorrectingVel(w.world, 1.0);
   w.space = dSimpleSpaceCreate(nullptr);  // pairs in insertion order: runs are reproducible

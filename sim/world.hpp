@@ -37,6 +37,11 @@ inline constexpr double kStep = OdeBackend::kStep;
 inline constexpr unsigned kRobotBits = 1, kObjectBits = 2, kTableBits = 4;
 inline constexpr std::size_t kMaxContacts = 4096;  // contact joints with force feedback per step
 inline constexpr int kContactsPerPair = 4;         // enough for a face resting on a face
+// Sweeps of ODE's iterative solver a step (docs/simulation.md, "The solver"): 30 in general; 300
+// while the hand touches an object it does not hold, where friction must hold through a chain of
+// contacts (pads on the object, the object on the table) and fewer sweeps let the object creep.
+inline constexpr int kSolverSweeps = 30;
+inline constexpr int kPressingSolverSweeps = 300;
 inline constexpr double kPadFriction = 1.0;        // rubber pads
 inline constexpr double kRobotFriction = 0.5;
 inline constexpr double kAttachForce = 0.3;       // N on a finger's pads before it counts as pressing
@@ -215,6 +220,9 @@ struct World {
   void drive_hand();
   /// One 1 ms step: the control laws, collisions, the physics, then sensing, cutting and the grasp.
   void step_once();
+  /// Whether this step's contacts have the hand on an object it does not hold (pressing, pushing,
+  /// closing on it): the steps the solver sweeps kPressingSolverSweeps times.
+  bool hand_touches_loose_object() const;
 
   // ---- contacts.cpp
   static void near_callback(void* data, dGeomID a, dGeomID b) { static_cast<World*>(data)->collide(a, b); }

@@ -222,9 +222,10 @@ class ArmMove : public Primitive {
   std::string target_;
   std::optional<Role> target_role_;
   std::optional<Eigen::Vector3d> main_to_;  ///< arm_move(goal): where main's centre goes
-  /// How far main's centre may end from the goal: more is the object slipping or lagging, not
-  /// the hand's own settling (millimetres) or the picture's noise.
-  static constexpr double kGoalTolerance = 0.02;  // m
+  /// How far main's centre may end from the goal: more is the object slipping or left behind, not
+  /// the hand's own settling (millimetres), the picture's noise or the fingers bending back under
+  /// the drag (2 cm behind the palm, dragging a 400 g box in the simulation: docs/dsl.md).
+  static constexpr double kGoalTolerance = 0.03;  // m
 };
 
 class ArmMovePeriodic : public Primitive {

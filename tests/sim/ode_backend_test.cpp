@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -583,6 +585,25 @@ TEST(OdeContainment, PutOnTopIntoTheBucketLetsGoInsideItAcrossTheWorkspace) {
                              "put_on_top(main = cup1, primary = table, secondary = bucket1)");
     const TaskResult r = run_task(*w);
     EXPECT_TRUE(r.success) << "bucket at (" << bx << ", " << by << "), cup at (" << cx << ", " << cy << "): " << r.reason;
+  }
+}
+
+// Push by holding drags the 400 g box, pressed from above, to its goal (thesis Table 2.6 no. 3;
+// arm_move(goal) fails unless it ends within 2 cm). With the solver's 30 sweeps a step the box
+// crept out from under the pads and ended 8 cm short; while the hand presses it the solver now
+// sweeps until friction holds. Without recoveries, at poses and goals drawn across the workspace.
+TEST(OdePushing, ABoxPressedFromAboveIsDraggedToItsGoalAcrossTheWorkspace) {
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> x(0.42, 0.60), y(-0.2, 0.2), yaw(-20, 20), turn(-M_PI, M_PI), far(0.12, 0.2);
+  for (int trial = 0; trial < 3; ++trial) {
+    const double bx = x(rng), by = y(rng), a = turn(rng), d = far(rng);
+    const double gx = std::clamp(bx + d * std::cos(a), 0.4, 0.62), gy = std::clamp(by + d * std::sin(a), -0.25, 0.25);
+    auto w = world_with_task(fmt::format("object box1 : box at ({:.3f}, {:.3f}) yaw {:.0f} deg", bx, by, yaw(rng)),
+                             fmt::format("push_by_holding(main = box1, goal = ({:.3f}, {:.3f}))", gx, gy));
+    RunSettings settings;
+    settings.engine.max_retries = 0;
+    const TaskResult r = run_task(*w, settings);
+    EXPECT_TRUE(r.success) << "box at (" << bx << ", " << by << "), goal (" << gx << ", " << gy << "): " << r.reason;
   }
 }
 

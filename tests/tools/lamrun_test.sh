@@ -53,13 +53,10 @@ printf 'robot r {\n  preshape = pinch(q = (0, 10) deg, close = (1, 2, 3))\n}\n' 
 expect check_preshape   1 "preshape.act:2:14: error: preshape 'pinch' needs q = \\(joint positions: angles, or lengths for prismatic joints\\)" -- "$lamrun" check "$tmp/preshape.act"
 expect run_out_of_reach 2 "a is out of reach: 1.24 m from the base of lwr_sdh" -- "$lamrun" --out "$tmp/far" "$tmp/far.act"
 # Thesis Table 2.6's actions on the simulation: success, and the SEC observed is the library's.
-for name in pick_and_place push_with_grasp poke put_on_top take_down push_apart push_together cut stir; do
+for name in pick_and_place push_with_grasp push_by_holding poke put_on_top take_down push_apart push_together cut stir; do
   expect "ode_$name" 0 "^1 +$name +success +[0-9.]+s +[0-9]+ +yes$" -- "$lamrun" --out "$tmp/ode/$name" "examples/benchmarks/$name.act"
 done
-# Push by holding the 400 g box: its SEC is met, but the box is not pushed to the goal (the pads
-# creep over its top in ODE's iterative solver: docs/results.md), and lam says so.
-expect ode_push_by_holding 1 "arm_move\(goal\): box1 is [0-9.]+ cm from the goal, it did not come with the hand \(after 3 recoveries\)" -- "$lamrun" --out "$tmp/ode/push_by_holding" examples/benchmarks/push_by_holding.act
-expect ode_chained      1 "action 2 \(push_by_holding\) failed: .*box1 is [0-9.]+ cm from the goal, it did not come with the hand" -- "$lamrun" --out "$tmp/ode/chained" examples/chained.act
+expect ode_chained      0 "chained: success in" -- "$lamrun" --out "$tmp/ode/chained" examples/chained.act
 # A systematic failure for the physical reason: a cup cannot be cut, the blade never meets the board.
 expect ode_cut_cup      1 "cut_cup: FAILURE" -- "$lamrun" --out "$tmp/ode/cut_cup" examples/faults/cut_cup.act
 expect ode_cut_cup_why  0 "relation 'tool, main_support' is N, column 4 expects T" -- grep -o "relation 'tool, main_support' is N, column 4 expects T" "$tmp/ode/cut_cup/report.json"
@@ -127,8 +124,8 @@ for name in cut poke put_on_top stir take_down; do
   expect "panda_ode_$name" 0 "$name: success in" -- "$lamrun" --robot panda --out "$tmp/panda/$name" "examples/benchmarks/$name.act"
 done
 expect panda_ode_secs   0 "^5$" -- bash -c "grep -l '\"sec_match\": true' $tmp/panda/*/report.json | wc -l"
-# Its fingertips on the box's top lose it on the way: the relations reach the last column early.
-expect panda_ode_push_by_holding 1 "the relations reached column 3 before arm_move was done: box1 is [0-9.]+ cm from the goal" -- "$lamrun" --robot panda --out "$tmp/panda_pbh" examples/benchmarks/push_by_holding.act
+# Its fingertips (no rubber pads: the table's friction) slide over the box's top: it stays behind.
+expect panda_ode_push_by_holding 1 "arm_move\(goal\): box1 is [0-9.]+ cm from the goal, it did not come with the hand" -- "$lamrun" --robot panda --out "$tmp/panda_pbh" examples/benchmarks/push_by_holding.act
 expect panda_ode_trace  0 "^t,.*,hand_q0,grasped," -- head -1 "$tmp/panda/cut/trace.csv"
 for example in examples/benchmarks/*.act; do
   name=$(basename "$example" .act)
@@ -182,6 +179,8 @@ if [[ $rc -eq 130 ]] && grep -q '"outcome": "interrupted"' "$tmp/interrupted/rep
 
 # Campaigns (docs/campaigns.md): trials in parallel processes, results as the contract says.
 expect bench_kinematic  0 "^table_2_6: [0-9]+ of 10 trials succeeded" -- "$lamrun" bench examples/campaigns/table_2_6.act --trials 1 --backend kinematic -j 2 --out "$tmp/bench_k"
+# Of the ten, the box pushed by holding 42 cm from a turned pose fails: the pads slide over its top
+# (docs/results.md, "push by holding").
 expect bench_ode        0 "^table_2_6: 9 of 10 trials succeeded" -- "$lamrun" bench examples/campaigns/table_2_6.act --trials 1 -j 2 --out "$tmp/bench"
 expect bench_box_push   0 "case 9 trial 1 .*push_by_holding\) failed: .*box1 is .* cm from the goal, it did not come with the hand" -- cat "$tmp/bench/summary.md"
 expect bench_results    0 '"campaign": "table_2_6"' -- cat "$tmp/bench/results.json"

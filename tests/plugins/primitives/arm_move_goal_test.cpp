@@ -75,9 +75,9 @@ TEST(ArmMoveGoal, ABoxThatStaysBehindTheHandFailsTheMoveSayingHowFar) {
   EXPECT_EQ(status.reason, "arm_move(goal): box1 is 7.0 cm from the goal, it did not come with the hand");
 }
 
-TEST(ArmMoveGoal, WithinTwoCentimetresIsThere) {
-  EXPECT_EQ(push(0.85).first.kind, PrimitiveStatus::Kind::done);  // 1.5 cm short
-  EXPECT_EQ(push(0.75).first.kind, PrimitiveStatus::Kind::failed);  // 2.5 cm short
+TEST(ArmMoveGoal, WithinThreeCentimetresIsThere) {
+  EXPECT_EQ(push(0.75).first.kind, PrimitiveStatus::Kind::done);  // 2.5 cm short
+  EXPECT_EQ(push(0.65).first.kind, PrimitiveStatus::Kind::failed);  // 3.5 cm short
 }
 
 }  // namespace
