@@ -1,5 +1,7 @@
 #include "lam/core/engine.hpp"
 
+#include <cctype>
+
 #include <fmt/format.h>
 
 namespace lam {
@@ -74,6 +76,17 @@ std::optional<std::string> ActionExecutor::unexpected_change(const std::vector<R
   return std::nullopt;
 }
 
+namespace {
+/// Whether two causes say the same but for their figures ("box1 is 3.7 cm …", "… 3.9 cm …").
+bool same_but_numbers(const std::string& a, const std::string& b) {
+  const auto words = [](std::string s) {
+    std::erase_if(s, [](char c) { return std::isdigit(static_cast<unsigned char>(c)) || c == '.'; });
+    return s;
+  };
+  return words(a) == words(b);
+}
+}  // namespace
+
 void ActionExecutor::fail(std::string reason) {
   if (primitive_running_) world_.stop_primitive();
   primitive_running_ = false;
@@ -87,7 +100,13 @@ void ActionExecutor::error(std::string cause) {
   pending_cause_ = std::move(cause);
   error_column_ = static_cast<int>(column_) + 1;
   if (static_cast<int>(recoveries_.size()) >= config_.max_retries) {
-    fail(fmt::format("{} (after {} recoveries)", pending_cause_, recoveries_.size()));
+    // The first try's cause, where it differs, often says why (a blade that never met the
+    // board) better than the last, which may be what the retries did (the knife sawn loose).
+    if (!recoveries_.empty() && !same_but_numbers(recoveries_.front().cause, pending_cause_))
+      fail(fmt::format("{} (after {} recoveries; the first try failed: {})", pending_cause_, recoveries_.size(),
+                       recoveries_.front().cause));
+    else
+      fail(fmt::format("{} (after {} recoveries)", pending_cause_, recoveries_.size()));
     return;
   }
   // Open the hand unless it still holds what it should (thesis 4.1, Figures 4.1–4.4).

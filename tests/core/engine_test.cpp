@@ -211,6 +211,32 @@ TEST(Engine, AMissedGraspIsRecoveredByRetryingFromColumn1) {
   EXPECT_EQ(w.reperceptions, 1);
 }
 
+TEST(Engine, AFailureAfterRecoveriesNamesTheFirstTrysCauseWhenItDiffers) {
+  // The first try's cause is often the one that says why (a blade that never met the board); the
+  // last may be what the retries did (the knife sawn loose). The reason gives both.
+  const ActionDef a = test::put_on_top();
+  ScriptedWorld w(kColumn1);  // the first try's three primitives change nothing: the grasp missed
+  w.after_recovery(0, kColumn1);
+  w.on_primitive(5, 3, kColumn2);  // the second try grasps…
+  w.on_primitive(6, 3, kColumn1);  // …and loses the apple as it lifts
+  ActionExecutor e(a, w, EngineConfig{1, 0.5});
+  run(e);
+  ASSERT_EQ(e.state(), EngineState::Failure);
+  EXPECT_THAT(e.failure_reason(), HasSubstr("relation 'manipulator, main' changed to N in column 2"));
+  EXPECT_THAT(e.failure_reason(), HasSubstr("(after 1 recoveries; the first try failed: the primitives of column 1 "
+                                            "ended before the relations reached column 2"));
+}
+
+TEST(Engine, AFailureAfterRecoveriesWithTheSameCauseEachTimeSaysItOnce) {
+  const ActionDef a = test::put_on_top();
+  ScriptedWorld w(kColumn1);  // no primitive changes anything: the grasp misses on every try
+  w.after_recovery(0, kColumn1);
+  ActionExecutor e(a, w, EngineConfig{1, 0.5});
+  run(e);
+  ASSERT_EQ(e.state(), EngineState::Failure);
+  EXPECT_THAT(e.failure_reason(), ::testing::EndsWith("column 2 expects T (after 1 recoveries)"));
+}
+
 TEST(Engine, AnObjectTakenFromTheHandIsAnErrorAndIsRecovered) {
   // Figure 4.4: after the grasp the apple is taken out of the hand.
   const ActionDef a = test::put_on_top();
