@@ -7,6 +7,12 @@ target_compile_definitions(dsl_bench PRIVATE LAM_SOURCE_DIR="${PROJECT_SOURCE_DI
 add_executable(motion_bench motion_bench.cpp)
 target_link_libraries(motion_bench PRIVATE lam::core benchmark::benchmark lam_warnings)
 
-add_executable(sim_bench sim_bench.cpp)
-target_link_libraries(sim_bench PRIVATE lam_ode lam::dsl lam::core benchmark::benchmark lam_warnings)
+# MuJoCo (Debian's libmujoco-dev) only to step the same scenes beside ODE (docs/performance.md).
+# Found by its header and library: Debian's CMake package names an include folder of qhull's
+# that the package does not install.
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+find_library(MUJOCO_LIBRARY mujoco REQUIRED)
+add_executable(sim_bench sim_bench.cpp mjcf_scene.cpp)
+target_include_directories(sim_bench SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
+target_link_libraries(sim_bench PRIVATE lam_ode lam::dsl lam::core benchmark::benchmark ${MUJOCO_LIBRARY} lam_warnings)
 target_compile_definitions(sim_bench PRIVATE LAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
