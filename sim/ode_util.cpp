@@ -1,13 +1,17 @@
 #include "ode_util.hpp"
 
 #include <algorithm>
-#include <mutex>
 
 namespace lam::sim {
 
 void init_ode() {
-  static std::once_flag once;
-  std::call_once(once, [] { dInitODE2(0); });
+  // Closed again when the plugin unloads (or the process ends): ODE's global and per-thread data
+  // go with it, and nothing it allocated is left behind, unreachable, in an unmapped library.
+  struct Ode {
+    Ode() { dInitODE2(0); }
+    ~Ode() { dCloseODE(); }
+  };
+  static const Ode ode;
 }
 
 void set_rotation(dGeomID g, const Eigen::Matrix3d& r, bool offset) {

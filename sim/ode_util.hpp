@@ -12,7 +12,7 @@
 
 namespace lam::sim {
 
-/// dInitODE2, once per process.
+/// dInitODE2, once per process; dCloseODE when the library unloads.
 void init_ode();
 inline Eigen::Vector3d vec(const dReal* v) { return {v[0], v[1], v[2]}; }
 /// ODE's rotation (row-major 3 × 4, as dGeomGetRotation gives it) as a matrix.
