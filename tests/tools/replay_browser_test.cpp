@@ -199,6 +199,7 @@ TEST_F(ReplayInBrowser, CanvasIsDrawnAndTheRobotIsWhereTheTraceSaysItIs) {
     if ((r.ee - a.ee).norm() > (b->ee - a.ee).norm()) b = &r;
   ASSERT_GT((b->ee - a.ee).norm(), 0.1);
   const nlohmann::json sa = state(dom(dir, a.t)), sb = state(dom(dir, b->t));
+  ASSERT_TRUE(sa.is_object() && sb.is_object()) << "the page published no state at t = " << a.t << " or " << b->t;
   ASSERT_TRUE(sa["hand"].is_array() && sb["hand"].is_array()) << "the page draws the hand";
   // The drawn hand is at the end effector (its palm a hand-span above the grasp point) and moves
   // as it does; every object is drawn where the trace saw it (vision's noise is 1 mm).
