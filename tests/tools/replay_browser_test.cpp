@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <sstream>
 #include <string>
@@ -69,9 +70,15 @@ class ReplayInBrowser : public ::testing::Test {
   }
   static std::string file_url(const fs::path& run_dir) { return "file://" + fs::absolute(run_dir / "replay.html").string(); }
 
-  /// The page's DOM once it has settled at time t.
+  /// The page's DOM once it has settled at time t. A headless Chromium that fails to start or
+  /// dumps before the page has run (seen once in many runs on a loaded machine) is tried once
+  /// more; a page that runs and reports errors is not.
   std::string dom(const std::string& url, double t) {
-    const Output r = shell(chromium("--dump-dom", url, t));
+    Output r = shell(chromium("--dump-dom", url, t));
+    if (r.rc != 0 || !state(r.text).is_object()) {
+      std::cerr << "chromium: exit " << r.rc << ", " << r.text.size() << " bytes without the page's state; once more\n";
+      r = shell(chromium("--dump-dom", url, t));
+    }
     EXPECT_EQ(r.rc, 0) << "chromium failed";
     return r.text;
   }
