@@ -21,6 +21,17 @@ constexpr double kRetractHeight = 0.15;   // m
 constexpr double kRetractClearance = 0.12;  // m above the tallest object: the fingers reach below the grasp centre
 constexpr double kRetractDuration = 1.5;  // s
 
+void apply_declared_settings(const RobotDecl& robot, const Scene& scene, RunSettings& settings) {
+  const auto scene_number = [&](const char* name) -> std::optional<double> {
+    const auto it = scene.properties.find(name);
+    if (it == scene.properties.end() || !it->second.quantity()) return std::nullopt;
+    return it->second.quantity()->value;
+  };
+  settings.engine.max_retries = static_cast<int>(robot.number("retries", settings.engine.max_retries));
+  if (auto retries = scene_number("retries")) settings.engine.max_retries = static_cast<int>(*retries);
+  if (auto limit = scene_number("time_limit")) settings.action_time_limit = *limit;
+}
+
 TaskResult run_task(const RunInputs& in, Backend& backend, const PrimitiveFactory& primitives,
                     const SensorSet& sensors, const RunSettings& settings, Trace* trace) {
   if (!sensors.grasped || !sensors.contact_z) throw std::invalid_argument("the run needs the grasped and contact_z sensors");

@@ -8,6 +8,7 @@
 
 #include "lam/core/campaign.hpp"
 #include "lam/core/scene_checks.hpp"
+#include "lam/core/task_runner.hpp"
 #include "lam/dsl/load.hpp"
 
 namespace lam::dsl {
@@ -176,6 +177,14 @@ campaign plain { robot lwr_sdh; retries = 0
   ASSERT_NE(retries, properties.end());
   ASSERT_TRUE(retries->second.quantity());
   EXPECT_EQ(retries->second.quantity()->value, 0.0);
+  // A run takes it over the robot's `retries` (3 for lwr_sdh); a scene without one, the robot's.
+  RunSettings settings;
+  settings.engine.max_retries = 7;
+  const RobotDecl& robot = t.program.robots.at("lwr_sdh");
+  apply_declared_settings(robot, t.program.scenes.at("trial"), settings);
+  EXPECT_EQ(settings.engine.max_retries, 0);
+  apply_declared_settings(robot, Scene{}, settings);
+  EXPECT_EQ(settings.engine.max_retries, 3);
 }
 
 TEST(Campaign, ARegionTooSmallForTheObjectsIsRefusedWithASentence) {

@@ -142,11 +142,7 @@ int run(const std::filesystem::path& file, const std::string& task_name, const C
   const bool tty = ::isatty(STDOUT_FILENO) != 0;
   RunSettings settings;
   settings.stop = &g_stop;
-  // The scene's execution settings (docs/dsl.md): the error handling's bound, an action's time.
-  if (auto it = scene.properties.find("retries"); it != scene.properties.end())
-    settings.engine.max_retries = static_cast<int>(it->second.quantity()->value);
-  if (auto it = scene.properties.find("time_limit"); it != scene.properties.end())
-    settings.action_time_limit = it->second.quantity()->value;
+  apply_declared_settings(placed, scene, settings);
   const auto progress_start = std::chrono::steady_clock::now();
   if (!options.quiet) {
     settings.on_progress = [&](const Progress& p) {

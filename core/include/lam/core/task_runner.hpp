@@ -97,6 +97,11 @@ struct RunInputs {
   const RobotDecl* robot = nullptr;
 };
 
+/// The execution settings a robot and a scene declare, over `settings`: the recoveries an action
+/// may make (the robot's `retries`, then the scene's) and an action's simulated time (the scene's
+/// `time_limit`; docs/dsl.md).
+void apply_declared_settings(const RobotDecl& robot, const Scene& scene, RunSettings& settings);
+
 /// Runs the task on a loaded backend. Never throws for a failing action; throws
 /// std::invalid_argument when the task cannot be set up (an action or object missing).
 /// `sensors` must be configured for the robot (Sensor::configure).
