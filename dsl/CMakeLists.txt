@@ -4,6 +4,10 @@ add_library(lam_dsl
   src/grammar.cpp
   src/load.cpp
   src/lower.cpp
+  src/lower_action.cpp
+  src/lower_campaign.cpp
+  src/lower_scene.cpp
+  src/lower_task.cpp
   src/declaration_checks.cpp
   src/parser.cpp
   src/program.cpp
