@@ -16,8 +16,8 @@ void World::read_arm() {
     qd_arm[k] = joint_rate(hinge[arm_links[k]]);
   }
   arm_state = controller->state(q_arm, qd_arm);
-  tcp = arm_state.tcp;
-  tcp_velocity = arm_state.twist.head<3>();
+  tcp = {robot_base * arm_state.tcp.position, Eigen::Quaterniond(robot_base.linear()) * arm_state.tcp.orientation};
+  tcp_velocity = robot_base.linear() * arm_state.twist.head<3>();
 }
 
 std::vector<double> World::hand_positions() const {
@@ -70,8 +70,11 @@ bool World::hand_touches_loose_object() const {
 
 void World::step_once() {
   read_arm();
-  const Eigen::Vector3d force = force_control->command(force_cmd, -wrist, kStep);
-  const std::vector<double> tau = controller->torques(arm_state, q_arm, qd_arm, desired, force);
+  // The commands are in the world; the arm's law works in its base's frame.
+  const Eigen::Matrix3d to_base = robot_base.linear().transpose();
+  const Eigen::Vector3d force = to_base * force_control->command(force_cmd, -wrist, kStep);
+  const motion::Pose goal{robot_base.inverse() * desired.position, Eigen::Quaterniond(to_base) * desired.orientation};
+  const std::vector<double> tau = controller->torques(arm_state, q_arm, qd_arm, goal, force);
   for (std::size_t k = 0; k < arm_links.size(); ++k) {
     dJointID j = hinge[arm_links[k]];
     if (slider(j)) dJointAddSliderForce(j, tau[k]);

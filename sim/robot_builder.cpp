@@ -11,6 +11,7 @@
 namespace lam::sim {
 
 void World::build_robot(const RobotDecl& robot, const Eigen::Isometry3d& base) {
+  robot_base = base;
   const std::string arm_path = robot.model_path("arm"), hand_path = robot.model_path("hand");
   if (arm_path.empty()) throw std::invalid_argument(fmt::format("robot {}: the arm names no urdf = \"…\" model", robot.name));
   model = RobotModel::load(arm_path);

@@ -160,9 +160,11 @@ struct World {
   std::map<std::pair<int, int>, bool> touching;
   std::map<int, int> support;
   std::vector<double> q_arm, qd_arm;
-  ArmState arm_state;
-  motion::Pose tcp;
+  ArmState arm_state;                                ///< in the arm's base frame, as its kinematics are
+  motion::Pose tcp;                                  ///< in the world, like everything the drivers give
   Eigen::Vector3d tcp_velocity = Eigen::Vector3d::Zero();
+  /// Where the scene placed the robot's base (RobotDecl::placed_at): from the arm's frame to the world.
+  Eigen::Isometry3d robot_base = Eigen::Isometry3d::Identity();
 
   // The grasp attachment
   dJointID attachment = nullptr;

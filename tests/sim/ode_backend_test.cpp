@@ -89,6 +89,30 @@ TEST(OdeArm, ReachesTwentyRandomGoalsWithinFiveMillimetresAndTwoDegrees) {
   }
 }
 
+// A robot the scene places elsewhere (`robot lwr_sdh at (…)`, RobotDecl::placed_at) stands there,
+// and its arm takes and reports poses in the world, like the objects. Before, the arm's pose was
+// its base frame's: the hand started 30 cm behind its declared start, and a goal in the world
+// was reached that far past where it was meant, out of reach.
+TEST(OdeArm, ARobotPlacedByTheSceneStartsAndMovesInTheWorld) {
+  auto w = std::make_unique<World>();
+  dsl::LoadOptions options;
+  options.act_path = {std::string(LAM_SOURCE_DIR) + "/actions", std::string(LAM_SOURCE_DIR) + "/robots"};
+  w->program = dsl::load_source("import \"std.act\"\nscene s { robot lwr_sdh at (0.3, 0.2, 0) }\n", "placed.act", options);
+  ASSERT_TRUE(w->program.ok());
+  const dsl::Program& p = w->program.program;
+  const RobotDecl placed = p.robots.at("lwr_sdh").placed_at(p.scenes.at("s").robot_at);
+  w->backend.load({&p.scenes.at("s"), &p.classes, &placed, 1});
+  const motion::Pose start = w->backend.arm().pose();
+  EXPECT_LT((start.position - (Eigen::Vector3d(0.3, 0.2, 0) + placed.start())).norm(), 0.005) << start.position.transpose();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> x(0.35, 0.6), y(-0.3, 0.3), z(0.1, 0.4);
+  for (int i = 0; i < 3; ++i) {
+    const motion::Pose goal{Eigen::Vector3d(0.3, 0.2, 0) + Eigen::Vector3d(x(rng), y(rng), z(rng)), start.orientation};
+    move_to(w->backend, goal, 2.0, 1.5);
+    EXPECT_LT((w->backend.arm().pose().position - goal.position).norm(), 0.005) << "goal " << goal.position.transpose();
+  }
+}
+
 /// Preshapes the hand, brings the grasp centre onto the object from above, closes the hand by
 /// velocity until it holds (or 5 s pass), and lifts by `lift`.
 struct GraspResult {
