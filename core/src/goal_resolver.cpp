@@ -78,6 +78,8 @@ ResolvedGoal resolve_goal(const GoalRequest& r) {
     point.z() = std::max(point.z(), r.object_now->position.z() - (r.object_now->top - r.object_now->position.z()) + *r.grasp_height);
   // Fingers narrowed to fit into a vessel reach deeper than the preshape's: the grasp centre rises
   // by as much, so that they close where the preshape's would (at an orange's equator, not under it).
+  // A hand shaped to strike leads with its fingertip or knuckles: they go where the grasp centre
+  // would.
   if (!r.in_hand && r.target == Target::object) point.z() += r.fingers_deeper;
 
   motion::Pose goal = r.hand;

@@ -343,9 +343,16 @@ std::optional<RoomInVessel> room_in_vessel(const PrimitiveContext& ctx) {
   return tightest;
 }
 
+/// The grasp types that strike rather than take (thesis 2.1.2.3's point, to poke and flick with
+/// one finger out; the fist, to punch): what meets the target is the fingers' leading point, not
+/// the grasp centre between open fingers, which for them is empty space.
+bool strikes(std::string_view grasp_type) { return grasp_type == "point" || grasp_type == "fist"; }
+
 /// Puts the hand in a preshape. When what it is to take lies in an open vessel, the fingers then
 /// narrow from the preshape, the way the robot says it narrows (else as it closes), until they
-/// fit through the opening: a hand opened wider than the vessel would come down on its rim.
+/// fit through the opening: a hand opened wider than the vessel would come down on its rim. A hand
+/// shaped to strike says how far its fingers lead past the grasp centre, where they reach in the
+/// posture (HandDriver::finger_reach), so that moves aim them, not the grasp centre.
 class HandPreshape : public Primitive {
  public:
   void start(const PrimitiveCall& call, PrimitiveContext& ctx) override {
@@ -372,6 +379,7 @@ class HandPreshape : public Primitive {
     if (worst >= 0.01 && t_ <= 4.0) return PrimitiveStatus::running();
     room_ = room_in_vessel(ctx);
     const std::optional<HandDriver::FingerReach> reach = ctx.hand().finger_reach();
+    if (reach && strikes(ctx.preshape_in_use())) ctx.use_preshape(ctx.preshape_in_use(), reach->down);
     if (!room_ || !reach || reach->out <= room_->room || narrowing_dir_.empty()) return PrimitiveStatus::done();
     preshape_down_ = reach->down;
     narrowing_ = true;

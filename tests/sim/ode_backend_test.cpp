@@ -631,6 +631,24 @@ TEST(OdePushing, ABoxPressedFromAboveIsDraggedToItsGoalAcrossTheWorkspace) {
   }
 }
 
+// Punch (thesis Table A.1) with the fist: before, the move aimed the grasp centre, 12 cm out from
+// the palm and empty in a fist, 1 cm into the box, so the knuckles, 2.6 cm out from the palm,
+// stopped above it and the hand never touched it ("relation 'manipulator, main' is N"). A hand shaped to strike now leads
+// with its fingers (HandDriver::finger_reach). Without recoveries, across the workspace.
+TEST(OdeStriking, APunchMeetsTheBoxWithTheKnucklesAcrossTheWorkspace) {
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> x(0.42, 0.60), y(-0.2, 0.2), yaw(-20, 20);
+  for (const char* what : {"box", "small_cube"}) {
+    const double bx = x(rng), by = y(rng);
+    auto w = world_with_task(fmt::format("object m1 : {} at ({:.3f}, {:.3f}) yaw {:.0f} deg", what, bx, by, yaw(rng)),
+                             "punch(main = m1)");
+    RunSettings settings;
+    settings.engine.max_retries = 0;
+    const TaskResult r = run_task(*w, settings);
+    EXPECT_TRUE(r.success) << what << " at (" << bx << ", " << by << "): " << r.reason;
+  }
+}
+
 // Where the fingers cannot fit, narrowed as far as they go (the SDH-2's roots alone stand 3.8 cm
 // from the axis; a yellow cup leaves 3.6 cm around an apple), the action fails at once and says so.
 TEST(OdeContainment, AHandThatDoesNotFitIntoTheCupSaysSo) {

@@ -49,6 +49,8 @@ class Context : public PrimitiveContext {
     robot_.name = "gripper";
     Call wide{"wide", {{"q", Value{Vector{{Quantity{0.08, Dimension::length}}}}}, {"close", Value{Vector{{Quantity{-1}}}}}}};
     robot_.properties.emplace_back("preshape", Value{CallBox(wide)});
+    Call fist{"fist", {{"q", Value{Vector{{Quantity{0.0, Dimension::length}}}}}, {"close", Value{Vector{{Quantity{-1}}}}}}};
+    robot_.properties.emplace_back("preshape", Value{CallBox(fist)});
   }
   ArmDriver& arm() override { return arm_; }
   HandDriver& hand() override { return hand_; }
@@ -98,6 +100,15 @@ TEST(HandPreshape, OnTheTableTheHandOpensAsTheRobotSays) {
   EXPECT_EQ(run(*p, ctx).kind, PrimitiveStatus::Kind::done);
   EXPECT_DOUBLE_EQ(ctx.hand_.q, 0.08);
   EXPECT_EQ(ctx.deeper_, 0.0);
+}
+
+TEST(HandPreshape, AHandShapedToStrikeSaysHowFarItsFingersLeadPastTheGraspCentre) {
+  Context ctx;
+  auto p = primitives::make("hand_preshape");
+  p->start(PrimitiveCall{"hand_preshape", {{"shape", Value{Symbol{"fist"}}}}}, ctx);
+  EXPECT_EQ(run(*p, ctx).kind, PrimitiveStatus::Kind::done);
+  EXPECT_EQ(ctx.preshape_, "fist");
+  EXPECT_NEAR(ctx.deeper_, 0.02, 1e-9) << "closed, the fake's fingers reach 2 cm past the grasp centre";
 }
 
 TEST(HandPreshape, InAVesselTheHandNarrowsUntilItFitsAndSaysHowMuchDeeperItReaches) {

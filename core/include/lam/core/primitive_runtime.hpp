@@ -72,8 +72,11 @@ class PrimitiveContext {
   virtual const RobotDecl* robot() const { return nullptr; }
   /// The preshape the hand was last put in by hand_preshape, in this action; empty if none.
   virtual std::string preshape_in_use() const { return {}; }
-  /// `deeper`: how much farther the fingers reach along the approach than in the preshape as
-  /// declared, after narrowing it into a vessel; a grasp from above then aims that much higher.
+  /// `deeper`: how much farther along the approach than the grasp centre the fingers lead, so
+  /// that a move to an object aims the grasp centre that much higher: after narrowing a preshape
+  /// into a vessel, how much deeper the fingers reach than as declared; for a hand shaped to
+  /// strike (point, fist), how far its fingertip or knuckles reach past the grasp centre — they,
+  /// not the empty grasp centre, are what meets the target.
   virtual void use_preshape(const std::string& name, double deeper = 0.0) { (void)name, (void)deeper; }
   virtual double preshape_deeper() const { return 0.0; }
 };
