@@ -102,7 +102,10 @@ class OdeHand final : public HandDriver {
         const Eigen::Vector3d corner(c & 1 ? half.x() : -half.x(), c & 2 ? half.y() : -half.y(), c & 4 ? half.z() : -half.z());
         const Eigen::Vector3d d = at + turn * corner - centre;
         reach.out = std::max(reach.out, (d - d.dot(axis) * axis).norm() + round);
-        reach.down = std::max(reach.down, d.dot(axis) + round);
+        if (d.dot(axis) + round > reach.down) {
+          reach.down = d.dot(axis) + round;
+          reach.lead = w_.tcp.orientation.inverse() * (d + round * axis);
+        }
       }
       any = true;
     }

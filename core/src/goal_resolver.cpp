@@ -78,8 +78,6 @@ ResolvedGoal resolve_goal(const GoalRequest& r) {
     point.z() = std::max(point.z(), r.object_now->position.z() - (r.object_now->top - r.object_now->position.z()) + *r.grasp_height);
   // Fingers narrowed to fit into a vessel reach deeper than the preshape's: the grasp centre rises
   // by as much, so that they close where the preshape's would (at an orange's equator, not under it).
-  // A hand shaped to strike leads with its fingertip or knuckles: they go where the grasp centre
-  // would.
   if (!r.in_hand && r.target == Target::object) point.z() += r.fingers_deeper;
 
   motion::Pose goal = r.hand;
@@ -113,6 +111,9 @@ ResolvedGoal resolve_goal(const GoalRequest& r) {
     goal.orientation = turned(goal.orientation, std::remainder(turn, 2 * M_PI));
   }
   if (r.yaw && *r.yaw != 0.0) goal.orientation = turned(goal.orientation, *r.yaw);
+  // A hand shaped to strike leads with its fingertip or knuckles: that point, not the empty grasp
+  // centre, goes to the goal, the hand turned as it will be there.
+  if (r.fingers_lead && !r.in_hand && r.target == Target::object) goal.position -= goal.orientation * *r.fingers_lead;
   out.pose = goal;
   return out;
 }

@@ -143,6 +143,7 @@ class ArmMove : public Primitive {
     if (const double extra = number(call, "yaw", 0.0); extra != 0.0) r.yaw = extra;
     if (robot) r.grasp_height = robot->preshape_height(ctx.preshape_in_use());
     r.fingers_deeper = ctx.preshape_deeper();
+    r.fingers_lead = ctx.fingers_lead();
     const ResolvedGoal resolved = resolve_goal(r);
     if (!resolved.error.empty()) {
       error_ = resolved.error;
@@ -379,7 +380,7 @@ class HandPreshape : public Primitive {
     if (worst >= 0.01 && t_ <= 4.0) return PrimitiveStatus::running();
     room_ = room_in_vessel(ctx);
     const std::optional<HandDriver::FingerReach> reach = ctx.hand().finger_reach();
-    if (reach && strikes(ctx.preshape_in_use())) ctx.use_preshape(ctx.preshape_in_use(), reach->down);
+    if (reach && strikes(ctx.preshape_in_use())) ctx.lead_with(reach->lead);
     if (!room_ || !reach || reach->out <= room_->room || narrowing_dir_.empty()) return PrimitiveStatus::done();
     preshape_down_ = reach->down;
     narrowing_ = true;

@@ -56,6 +56,19 @@ TEST(GoalResolver, TheFramePlusTheOffsetInWorldOrOwnAxes) {
   EXPECT_TRUE(resolve_goal(r).pose.position.isApprox(Eigen::Vector3d(0.5, 0.03, 0.086), kEps));
 }
 
+TEST(GoalResolver, AHandShapedToStrikePutsItsLeadingPointWhereTheGraspCentreWouldGo) {
+  GoalRequest r = at_object(box_at("box1", {0.5, 0.0, 0.05}, 0.05));
+  r.from = "top";
+  r.offset = {0.0, 0.0, 0.08};
+  const Eigen::Vector3d centre_goal = resolve_goal(r).pose.position;
+  // A fingertip 3.5 cm past the grasp centre and 4 cm off its axis along the hand's x, which
+  // points along the world's −x: the grasp centre goes 3.5 cm higher and 4 cm towards +x.
+  r.fingers_lead = Eigen::Vector3d(0.04, 0.0, 0.035);
+  const motion::Pose goal = resolve_goal(r).pose;
+  EXPECT_TRUE(goal.position.isApprox(centre_goal + Eigen::Vector3d(0.04, 0.0, 0.035), kEps)) << goal.position.transpose();
+  EXPECT_TRUE((goal.position + goal.orientation * *r.fingers_lead).isApprox(centre_goal, kEps)) << "the fingertip is there";
+}
+
 TEST(GoalResolver, AFrameTheTargetLacksIsAnErrorNamingItsFrames) {
   GoalRequest r = at_object(box_at("box1", {0.5, 0.0, 0.05}, 0.05));
   r.from = "grip";

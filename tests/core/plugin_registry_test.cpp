@@ -46,7 +46,7 @@ TEST(PluginRegistry, BrokenPluginsAreRefusedWithTheirReason) {
   registry.load_from({kDir, kDir / "does_not_exist"});
   EXPECT_THAT(reason_for(registry, "liblam_test_missing_symbol.so"), HasSubstr("no lam_register_plugin symbol"));
   EXPECT_THAT(reason_for(registry, "liblam_test_wrong_version.so"),
-              HasSubstr("built for plugin API version 999, this lam has version 2"));
+              HasSubstr("built for plugin API version 999, this lam has version " + std::to_string(plugin_api_version)));
   EXPECT_THAT(reason_for(registry, "liblam_test_throwing_registration.so"),
               HasSubstr("its registration failed: configuration file missing"));
   // Libraries load in name order: the duplicate comes first, so good's test_wave is the one refused.

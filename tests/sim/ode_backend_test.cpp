@@ -633,8 +633,9 @@ TEST(OdePushing, ABoxPressedFromAboveIsDraggedToItsGoalAcrossTheWorkspace) {
 
 // Punch (thesis Table A.1) with the fist: before, the move aimed the grasp centre, 12 cm out from
 // the palm and empty in a fist, 1 cm into the box, so the knuckles, 2.6 cm out from the palm,
-// stopped above it and the hand never touched it ("relation 'manipulator, main' is N"). A hand shaped to strike now leads
-// with its fingers (HandDriver::finger_reach). Without recoveries, across the workspace.
+// stopped above it and the hand never touched it ("relation 'manipulator, main' is N"). A hand
+// shaped to strike now leads with its fingers (HandDriver::finger_reach). Without recoveries,
+// across the workspace.
 TEST(OdeStriking, APunchMeetsTheBoxWithTheKnucklesAcrossTheWorkspace) {
   std::mt19937 rng(31);
   std::uniform_real_distribution<double> x(0.42, 0.60), y(-0.2, 0.2), yaw(-20, 20);

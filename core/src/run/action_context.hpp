@@ -60,8 +60,11 @@ class ActionContext : public PrimitiveContext {
   void use_preshape(const std::string& name, double deeper) override {
     preshape_in_use_ = name;
     preshape_deeper_ = deeper;
+    fingers_lead_.reset();
   }
   double preshape_deeper() const override { return preshape_deeper_; }
+  void lead_with(std::optional<Eigen::Vector3d> point) override { fingers_lead_ = point; }
+  std::optional<Eigen::Vector3d> fingers_lead() const override { return fingers_lead_; }
   std::optional<Held> held() const override;
   std::optional<DeclaredFrame> declared_frame(Role role) const override;
 
@@ -74,6 +77,7 @@ class ActionContext : public PrimitiveContext {
   std::vector<PerceivedObject> snapshot_, initial_, latest_;  ///< as aimed at, at the start, this tick
   std::string preshape_in_use_;
   double preshape_deeper_ = 0.0;
+  std::optional<Eigen::Vector3d> fingers_lead_;  ///< a striking hand's leading point, in its axes
   std::optional<Eigen::Quaterniond> grip_orientation_;  ///< the hand's, as it took hold of what it holds
 };
 

@@ -155,7 +155,12 @@ void ActionWorld::advance(double dt) {
   context_.sense(backend_.time());
   context_.see(backend_.perception().perceive());  // one picture a tick
   const std::vector<PerceivedObject>& now = context_.latest();
-  monitor_.update(now, backend_.perception(), backend_.arm().pose().position, SensorFlags{context_.grasped(), contact_z()});
+  // The hand is where it meets things: a striking hand's leading fingertip or knuckle, else the
+  // grasp centre.
+  const motion::Pose hand = backend_.arm().pose();
+  const std::optional<Eigen::Vector3d> lead = context_.fingers_lead();
+  const Eigen::Vector3d meets = lead ? Eigen::Vector3d(hand.position + hand.orientation * *lead) : hand.position;
+  monitor_.update(now, backend_.perception(), meets, SensorFlags{context_.grasped(), contact_z()});
   if (backend_.time() + 1e-9 >= next_sample_) {
     record(now);
     next_sample_ += settings_.sample_period;

@@ -30,7 +30,9 @@ class Gripper : public HandDriver {
   std::vector<double> efforts() const override { return {0.0}; }
   std::vector<double> tactile() const override { return {}; }
   std::vector<int> pad_fingers() const override { return {}; }
-  std::optional<FingerReach> finger_reach() const override { return FingerReach{q + 0.01, 0.02 - q / 5}; }
+  std::optional<FingerReach> finger_reach() const override {
+    return FingerReach{q + 0.01, 0.02 - q / 5, Eigen::Vector3d(q + 0.01, 0.0, 0.02 - q / 5)};
+  }
   double q = 0.0, speed = 0.0;
 };
 
@@ -70,6 +72,7 @@ class Context : public PrimitiveContext {
     deeper_ = deeper;
   }
   double preshape_deeper() const override { return deeper_; }
+  void lead_with(std::optional<Eigen::Vector3d> point) override { lead_ = point; }
 
   Arm arm_;
   Gripper hand_;
@@ -78,6 +81,7 @@ class Context : public PrimitiveContext {
   std::optional<PerceivedObject> vessel_;
   std::string preshape_;
   double deeper_ = 0.0;
+  std::optional<Eigen::Vector3d> lead_;
 };
 
 PrimitiveStatus run(Primitive& p, Context& ctx) {
@@ -100,6 +104,7 @@ TEST(HandPreshape, OnTheTableTheHandOpensAsTheRobotSays) {
   EXPECT_EQ(run(*p, ctx).kind, PrimitiveStatus::Kind::done);
   EXPECT_DOUBLE_EQ(ctx.hand_.q, 0.08);
   EXPECT_EQ(ctx.deeper_, 0.0);
+  EXPECT_FALSE(ctx.lead_) << "a hand shaped to take aims its grasp centre";
 }
 
 TEST(HandPreshape, AHandShapedToStrikeSaysHowFarItsFingersLeadPastTheGraspCentre) {
@@ -108,7 +113,10 @@ TEST(HandPreshape, AHandShapedToStrikeSaysHowFarItsFingersLeadPastTheGraspCentre
   p->start(PrimitiveCall{"hand_preshape", {{"shape", Value{Symbol{"fist"}}}}}, ctx);
   EXPECT_EQ(run(*p, ctx).kind, PrimitiveStatus::Kind::done);
   EXPECT_EQ(ctx.preshape_, "fist");
-  EXPECT_NEAR(ctx.deeper_, 0.02, 1e-9) << "closed, the fake's fingers reach 2 cm past the grasp centre";
+  ASSERT_TRUE(ctx.lead_);
+  EXPECT_TRUE(ctx.lead_->isApprox(Eigen::Vector3d(0.01, 0.0, 0.02))) << "closed, the fake's fingers reach 2 cm past the "
+                                                                      "grasp centre, 1 cm off its axis";
+  EXPECT_EQ(ctx.deeper_, 0.0);
 }
 
 TEST(HandPreshape, InAVesselTheHandNarrowsUntilItFitsAndSaysHowMuchDeeperItReaches) {

@@ -35,8 +35,10 @@ struct GoalRequest {
   std::optional<PerceivedObject> over, away_from, toward, facing, bearing;
   std::optional<double> heading, yaw;            ///< yaw: a further turn
   std::optional<double> grasp_height;            ///< the preshape's height over a flat object's bottom
-  double fingers_deeper = 0.0;                   ///< how far the fingers lead past the grasp centre
-                                                 ///< (PrimitiveContext::use_preshape)
+  double fingers_deeper = 0.0;                   ///< how much deeper a narrowed preshape's fingers reach
+  /// A striking hand's leading point from the grasp centre, in the hand's axes: it goes to the
+  /// goal instead of the grasp centre (PrimitiveContext::fingers_lead).
+  std::optional<Eigen::Vector3d> fingers_lead;
 
   motion::Pose hand;                             ///< the hand now
   std::optional<PrimitiveContext::Held> in_hand;  ///< what the hand holds

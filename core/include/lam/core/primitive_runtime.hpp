@@ -72,13 +72,15 @@ class PrimitiveContext {
   virtual const RobotDecl* robot() const { return nullptr; }
   /// The preshape the hand was last put in by hand_preshape, in this action; empty if none.
   virtual std::string preshape_in_use() const { return {}; }
-  /// `deeper`: how much farther along the approach than the grasp centre the fingers lead, so
-  /// that a move to an object aims the grasp centre that much higher: after narrowing a preshape
-  /// into a vessel, how much deeper the fingers reach than as declared; for a hand shaped to
-  /// strike (point, fist), how far its fingertip or knuckles reach past the grasp centre — they,
-  /// not the empty grasp centre, are what meets the target.
+  /// `deeper`: how much deeper the fingers reach along the approach than in the preshape as
+  /// declared, after narrowing it into a vessel; a grasp from above then aims that much higher.
   virtual void use_preshape(const std::string& name, double deeper = 0.0) { (void)name, (void)deeper; }
   virtual double preshape_deeper() const { return 0.0; }
+  /// For a hand shaped to strike (point, fist): its fingers' leading point, from the grasp centre
+  /// in the hand's axes (HandDriver::FingerReach::lead). That point, not the empty grasp centre,
+  /// is what moves to an object aim at. Nothing otherwise; use_preshape clears it.
+  virtual void lead_with(std::optional<Eigen::Vector3d> point) { (void)point; }
+  virtual std::optional<Eigen::Vector3d> fingers_lead() const { return std::nullopt; }
 };
 
 class BOOST_SYMBOL_VISIBLE Primitive : public Component {
