@@ -72,7 +72,7 @@ class OdeHand final : public HandDriver {
     // The fingers' collision shapes as they are now, their corners measured from the grasp axis.
     const Eigen::Vector3d centre = w_.tcp.position, axis = w_.tcp.orientation * Eigen::Vector3d::UnitZ();
     const dBodyID palm = w_.palm_group >= 0 ? w_.groups[w_.palm_group].body : nullptr;
-    FingerReach reach{0.0, -1e9};
+    FingerReach reach{0.0, Eigen::Vector3d(0.0, 0.0, -1e9)};
     bool any = false;
     for (dGeomID g : w_.robot_geoms) {
       const auto* info = static_cast<const World::GeomInfo*>(dGeomGetData(g));
@@ -102,10 +102,7 @@ class OdeHand final : public HandDriver {
         const Eigen::Vector3d corner(c & 1 ? half.x() : -half.x(), c & 2 ? half.y() : -half.y(), c & 4 ? half.z() : -half.z());
         const Eigen::Vector3d d = at + turn * corner - centre;
         reach.out = std::max(reach.out, (d - d.dot(axis) * axis).norm() + round);
-        if (d.dot(axis) + round > reach.down) {
-          reach.down = d.dot(axis) + round;
-          reach.lead = w_.tcp.orientation.inverse() * (d + round * axis);
-        }
+        if (d.dot(axis) + round > reach.down()) reach.lead = w_.tcp.orientation.inverse() * (d + round * axis);
       }
       any = true;
     }

@@ -382,7 +382,7 @@ class HandPreshape : public Primitive {
     const std::optional<HandDriver::FingerReach> reach = ctx.hand().finger_reach();
     if (reach && strikes(ctx.preshape_in_use())) ctx.lead_with(reach->lead);
     if (!room_ || !reach || reach->out <= room_->room || narrowing_dir_.empty()) return PrimitiveStatus::done();
-    preshape_down_ = reach->down;
+    preshape_down_ = reach->down();
     narrowing_ = true;
     return PrimitiveStatus::running();
   }
@@ -412,7 +412,7 @@ class HandPreshape : public Primitive {
 
   PrimitiveStatus finish(PrimitiveContext& ctx, const std::optional<HandDriver::FingerReach>& reach) {
     ctx.hand().command_positions(ctx.hand().positions(), 1.0);  // where they fit, not where the last step aimed
-    if (reach) ctx.use_preshape(ctx.preshape_in_use(), std::max(0.0, reach->down - preshape_down_));
+    if (reach) ctx.use_preshape(ctx.preshape_in_use(), std::max(0.0, reach->down() - preshape_down_));
     return PrimitiveStatus::done();
   }
 

@@ -572,7 +572,7 @@ TEST(OdeHand, KnowsHowFarItsFingersReach) {
   const auto straight = b.hand().finger_reach();
   ASSERT_TRUE(straight);
   EXPECT_NEAR(straight->out, 0.038 + 0.014, 0.006) << "a finger's root and its box's half diagonal";
-  EXPECT_GT(straight->down, power->down + 0.015) << "straight fingers reach farther down than the spread ones";
+  EXPECT_GT(straight->down(), power->down() + 0.015) << "straight fingers reach farther down than the spread ones";
 }
 
 // Before, take_down out of the bucket failed at its first column ("relation 'main, secondary'

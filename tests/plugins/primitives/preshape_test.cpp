@@ -31,7 +31,7 @@ class Gripper : public HandDriver {
   std::vector<double> tactile() const override { return {}; }
   std::vector<int> pad_fingers() const override { return {}; }
   std::optional<FingerReach> finger_reach() const override {
-    return FingerReach{q + 0.01, 0.02 - q / 5, Eigen::Vector3d(q + 0.01, 0.0, 0.02 - q / 5)};
+    return FingerReach{q + 0.01, Eigen::Vector3d(q + 0.01, 0.0, 0.02 - q / 5)};
   }
   double q = 0.0, speed = 0.0;
 };

@@ -65,14 +65,15 @@ class BOOST_SYMBOL_VISIBLE HandDriver : public Component {
   /// For each pad, the finger it is on (0-based), so flags can average per finger.
   virtual std::vector<int> pad_fingers() const = 0;
   /// How far the fingers reach now, m: `out` from the grasp axis (the line through the grasp
-  /// centre along the hand's approach), the footprint that must pass through an opening, and
-  /// `down` beyond the grasp centre along the approach; `lead` is the point of the fingers that
-  /// reaches farthest along the approach (a pointing fingertip, a fist's knuckle), from the grasp
-  /// centre in the hand's own axes (z: the approach), so that `lead.z() == down`. Nothing when
-  /// the hand does not know its own shape; a preshape is then never narrowed.
+  /// centre along the hand's approach), the footprint that must pass through an opening; `lead`
+  /// the point of the fingers that reaches farthest along the approach (a pointing fingertip, a
+  /// fist's knuckle), from the grasp centre in the hand's own axes (z: the approach), and `down()`
+  /// how far that is beyond the grasp centre. Nothing when the hand does not know its own shape;
+  /// a preshape is then never narrowed.
   struct FingerReach {
-    double out = 0.0, down = 0.0;
+    double out = 0.0;
     Eigen::Vector3d lead = Eigen::Vector3d::Zero();
+    double down() const { return lead.z(); }
   };
   virtual std::optional<FingerReach> finger_reach() const { return std::nullopt; }
 };
