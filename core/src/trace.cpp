@@ -28,6 +28,7 @@ void Trace::write_csv(std::ostream& out) const {
   header += ",grasped,force_x,force_y,force_z,contact_z";
   for (const std::string& o : objects) header += fmt::format(",obj_{0}_x,obj_{0}_y,obj_{0}_z,obj_{0}_yaw", o);
   for (const auto& [a, b] : pairs) header += fmt::format(",rel_{}__{}", a, b);
+  header += ",primitive_target,primitive_number";
   out << header << "\n";
 
   auto num = [](double v) { return fmt::format("{:.6g}", v); };
@@ -54,6 +55,7 @@ void Trace::write_csv(std::ostream& out) const {
       row += ",";
       if (it != s.relations.end()) row += to_char(it->second);
     }
+    row += fmt::format(",{},{}", s.primitive_target, s.primitive_number ? std::to_string(s.primitive_number) : "");
     out << row << "\n";
   }
 }

@@ -45,6 +45,9 @@ void ActionWorld::start_primitive(const PrimitiveCall& call) {
   // the thesis, an object moved meanwhile is missed, and the error handling takes a new picture.
   running_ = primitive(call.name);
   primitive_name_ = call.name;
+  const Value* target = call.arg("target");
+  primitive_target_ = target && target->symbol() ? target->symbol()->name : std::string();
+  ++primitive_number_;
   running_->start(call, context_);
 }
 
@@ -174,6 +177,10 @@ void ActionWorld::record(const std::vector<PerceivedObject>& now) {
   s.action = index_;
   s.column = column_;
   s.primitive = primitive_name_;
+  if (running_) {
+    s.primitive_target = primitive_target_;
+    s.primitive_number = primitive_number_;
+  }
   s.ee = backend_.arm().pose();
   if (running_) s.goal = running_->goal();
   s.hand_q = backend_.hand().positions();

@@ -68,6 +68,8 @@ class ActionWorld : public ExecutionWorld {
   std::map<std::string, std::shared_ptr<Primitive>> cache_;
   std::shared_ptr<Primitive> running_;
   std::string primitive_name_;
+  std::string primitive_target_;  ///< the running primitive's target argument, if it has one
+  int primitive_number_ = 0;      ///< primitives started so far in this action
   Eigen::Quaterniond start_orientation_ = Eigen::Quaterniond::Identity();  ///< the hand's, as the action began
   int column_ = 1;
 };

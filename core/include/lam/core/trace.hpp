@@ -21,6 +21,8 @@ struct TraceSample {
   int action = 0;  ///< 0: outside actions
   int column = 0;
   std::string primitive;
+  std::string primitive_target;  ///< the running primitive's `target` (arm_move's role, free, goal)
+  int primitive_number = 0;      ///< which primitive of the action it is (1-based, retries counted); 0: none
   motion::Pose ee;
   std::optional<Eigen::Vector3d> goal;
   std::vector<double> hand_q, tactile;
