@@ -35,16 +35,6 @@ InferredRoles infer_roles(const std::vector<ObjectPairRelations>& relations,
   for (const auto& r : relations) {
     if (n_t_n(r.values)) ntn.push_back(&r);
   }
-  // The main object makes both a T→N and an N→T change with objects other than its NTN partners.
-  auto main_like = [&](const std::string& o) {
-    bool t_to_n = false, n_to_t = false;
-    for (const auto& r : relations) {
-      if (!involves(r, o) || n_t_n(r.values)) continue;
-      t_to_n = t_to_n || changes(r.values, Rel::T, Rel::N);
-      n_to_t = n_to_t || changes(r.values, Rel::N, Rel::T);
-    }
-    return t_to_n && n_to_t;
-  };
   // The manipulator touches nothing at the start and at the end.
   auto free_at_ends = [&](const std::string& o) {
     return std::all_of(relations.begin(), relations.end(), [&](const ObjectPairRelations& r) {
@@ -52,10 +42,28 @@ InferredRoles infer_roles(const std::vector<ObjectPairRelations>& relations,
              (r.values.front() != Rel::T && r.values.back() != Rel::T);
     });
   };
+  // Of the manipulator's N…T…N partners, main is the one that changes its contacts with the
+  // others: leaving one and joining another most of all (the knife of the insert example, not
+  // the table the hand also touched), else any change; an object that changes none (poked, or
+  // pushed along its support) can still be main when it is the only partner.
+  auto main_score = [&](const std::string& o, const std::string& m) {
+    bool t_to_n = false, n_to_t = false;
+    for (const auto& r : relations) {
+      if (!involves(r, o) || other(r, o) == m) continue;
+      t_to_n = t_to_n || changes(r.values, Rel::T, Rel::N);
+      n_to_t = n_to_t || changes(r.values, Rel::N, Rel::T);
+    }
+    return (t_to_n && n_to_t ? 2 : 0) + (t_to_n || n_to_t ? 1 : 0);
+  };
   std::string manipulator, main;
+  int best = -1;
   for (const auto* r : ntn) {
     for (const auto& [m, x] : {std::pair{r->a, r->b}, std::pair{r->b, r->a}}) {
-      if (main.empty() && main_like(x) && !main_like(m) && free_at_ends(m)) {
+      // The thesis's test: an object whose other relations change cannot be the manipulator.
+      if (!free_at_ends(m) || (free_at_ends(x) && main_score(m, x) > main_score(x, m))) continue;
+      const int score = main_score(x, m);
+      if (score > best) {
+        best = score;
         manipulator = m;
         main = x;
       }
@@ -70,7 +78,9 @@ InferredRoles infer_roles(const std::vector<ObjectPairRelations>& relations,
   out.objects[Role::main] = main;
   out.notes.push_back(manipulator + " is the manipulator: its relation with " + main +
                       " goes N…T…N and it touches nothing at the start and the end");
-  out.notes.push_back(main + " is the main object: it both leaves and joins other objects");
+  out.notes.push_back(main + (best >= 2   ? " is the main object: it both leaves and joins other objects"
+                               : best == 1 ? " is the main object: it changes its contacts with other objects"
+                                           : " is the main object: the only one the manipulator touches and lets go"));
 
   for (const auto& r : relations) {
     if (!involves(r, main)) continue;
@@ -79,6 +89,11 @@ InferredRoles infer_roles(const std::vector<ObjectPairRelations>& relations,
     if (!out.objects.count(Role::primary) && r.values.front() == Rel::T && changes(r.values, Rel::T, Rel::N)) {
       out.objects[Role::primary] = o;
       out.notes.push_back(o + " is the primary object: main goes from T to N with it");
+      // Put back where it came from (pick and place): the primary object is the secondary too.
+      if (!out.objects.count(Role::secondary) && r.values.back() == Rel::T) {
+        out.objects[Role::secondary] = o;
+        out.notes.push_back(o + " is the secondary object too: main comes back to touch it");
+      }
     } else if (!out.objects.count(Role::secondary) && r.values.back() == Rel::T &&
                changes(r.values, Rel::N, Rel::T)) {
       out.objects[Role::secondary] = o;

@@ -42,6 +42,32 @@ TEST(RoleInference, InsertDemonstrationOfFigure3_7GivesTable3_1) {
   EXPECT_FALSE(roles.notes.empty());
 }
 
+TEST(RoleInference, AnObjectPokedWhereItLiesIsMainWithItsSupport) {
+  // Poke: the hand touches the cup and lets go; the cup never leaves the table.
+  const InferredRoles roles = infer_roles({{"hand", "cup", rels("NTN")}, {"cup", "table", rels("TTT")},
+                                           {"hand", "table", rels("NNN")}});
+  const std::map<Role, std::string> expected = {{Role::manipulator, "hand"}, {Role::main, "cup"}, {Role::main_support, "table"}};
+  EXPECT_EQ(roles.objects, expected);
+}
+
+TEST(RoleInference, AnObjectPushedAwayFromAnotherLeavesItsPrimary) {
+  const InferredRoles roles = infer_roles({{"hand", "apple", rels("NTTN")}, {"apple", "box", rels("TTNN")},
+                                           {"apple", "table", rels("TTTT")}, {"box", "table", rels("TTTT")},
+                                           {"hand", "box", rels("NNNN")}, {"hand", "table", rels("NNNN")}});
+  const std::map<Role, std::string> expected = {
+      {Role::manipulator, "hand"}, {Role::main, "apple"}, {Role::primary, "box"}, {Role::main_support, "table"}};
+  EXPECT_EQ(roles.objects, expected);
+}
+
+TEST(RoleInference, AnObjectPutBackOnWhatItCameFromHasThatAsPrimaryAndSecondary) {
+  // Pick and place: the apple leaves the table and comes back to it elsewhere.
+  const InferredRoles roles = infer_roles({{"hand", "apple", rels("NTTTN")}, {"apple", "table", rels("TTNTT")},
+                                           {"hand", "table", rels("NNNNN")}});
+  const std::map<Role, std::string> expected = {
+      {Role::manipulator, "hand"}, {Role::main, "apple"}, {Role::primary, "table"}, {Role::secondary, "table"}};
+  EXPECT_EQ(roles.objects, expected);
+}
+
 TEST(RoleInference, WithoutAnNTNRelationNoRolesAreFound) {
   const InferredRoles roles = infer_roles({{"a", "b", rels("TTT")}, {"b", "c", rels("NNN")}});
   EXPECT_TRUE(roles.objects.empty());
