@@ -23,7 +23,8 @@ ResolvedGoal resolve_goal(const GoalRequest& r) {
   using Target = GoalRequest::Target;
   // With an object in the hand, the target says where that object goes, wherever in the hand it
   // sits — unless the target is that object itself, not taken back where it was.
-  const PerceivedObject* held = r.in_hand && (!r.target_in_hand || r.initial) ? &r.in_hand->now : nullptr;
+  // Aiming the tool centre point itself, it is the hand's point that goes there, held or not.
+  const PerceivedObject* held = !r.aim_tcp && r.in_hand && (!r.target_in_hand || r.initial) ? &r.in_hand->now : nullptr;
   Eigen::Vector3d point = r.place;
   double top = r.target == Target::goal ? r.place_top : point.z();
   std::optional<double> yaw;  // an elongated target's major axis
@@ -74,11 +75,12 @@ ResolvedGoal resolve_goal(const GoalRequest& r) {
   if (!r.along.isZero()) offset += Eigen::AngleAxisd(yaw.value_or(0.0), Eigen::Vector3d::UnitZ()) * r.along;
   // Taking a flat object from above with a preshape that says how high: the grasp centre stays
   // that far above the object's bottom, so that the fingertips clear what it lies on.
-  if (!r.in_hand && r.target == Target::object && !r.initial && r.object_now && r.grasp_height)
+  const bool hand_rules = !r.aim_tcp;
+  if (hand_rules && !r.in_hand && r.target == Target::object && !r.initial && r.object_now && r.grasp_height)
     point.z() = std::max(point.z(), r.object_now->position.z() - (r.object_now->top - r.object_now->position.z()) + *r.grasp_height);
   // Fingers narrowed to fit into a vessel reach deeper than the preshape's: the grasp centre rises
   // by as much, so that they close where the preshape's would (at an orange's equator, not under it).
-  if (!r.in_hand && r.target == Target::object) point.z() += r.fingers_deeper;
+  if (hand_rules && !r.in_hand && r.target == Target::object) point.z() += r.fingers_deeper;
 
   motion::Pose goal = r.hand;
   // The object in the hand taken back to where it was goes back as it was, turned as when taken.
@@ -113,7 +115,8 @@ ResolvedGoal resolve_goal(const GoalRequest& r) {
   if (r.yaw && *r.yaw != 0.0) goal.orientation = turned(goal.orientation, *r.yaw);
   // A hand shaped to strike leads with its fingertip or knuckles: that point, not the empty grasp
   // centre, goes to the goal, the hand turned as it will be there.
-  if (r.fingers_lead && !r.in_hand && r.target == Target::object) goal.position -= goal.orientation * *r.fingers_lead;
+  if (hand_rules && r.fingers_lead && !r.in_hand && r.target == Target::object)
+    goal.position -= goal.orientation * *r.fingers_lead;
   out.pose = goal;
   return out;
 }

@@ -146,6 +146,11 @@ PrimitiveCatalog PrimitiveCatalog::standard() {
              }(),
              choice("pose", {"current", "initial"}, "current",
                     "use the target's pose as perceived now or at the action's start"),
+             choice("aim", {"hand", "tcp"}, "hand",
+                    "what goes to the target point plus offset: the hand as its preshape aims it (a "
+                    "striking hand's fingertip or knuckles, a flat object's grasp height) or what it "
+                    "holds, or the tool centre point itself, the point the trace records (a T_off "
+                    "learned from a recording)"),
              role("away_from", {}, false,
                   "turn the offset's x axis to point from this object towards the target"),
              role("toward", {}, false, "turn the offset's x axis to point from the target towards this object"),

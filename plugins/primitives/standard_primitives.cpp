@@ -144,6 +144,7 @@ class ArmMove : public Primitive {
     if (robot) r.grasp_height = robot->preshape_height(ctx.preshape_in_use());
     r.fingers_deeper = ctx.preshape_deeper();
     r.fingers_lead = ctx.fingers_lead();
+    r.aim_tcp = symbol(call, "aim", "hand") == "tcp";
     const ResolvedGoal resolved = resolve_goal(r);
     if (!resolved.error.empty()) {
       error_ = resolved.error;

@@ -69,6 +69,25 @@ TEST(GoalResolver, AHandShapedToStrikePutsItsLeadingPointWhereTheGraspCentreWoul
   EXPECT_TRUE((goal.position + goal.orientation * *r.fingers_lead).isApprox(centre_goal, kEps)) << "the fingertip is there";
 }
 
+TEST(GoalResolver, AimingTheToolCentrePointPutsItExactlyAtTheOffsetWhateverTheHand) {
+  GoalRequest r = at_object(box_at("box1", {0.5, 0.0, 0.02}, 0.02));
+  r.offset = {0.0, 0.0, 0.016};
+  r.grasp_height = 0.035;                             // would lift the grasp centre to 3.5 cm
+  r.fingers_lead = Eigen::Vector3d(0.04, 0.0, 0.035);  // would put a fingertip there instead
+  r.fingers_deeper = 0.01;
+  r.aim_tcp = true;
+  EXPECT_TRUE(resolve_goal(r).pose.position.isApprox(Eigen::Vector3d(0.5, 0.0, 0.036), kEps))
+      << resolve_goal(r).pose.position.transpose();
+  r.aim_tcp = false;
+  EXPECT_FALSE(resolve_goal(r).pose.position.isApprox(Eigen::Vector3d(0.5, 0.0, 0.036), 1e-3));
+  // Holding a cup 3 cm below the hand, the hand's point still goes there, not the cup's centre.
+  r.fingers_lead.reset();
+  PerceivedObject cup = box_at("cup1", r.hand.position - Eigen::Vector3d(0, 0, 0.03), 0.04);
+  r.in_hand = PrimitiveContext::Held{Role::secondary, cup, r.hand.orientation};
+  r.aim_tcp = true;
+  EXPECT_TRUE(resolve_goal(r).pose.position.isApprox(Eigen::Vector3d(0.5, 0.0, 0.036), kEps));
+}
+
 TEST(GoalResolver, AFrameTheTargetLacksIsAnErrorNamingItsFrames) {
   GoalRequest r = at_object(box_at("box1", {0.5, 0.0, 0.05}, 0.05));
   r.from = "grip";

@@ -39,6 +39,10 @@ struct GoalRequest {
   /// A striking hand's leading point from the grasp centre, in the hand's axes: it goes to the
   /// goal instead of the grasp centre (PrimitiveContext::fingers_lead).
   std::optional<Eigen::Vector3d> fingers_lead;
+  /// aim = tcp: the tool centre point goes to the target point plus offset — not what the hand
+  /// holds, and with none of the hand's own rules (lead point, grasp height, narrowed depth): a
+  /// T_off learned from a recording (thesis 3.2.3.2: the manipulator's pose to the target).
+  bool aim_tcp = false;
 
   motion::Pose hand;                             ///< the hand now
   std::optional<PrimitiveContext::Held> in_hand;  ///< what the hand holds
