@@ -48,12 +48,25 @@ lam_test_program(dsl_tests
   dsl/scene_checks_test.cpp
 )
 
+lam_test_program(learning_tests
+  learning/arm_primitives_test.cpp
+  learning/combination_test.cpp
+  learning/hand_primitives_test.cpp
+  learning/recording_test.cpp
+  learning/segmentation_test.cpp
+  learning/target_measures_test.cpp
+)
+target_link_libraries(learning_tests PRIVATE lam::learning)
+
 lam_test_program(library_tests
   actions/library_test.cpp
   actions/objects_test.cpp
 )
 
 add_test(NAME lamrun_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/lamrun_test.sh $<TARGET_FILE:lamrun> ${LAM_TEST_PLUGIN_DIR}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+add_test(NAME lamrun_learn COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/lamrun_learn_test.sh $<TARGET_FILE:lamrun>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 add_test(NAME lamrun_view COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/lamrun_view_test.sh $<TARGET_FILE:lamrun>

@@ -3,26 +3,10 @@
 set -u
 lamrun=$1
 test_plugins=$2   # the test plugins, good and broken (tests/plugins/)
-failures=0
-total=0
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
-expect() {  # expect NAME EXIT_CODE PATTERN -- COMMAND...
-  local name=$1 code=$2 pattern=$3
-  total=$((total + 1))
-  shift 4
-  local out rc
-  out=$("$@" 2>&1)
-  rc=$?
-  if [[ $rc -ne $code ]]; then
-    echo "FAIL $name: exit $rc, expected $code"; echo "$out" | head -20; failures=$((failures + 1)); return
-  fi
-  if ! grep -qE -- "$pattern" <<<"$out"; then
-    echo "FAIL $name: output lacks /$pattern/"; echo "$out" | head -20; failures=$((failures + 1)); return
-  fi
-  echo "ok   $name"
-}
+source "$(dirname "$0")/expect.sh"
 
 printf 'action a {\n  roles manipulator, mian\n}\n' > "$tmp/bad.act"
 expect check_error      1 "^$tmp/bad.act:2:22: error: unknown role 'mian' \(did you mean 'main'\?\)" -- "$lamrun" check "$tmp/bad.act"

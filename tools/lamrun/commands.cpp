@@ -14,6 +14,7 @@
 #include "lam/core/plugin_registry.hpp"
 #include "lam/dsl/load.hpp"
 #include "plots.hpp"
+#include "sec_json.hpp"
 
 namespace lam::tools {
 
@@ -179,11 +180,35 @@ int list(const std::vector<std::filesystem::path>& files, const CommonOptions& o
   return 0;
 }
 
-int show(const std::string& name, const std::vector<std::filesystem::path>& files, const CommonOptions& options) {
+int show(const std::string& name, const std::vector<std::filesystem::path>& files, const CommonOptions& options,
+         bool json) {
   auto lib = load_library(files, options);
   if (!lib) return 2;
   const ActionDef* a = find_action(lib->program.ontology, name);
   if (!a) return 2;
+  if (json) {
+    nlohmann::json roles = nlohmann::json::array(), primitives = nlohmann::json::array();
+    for (const RoleDecl& r : a->roles) roles.push_back(std::string(role_name(r.role)));
+    for (std::size_t i = 0; i < a->steps.size(); ++i) {
+      nlohmann::json list = nlohmann::json::array();
+      for (const PrimitiveCall& call : a->steps[i]) list.push_back(to_string(call));
+      primitives.push_back({{"column", i + 1}, {"calls", list}});
+    }
+    nlohmann::json same = nlohmann::json::object();
+    for (const RoleDecl& r : a->roles)
+      if (r.same_as) same[std::string(role_name(r.role))] = std::string(role_name(*r.same_as));
+    std::cout << nlohmann::json{{"id", a->id},
+                                {"title", a->title},
+                                {"aliases", a->aliases},
+                                {"category", category_to_string(a->category)},
+                                {"roles", roles},
+                                {"same_as", same},
+                                {"sec", sec_json(a->sec)},
+                                {"primitives", primitives}}
+                     .dump()
+              << "\n";
+    return 0;
+  }
   std::cout << fmt::format("{} — {}\n", a->id, a->title);
   if (!a->aliases.empty()) std::cout << fmt::format("aliases:  {}\n", fmt::join(a->aliases, ", "));
   std::cout << fmt::format("category: {}\n", category_to_string(a->category));

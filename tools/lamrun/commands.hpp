@@ -34,7 +34,9 @@ std::optional<dsl::LoadResult> load_to_run(const std::filesystem::path& file, co
 
 int check(const std::vector<std::filesystem::path>& files, const CommonOptions& options);
 int list(const std::vector<std::filesystem::path>& files, const CommonOptions& options);
-int show(const std::string& action, const std::vector<std::filesystem::path>& files, const CommonOptions& options);
+/// lamrun show ACTION: the action in words, or with `json` as one JSON object (docs/learning.md).
+int show(const std::string& action, const std::vector<std::filesystem::path>& files, const CommonOptions& options,
+         bool json = false);
 int fsm(const std::string& action, bool dot, const std::vector<std::filesystem::path>& files,
         const CommonOptions& options);
 /// The options only a run uses.
@@ -77,6 +79,16 @@ struct BenchOptions {
 };
 int bench(const std::filesystem::path& file, const CommonOptions& options, const RunOptions& run_options,
           const BenchOptions& bench_options);
+
+/// lamrun learn REC... --name ID (docs/learning.md).
+struct LearnOptions {
+  std::vector<std::filesystem::path> recordings;  ///< CSV files, or run directories holding trace.csv
+  std::string name;                               ///< the learned action's id
+  std::filesystem::path output;                   ///< -o; default ID.act
+  std::vector<std::filesystem::path> truth;       ///< --truth, one per recording: truth.json or a run's trace
+  bool quiet = false;
+};
+int learn(const LearnOptions& options, const CommonOptions& common);
 
 /// lamrun view RUN_DIR: serves the run directory on `host`:`port` (0: a free port) until Ctrl-C.
 struct ViewOptions {

@@ -17,7 +17,8 @@ int main(int argc, char** argv) {
                "  lamrun plugins           the plugins found, their components, and refusals\n"
                "  lamrun plot RUN_DIR      render a run's plots to PNG (or run with --png)\n"
                "  lamrun view RUN_DIR      serve a run's replay.html on 127.0.0.1 (--live FILE.act: run and watch)\n"
-               "  lamrun bench FILE.act    run a campaign's trials in parallel; results, summary, affordances\n\n"
+               "  lamrun bench FILE.act    run a campaign's trials in parallel; results, summary, affordances\n"
+               "  lamrun learn REC... --name ID   learn an action from recordings (demonstrations or runs)\n\n"
                "Exit codes: 0 success, 1 an action failed or a checked file has errors,\n"
                "2 the input or the set-up is wrong.",
                "lamrun"};
@@ -79,6 +80,8 @@ int main(int argc, char** argv) {
   auto* show_cmd = app.add_subcommand("show", "an action's SEC table, roles, primitives and operator");
   show_cmd->add_option("action", action, "an action id or alias")->required()->type_name("ACTION");
   show_cmd->add_option("files", extra, "more .act files whose actions to include")->type_name("FILE");
+  bool show_json = false;
+  show_cmd->add_flag("--json", show_json, "print the action as one JSON object (id, title, category, roles, sec, primitives)");
 
   bool dot = false;
   auto* fsm_cmd = app.add_subcommand("fsm", "an action's Moore machine (thesis 2.3.1)");
@@ -129,7 +132,25 @@ int main(int argc, char** argv) {
                         "write a campaign directory's results from its trials (after a Slurm job ended by other means)")
       ->type_name("DIR");
 
-  for (CLI::App* sub : {check_cmd, list_cmd, show_cmd, fsm_cmd, plugins_cmd, view_cmd, bench_cmd}) add_library(*sub);
+  LearnOptions learn_options;
+  auto* learn_cmd = app.add_subcommand(
+      "learn", "learn an action from recordings of it: its SEC, roles and primitives (thesis 3.2; docs/learning.md)");
+  learn_cmd->add_option("recordings", learn_options.recordings,
+                        "recordings of one action: CSV in trace.csv's layout, or run directories holding trace.csv")
+      ->required()
+      ->type_name("REC");
+  learn_cmd->add_option("--name", learn_options.name, "the learned action's id")->required()->type_name("ID");
+  learn_cmd->add_option("-o,--output", learn_options.output, "where the .act file goes (default ID.act)")->type_name("FILE");
+  learn_cmd->add_option("--truth", learn_options.truth,
+                        "the primitives really performed, one per recording: truth.json (lamrun demonstrate) or a run's "
+                        "trace; prints accuracy and precision (thesis 3.4.1)")
+      ->type_name("FILE")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  add_quiet(*learn_cmd);
+
+  for (CLI::App* sub : {learn_cmd, check_cmd, list_cmd, show_cmd, fsm_cmd, plugins_cmd, view_cmd, bench_cmd}) add_library(*sub);
   for (CLI::App* sub : {check_cmd, view_cmd, bench_cmd}) add_quiet(*sub);
   add_robot(*check_cmd, "check every task against this robot, whatever its scene names");
   add_run(*view_cmd);
@@ -151,10 +172,15 @@ int main(int argc, char** argv) {
   try {
     if (*check_cmd) return check(check_files, common);
     if (*list_cmd) return list(extra, common);
-    if (*show_cmd) return show(action, extra, common);
+    if (*show_cmd) return show(action, extra, common, show_json);
     if (*fsm_cmd) return fsm(action, dot, extra, common);
     if (*plugins_cmd) return plugins(common);
     if (*plot_cmd) return plot_pngs(plot_dir);
+    if (*learn_cmd) {
+      learn_options.quiet = common.quiet;
+      if (learn_options.output.empty()) learn_options.output = learn_options.name + ".act";
+      return learn(learn_options, common);
+    }
     if (*bench_cmd) {
       if (bench_cmd->count("--seed")) bench_options.seed = run_options.seed;
       if (bench_file.empty() == bench_options.merge.empty()) {

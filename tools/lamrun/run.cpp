@@ -16,6 +16,7 @@
 #include "commands.hpp"
 #include "plots.hpp"
 #include "replay.hpp"
+#include "sec_json.hpp"
 #include "lam/core/did_you_mean.hpp"
 #include "lam/core/plugin_registry.hpp"
 #include "lam/core/task_runner.hpp"
@@ -27,17 +28,6 @@ namespace {
 
 std::atomic<bool> g_stop{false};
 void on_interrupt(int) { g_stop = true; }
-
-nlohmann::json sec_json(const SecMatrix& sec) {
-  nlohmann::json rows = nlohmann::json::array(), values = nlohmann::json::array();
-  for (const SecRow& r : sec.rows()) {
-    rows.push_back(std::string(role_name(r.pair.a)) + "," + std::string(role_name(r.pair.b)));
-    nlohmann::json v = nlohmann::json::array();
-    for (Rel x : r.values) v.push_back(std::string(1, to_char(x)));
-    values.push_back(v);
-  }
-  return {{"rows", rows}, {"values", values}};
-}
 
 nlohmann::json report_json(const TaskResult& r, const std::string& file, unsigned seed, const std::string& backend,
                            double wall) {

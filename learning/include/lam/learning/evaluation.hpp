@@ -1,0 +1,39 @@
+#pragma once
+// How well the primitives of a recording were found (thesis 3.4.1, Figure 3.24): against the
+// ground truth of the primitives that were really performed, accuracy is the share of the true
+// primitives found (1 − false negatives) and precision the share of the found ones that are true
+// (1 − false positives). A found primitive is true when one of the truth's of the same kind
+// (type, and target for arm_move) in the same SEC column is not yet matched.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "lam/learning/learned_primitive.hpp"
+
+namespace lam::learning {
+
+struct TruePrimitive {
+  std::string kind;  ///< as LearnedPrimitive::kind(): "arm_move(main)", "hand_grasp"
+  int column = 0;
+  double t_start = 0.0, t_end = 0.0;
+};
+
+struct Evaluation {
+  int truth = 0, found = 0, correct = 0;
+  double accuracy() const { return truth ? static_cast<double>(correct) / truth : 1.0; }
+  double precision() const { return found ? static_cast<double>(correct) / found : 1.0; }
+};
+
+Evaluation evaluate(const std::vector<TruePrimitive>& truth, const std::vector<LearnedPrimitive>& found);
+
+/// Reads truth.json: {"primitives": [{"type": "arm_move", "target": "main", "column": 1,
+/// "t_start": 0.0, "t_end": 1.2}, …]} (`lamrun demonstrate` writes it). Throws
+/// std::runtime_error naming the file and the entry that is wrong.
+std::vector<TruePrimitive> read_truth(const std::filesystem::path& path);
+
+/// The primitives a run really executed, from its trace.csv's engine columns (action, column,
+/// primitive) — the ground truth when a run's own trace is learned from.
+std::vector<TruePrimitive> truth_from_trace(const std::filesystem::path& trace);
+
+}  // namespace lam::learning

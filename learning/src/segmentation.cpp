@@ -1,0 +1,87 @@
+#include "lam/learning/segmentation.hpp"
+
+#include <algorithm>
+
+namespace lam::learning {
+
+std::vector<Eigen::VectorXd> low_pass(const std::vector<double>& t, const std::vector<Eigen::VectorXd>& x,
+                                      double window) {
+  std::vector<Eigen::VectorXd> out(x.size());
+  const double half = window / 2;
+  // A running window [lo, hi] over the samples within half a window of sample i.
+  std::size_t lo = 0, hi = 0;
+  Eigen::VectorXd sum = x.empty() ? Eigen::VectorXd() : Eigen::VectorXd::Zero(x.front().size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    while (hi < x.size() && t[hi] <= t[i] + half) sum += x[hi++];
+    while (t[lo] < t[i] - half) sum -= x[lo++];
+    out[i] = sum / static_cast<double>(hi - lo);
+  }
+  return out;
+}
+
+std::vector<Eigen::VectorXd> differentiate(const std::vector<double>& t, const std::vector<Eigen::VectorXd>& x) {
+  std::vector<Eigen::VectorXd> v(x.size());
+  if (x.size() < 2) {
+    for (auto& e : v) e = Eigen::VectorXd::Zero(x.empty() ? 0 : x.front().size());
+    return v;
+  }
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const std::size_t a = i == 0 ? 0 : i - 1, b = i + 1 == x.size() ? i : i + 1;
+    v[i] = (x[b] - x[a]) / (t[b] - t[a]);
+  }
+  return v;
+}
+
+std::vector<Segment> moving_segments(const std::vector<bool>& moving) {
+  std::vector<Segment> out;
+  for (std::size_t i = 0; i < moving.size(); ++i) {
+    if (!moving[i]) continue;
+    const std::size_t begin = i;
+    while (i + 1 < moving.size() && moving[i + 1]) ++i;
+    out.push_back({begin, i});
+  }
+  return out;
+}
+
+std::vector<Segment> widen(const std::vector<Segment>& segments, const std::vector<bool>& creeping) {
+  std::vector<Segment> out = segments;
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const std::size_t floor = k == 0 ? 0 : out[k - 1].end + 1;
+    const std::size_t ceiling = k + 1 == out.size() ? creeping.size() - 1 : out[k + 1].begin - 1;
+    while (out[k].begin > floor && creeping[out[k].begin - 1]) --out[k].begin;
+    while (out[k].end < ceiling && creeping[out[k].end + 1]) ++out[k].end;
+  }
+  return out;
+}
+
+std::vector<Segment> split_by_direction(const std::vector<Eigen::VectorXd>& velocity, Segment segment, double k,
+                                        double min_speed) {
+  std::vector<Segment> out;
+  Segment current{segment.begin, segment.begin};
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(velocity[segment.begin].size());  // of the directed samples
+  for (std::size_t i = segment.begin; i <= segment.end; ++i) {
+    const Eigen::VectorXd& v = velocity[i];
+    const double speed = v.norm();
+    if (speed >= min_speed && sum.norm() > 0.0) {
+      const double cos_theta = v.dot(sum) / (speed * sum.norm());  // eq. 3.1 (the average's norm cancels)
+      if (cos_theta < k) {                                          // eq. 3.2
+        current.end = i - 1;
+        out.push_back(current);
+        current = {i, i};
+        sum.setZero();
+      }
+    }
+    if (speed >= min_speed) sum += v;
+    current.end = i;
+  }
+  out.push_back(current);
+  return out;
+}
+
+std::vector<Segment> keep_if(const std::vector<Segment>& segments, const std::function<bool(const Segment&)>& keep) {
+  std::vector<Segment> out;
+  std::copy_if(segments.begin(), segments.end(), std::back_inserter(out), keep);
+  return out;
+}
+
+}  // namespace lam::learning

@@ -1,0 +1,115 @@
+// The arm's primitives found in a recording (thesis 3.2.3.2).
+
+#include "lam/learning/arm_primitives.hpp"
+
+#include <gtest/gtest.h>
+
+#include "synthetic_recording.hpp"
+
+namespace lam::learning {
+namespace {
+
+using testing::Phase;
+using testing::SyntheticRecording;
+
+std::vector<LearnedPrimitive> found(SyntheticRecording& s, const std::vector<std::string>& roles = {}) {
+  static Recording r;  // the targets point into it
+  r = s.build();
+  std::vector<TargetObject> targets;
+  for (const std::string& name : roles) targets.push_back({name, r.object(name)});
+  return find_arm_primitives(r, targets);
+}
+
+/// One motion of `translation` metres along x turning `angle` about z, between two rests.
+std::vector<LearnedPrimitive> one_motion(double translation, double angle_deg) {
+  SyntheticRecording s({0.5, 0, 0.3}, 1);
+  Phase p;
+  p.to = {0.5 + translation, 0, 0.3};
+  p.turn = angle_deg * M_PI / 180;
+  s.wait(0.5).then(p).wait(0.5);
+  return found(s);
+}
+
+TEST(ArmPrimitives, ARotationIsUnder5cmAndOver15Degrees) {
+  const auto turn = one_motion(0.049, 16);
+  ASSERT_EQ(turn.size(), 1u);
+  EXPECT_EQ(turn[0].type, PrimitiveType::arm_rotate);
+  EXPECT_NEAR(turn[0].angle, 16 * M_PI / 180, 1e-3);
+  EXPECT_NEAR(turn[0].axis.z(), 1.0, 1e-6);
+
+  const auto far = one_motion(0.052, 16);
+  ASSERT_EQ(far.size(), 1u);
+  EXPECT_EQ(far[0].type, PrimitiveType::arm_move);
+  const auto little = one_motion(0.03, 14);
+  ASSERT_EQ(little.size(), 1u);
+  EXPECT_EQ(little[0].type, PrimitiveType::arm_move);
+}
+
+TEST(ArmPrimitives, SmallMotionsAreNoise) { EXPECT_TRUE(one_motion(0.01, 5).empty()); }
+
+TEST(ArmPrimitives, AReachAboveAnObjectAndDownToItAreTwoMovesToItWithTheirOffsets) {
+  SyntheticRecording s({0.4, 0.2, 0.4}, 1);
+  s.object("main", {0.6, -0.1, 0.05});
+  s.object("secondary", {0.3, -0.3, 0.05});
+  Phase above;
+  above.to = {0.6, -0.1, 0.15};
+  above.duration = 1.5;
+  Phase down;
+  down.to = {0.6, -0.1, 0.06};
+  s.wait(0.3).then(above).then(down).wait(0.5);
+  const auto p = found(s, {"main", "secondary"});
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_EQ(p[0].kind(), "arm_move(main)");
+  EXPECT_EQ(p[1].kind(), "arm_move(main)");
+  EXPECT_NEAR(p[0].offset.z(), 0.10, 0.01);
+  EXPECT_NEAR(p[1].offset.z(), 0.01, 0.01);
+  EXPECT_NEAR(p[0].offset.head<2>().norm(), 0.0, 0.005);
+}
+
+TEST(ArmPrimitives, WhatTheHandCarriesGoesToTheTargetAndALiftIsFromWhereItWas) {
+  SyntheticRecording s({0.6, -0.1, 0.06}, 1);
+  s.object("main", {0.6, -0.1, 0.05});
+  s.object("secondary", {0.3, -0.3, 0.02});
+  s.relation("hand", "main", Rel::T);
+  Phase lift;
+  lift.to = {0.6, -0.1, 0.21};
+  lift.carried = {"main"};
+  Phase over;
+  over.to = {0.3, -0.3, 0.21};
+  over.duration = 2;
+  over.carried = {"main"};
+  s.wait(0.3).then(lift).then(over).wait(0.5);
+  const auto p = found(s, {"main", "secondary"});
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_EQ(p[0].kind(), "arm_move(main)");
+  EXPECT_TRUE(p[0].initial);
+  EXPECT_NEAR(p[0].offset.z(), 0.15, 0.01);
+  EXPECT_EQ(p[1].kind(), "arm_move(secondary)");
+  EXPECT_FALSE(p[1].initial);
+  EXPECT_NEAR(p[1].offset.z(), 0.18, 0.01);  // main's centre 18 cm over the secondary's
+}
+
+TEST(ArmPrimitives, AMotionThatEndsNearNoObjectIsFree) {
+  SyntheticRecording s({0.4, 0.2, 0.2}, 1);
+  s.object("main", {0.6, -0.3, 0.05});
+  Phase away;
+  away.to = {0.1, 0.5, 0.6};
+  s.wait(0.3).then(away).wait(0.3);
+  const auto p = found(s, {"main"});
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].kind(), "arm_move(free)");
+}
+
+TEST(ArmPrimitives, GoingBackAndForthIsOnePeriodicMotionWithItsAmplitudeAndFrequency) {
+  SyntheticRecording s({0.5, 0, 0.3}, 1);
+  s.wait(0.5).oscillate({0, 0, 0.04}, 12.0, 3.0).wait(0.5);
+  const auto p = found(s);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].type, PrimitiveType::arm_move_periodic);
+  EXPECT_NEAR(p[0].omega, 12.0, 1.0);
+  EXPECT_NEAR(p[0].amplitude.z(), 0.04, 0.008);
+  EXPECT_NEAR(p[0].t_end - p[0].t_start, 3.0, 0.4);
+}
+
+}  // namespace
+}  // namespace lam::learning

@@ -1,0 +1,41 @@
+// The target of an arm motion (thesis 3.2.3.2, eqs. 3.3–3.9).
+
+#include "lam/learning/target_measures.hpp"
+
+#include <gtest/gtest.h>
+
+namespace lam::learning {
+namespace {
+
+TEST(TargetMeasures, TheMeasuresOfEquations3_3To3_9OnAConstructedScene) {
+  // From the origin 30 cm along x; objects straight ahead at 40 cm, to the side at (0.3, 0.3),
+  // and behind at -20 cm.
+  const std::vector<Eigen::Vector3d> objects = {{0.4, 0, 0}, {0.3, 0.3, 0}, {-0.2, 0, 0}};
+  const TargetMeasures m = target_measures({0, 0, 0}, {0.3, 0, 0}, objects, 0.5);
+  ASSERT_EQ(m.combined.size(), 3u);
+  EXPECT_NEAR(m.direction[0], 0.0, 1e-12);                      // straight towards it
+  EXPECT_NEAR(m.direction[1], 1.0 - 1.0 / std::sqrt(2.0), 1e-12);  // 45° off
+  EXPECT_NEAR(m.direction[2], 0.0, 1e-12);                      // straight away counts as well
+  EXPECT_NEAR(m.distance[0], 0.1, 1e-12);
+  EXPECT_NEAR(m.distance[1], 0.3, 1e-12);
+  EXPECT_NEAR(m.distance[2], 0.5, 1e-12);
+  EXPECT_NEAR(m.combined[1], 0.5 * 0.3 + 0.5 * m.direction[1], 1e-12);
+  EXPECT_EQ(m.best, 0);
+}
+
+TEST(TargetMeasures, TheDistanceDecidesBetweenObjectsInTheSameDirection) {
+  const TargetMeasures m = target_measures({0, 0, 0}, {0.3, 0, 0}, {{0.6, 0, 0}, {0.32, 0, 0}});
+  EXPECT_EQ(m.best, 1);
+}
+
+TEST(TargetMeasures, AMotionStraightAwayFromWhereItStartsIsAwayFromThatObject) {
+  // A lift: the hand starts at the object and rises 15 cm; the other object is 25 cm to the side.
+  const TargetMeasures m = target_measures({0, 0, 0.05}, {0, 0, 0.2}, {{0, 0, 0.05}, {0.25, 0, 0.05}});
+  EXPECT_NEAR(m.direction[0], 0.0, 1e-12);
+  EXPECT_EQ(m.best, 0);
+}
+
+TEST(TargetMeasures, NoObjectNoTarget) { EXPECT_EQ(target_measures({0, 0, 0}, {1, 0, 0}, {}).best, -1); }
+
+}  // namespace
+}  // namespace lam::learning
