@@ -2,3 +2,7 @@
 add_executable(act_fuzzer act_fuzzer.cpp)
 target_link_libraries(act_fuzzer PRIVATE lam::dsl lam::core)
 target_link_options(act_fuzzer PRIVATE -fsanitize=fuzzer)
+
+add_executable(recording_fuzzer recording_fuzzer.cpp)
+target_link_libraries(recording_fuzzer PRIVATE lam::learning lam::core)
+target_link_options(recording_fuzzer PRIVATE -fsanitize=fuzzer)

@@ -11,6 +11,7 @@ add_library(lam_learning
   src/hand_primitives.cpp
   src/learned_primitive.cpp
   src/library_match.cpp
+  src/plots.cpp
   src/recording.cpp
   src/segmentation.cpp
   src/target_measures.cpp

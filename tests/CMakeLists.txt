@@ -52,6 +52,7 @@ lam_test_program(learning_tests
   learning/arm_primitives_test.cpp
   learning/combination_test.cpp
   learning/hand_primitives_test.cpp
+  learning/plots_test.cpp
   learning/recording_test.cpp
   learning/segmentation_test.cpp
   learning/target_measures_test.cpp

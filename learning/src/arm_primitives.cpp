@@ -82,6 +82,8 @@ LearnedPrimitive arm_move(const Recording& r, const std::vector<TargetObject>& t
     which.push_back(&target);
   }
   const TargetMeasures m = target_measures(start, end, places);
+  for (const TargetObject* t : which) p.candidates.push_back(t->role);
+  p.measures = m;
   if (m.best < 0 || m.combined[static_cast<std::size_t>(m.best)] > params.free_measure) {
     p.target = "free";
     return p;
@@ -161,7 +163,7 @@ bool reverses(const Recording& r, const Stroke& a, const Stroke& b) {
 }  // namespace
 
 std::vector<LearnedPrimitive> find_arm_primitives(const Recording& r, const std::vector<TargetObject>& targets,
-                                                  const LearningParams& params) {
+                                                  const LearningParams& params, SegmentationTrace* seen) {
   const std::size_t n = r.size();
   std::vector<Eigen::VectorXd> positions(n), rate(n);
   for (std::size_t i = 0; i < n; ++i) positions[i] = r.ee[i].position;
@@ -192,10 +194,18 @@ std::vector<LearnedPrimitive> find_arm_primitives(const Recording& r, const std:
     return path >= params.small_translation || turned >= params.small_rotation;
   };
   std::vector<Stroke> strokes;
+  SegmentationTrace trace;
+  trace.threshold = params.arm_speed;
+  trace.t = r.t;
+  for (const Eigen::VectorXd& v : velocity) trace.speed.push_back(v.norm());
   for (const Segment& motion : keep_if(widen(moving_segments(moving), creeping), large)) {
-    for (const Segment& part : keep_if(split_by_direction(velocity, motion, params.arm_k, params.arm_speed), large))
+    trace.motions.push_back(motion);
+    for (const Segment& part : keep_if(split_by_direction(velocity, motion, params.arm_k, params.arm_speed), large)) {
       strokes.push_back(stroke(part));
+      trace.parts.push_back(part);
+    }
   }
+  if (seen) *seen = std::move(trace);
 
   std::vector<LearnedPrimitive> out;
   auto onset = [&](const Segment& s) {
@@ -224,7 +234,7 @@ std::vector<LearnedPrimitive> find_arm_primitives(const Recording& r, const std:
       out.push_back(arm_move(r, targets, s, params));
     }
     out.back().t_onset = onset(s.segment);
-    out.back().end_velocity = vec3(velocity[s.segment.end]);
+    out.back().displacement = s.displacement();
     ++i;
   }
   return out;

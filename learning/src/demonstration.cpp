@@ -137,18 +137,26 @@ Demonstration analyse(const Recording& r, const LearningParams& params, const st
     if (role == Role::manipulator || is_support(role)) continue;
     if (const ObjectTrack* track = r.object(d.roles.objects.at(role))) targets.push_back({std::string(role_name(role)), track});
   }
-  d.primitives = find_arm_primitives(r, targets, params);
-  for (LearnedPrimitive& p : find_hand_primitives(r, params, postures)) d.primitives.push_back(std::move(p));
+  d.primitives = find_arm_primitives(r, targets, params, &d.arm_segmentation);
+  for (LearnedPrimitive& p : find_hand_primitives(r, params, postures, &d.hand_segmentation))
+    d.primitives.push_back(std::move(p));
   std::stable_sort(d.primitives.begin(), d.primitives.end(),
                    [](const LearnedPrimitive& a, const LearnedPrimitive& b) { return a.t_start < b.t_start; });
-  // A motion the change of column cut short (it still went on when the relations changed: a
-  // push that parted two objects, a reach that touched) was going further: the learned goal lies
-  // a little past where it stopped, or the action's motion would stop short of the change.
+  // A motion the change of column cut short (the relations changed while it still went on, and
+  // it ended soon after: a push that parted two objects, a reach that touched) was going further:
+  // the learned goal lies a little past where it stopped, or the action's motion would stop short
+  // of the change.
+  const SegmentationTrace& arm = d.arm_segmentation;
+  auto speed_at = [&](double t) {
+    const auto i = static_cast<std::size_t>(std::lower_bound(arm.t.begin(), arm.t.end(), t) - arm.t.begin());
+    return i < arm.speed.size() ? arm.speed[i] : 0.0;
+  };
   for (LearnedPrimitive& p : d.primitives) {
-    if (p.type != PrimitiveType::arm_move || p.target == "free" || p.end_velocity.norm() <= params.arm_speed / 2) continue;
-    const bool cut = std::any_of(d.column_start.begin() + 1, d.column_start.end(),
-                                 [&](double t) { return std::abs(t - p.t_end) <= params.cut_window; });
-    if (cut) p.offset += p.end_velocity.normalized() * params.carry_on;
+    if (p.type != PrimitiveType::arm_move || p.target == "free" || p.displacement.norm() <= 0.0) continue;
+    const bool cut = std::any_of(d.column_start.begin() + 1, d.column_start.end(), [&](double t) {
+      return t > p.t_start && t <= p.t_end && p.t_end - t <= params.cut_window && speed_at(t) > params.arm_speed;
+    });
+    if (cut) p.offset += p.displacement.normalized() * params.carry_on;
   }
   const int last = std::max(1, static_cast<int>(d.column_start.size()) - 1);
   for (LearnedPrimitive& p : d.primitives) {

@@ -32,7 +32,7 @@ std::string nearest_grasp_type(const Eigen::VectorXd& q, const std::vector<Grasp
 }  // namespace
 
 std::vector<LearnedPrimitive> find_hand_primitives(const Recording& r, const LearningParams& params,
-                                                   const std::vector<GraspPosture>& postures) {
+                                                   const std::vector<GraspPosture>& postures, SegmentationTrace* seen) {
   const std::size_t n = r.size();
   const Eigen::Index joints = r.hand_q.front().size();
   // Joints compare in one scale, the largest range any joint goes through (rad, or m for a
@@ -61,8 +61,14 @@ std::vector<LearnedPrimitive> find_hand_primitives(const Recording& r, const Lea
   for (std::size_t i = 0; i < n; ++i) touch[i] = flag ? r.grasped[i] : r.tactile[i] > params.tactile_touch;
 
   std::vector<LearnedPrimitive> out;
+  SegmentationTrace trace;
+  trace.threshold = params.hand_rate;
+  trace.t = r.t;
+  for (const Eigen::VectorXd& v : velocity) trace.speed.push_back(v.norm());
   for (const Segment& motion : keep_if(widen(moving_segments(moving), creeping), large)) {
+    trace.motions.push_back(motion);
     for (const Segment& part : keep_if(split_by_direction(velocity, motion, params.hand_k, params.hand_rate), large)) {
+      trace.parts.push_back(part);
       LearnedPrimitive p;
       p.t_start = r.t[part.begin];
       p.t_end = r.t[part.end];
@@ -89,6 +95,7 @@ std::vector<LearnedPrimitive> find_hand_primitives(const Recording& r, const Lea
       out.push_back(p);
     }
   }
+  if (seen) *seen = std::move(trace);
   return out;
 }
 

@@ -110,7 +110,12 @@ Recording read_recording(const std::filesystem::path& given) {
   if (std::filesystem::is_directory(path)) path /= "trace.csv";
   std::ifstream in(path);
   if (!in) throw RecordingError(fmt::format("{}: cannot be read", path.string()));
-  const std::string where = path.string();
+  Recording r = read_recording(in, path.string());
+  r.path = path;
+  return r;
+}
+
+Recording read_recording(std::istream& in, const std::string& where) {
 
   std::string line;
   if (!std::getline(in, line) || line.empty()) throw RecordingError(fmt::format("{}: the file is empty", where));
@@ -121,7 +126,7 @@ Recording read_recording(const std::filesystem::path& given) {
   const Columns columns = parse_header(header, where);
 
   Recording r;
-  r.path = path;
+  r.path = where;
   for (const Columns::Object& o : columns.objects) r.objects.push_back({o.name, {}});
   for (const Columns::Relation& rel : columns.relations) r.relations.push_back({rel.a, rel.b, {}});
 

@@ -1,20 +1,28 @@
 #include "lam/learning/segmentation.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace lam::learning {
 
 std::vector<Eigen::VectorXd> low_pass(const std::vector<double>& t, const std::vector<Eigen::VectorXd>& x,
                                       double window) {
-  std::vector<Eigen::VectorXd> out(x.size());
-  const double half = window / 2;
-  // A running window [lo, hi] over the samples within half a window of sample i.
-  std::size_t lo = 0, hi = 0;
-  Eigen::VectorXd sum = x.empty() ? Eigen::VectorXd() : Eigen::VectorXd::Zero(x.front().size());
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    while (hi < x.size() && t[hi] <= t[i] + half) sum += x[hi++];
-    while (t[lo] < t[i] - half) sum -= x[lo++];
-    out[i] = sum / static_cast<double>(hi - lo);
+  const std::size_t n = x.size();
+  std::vector<Eigen::VectorXd> out(n);
+  if (n == 0) return out;
+  // A window of whole samples, as many on either side (near the ends, fewer on both): one that
+  // counted samples by time would take one more on one side now and then, and shift the average
+  // by half a sample — at 15 cm/s and 100 Hz, a quarter of the speed after differentiating.
+  std::vector<double> steps;
+  for (std::size_t i = 1; i < n; ++i) steps.push_back(t[i] - t[i - 1]);
+  std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
+  const double dt = steps.empty() ? 1.0 : steps[steps.size() / 2];
+  const auto half = static_cast<std::size_t>(std::lround(window / 2 / std::max(dt, 1e-9)));
+  std::vector<Eigen::VectorXd> sum(n + 1, Eigen::VectorXd::Zero(x.front().size()));  // prefix sums
+  for (std::size_t i = 0; i < n; ++i) sum[i + 1] = sum[i] + x[i];
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t k = std::min({half, i, n - 1 - i});
+    out[i] = (sum[i + k + 1] - sum[i - k]) / static_cast<double>(2 * k + 1);
   }
   return out;
 }

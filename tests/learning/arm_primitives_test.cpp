@@ -66,7 +66,7 @@ TEST(ArmPrimitives, AReachAboveAnObjectAndDownToItAreTwoMovesToItWithTheirOffset
   EXPECT_NEAR(p[0].offset.head<2>().norm(), 0.0, 0.005);
 }
 
-TEST(ArmPrimitives, WhatTheHandCarriesGoesToTheTargetAndALiftIsFromWhereItWas) {
+TEST(ArmPrimitives, WhatTheHandCarriesIsATargetWhereItWasAndTheOffsetIsTheToolCentrePoints) {
   SyntheticRecording s({0.6, -0.1, 0.06}, 1);
   s.object("main", {0.6, -0.1, 0.05});
   s.object("secondary", {0.3, -0.3, 0.02});
@@ -83,10 +83,10 @@ TEST(ArmPrimitives, WhatTheHandCarriesGoesToTheTargetAndALiftIsFromWhereItWas) {
   ASSERT_EQ(p.size(), 2u);
   EXPECT_EQ(p[0].kind(), "arm_move(main)");
   EXPECT_TRUE(p[0].initial);
-  EXPECT_NEAR(p[0].offset.z(), 0.15, 0.01);
+  EXPECT_NEAR(p[0].offset.z(), 0.16, 0.005);  // the hand, 1 cm over main's centre, rose 15 cm
   EXPECT_EQ(p[1].kind(), "arm_move(secondary)");
   EXPECT_FALSE(p[1].initial);
-  EXPECT_NEAR(p[1].offset.z(), 0.18, 0.01);  // main's centre 18 cm over the secondary's
+  EXPECT_NEAR(p[1].offset.z(), 0.19, 0.005);  // the hand 19 cm over the secondary's centre
 }
 
 TEST(ArmPrimitives, AMotionThatEndsNearNoObjectIsFree) {

@@ -27,6 +27,10 @@ expect learn_roles 0 "roles: +manipulator = hand, main = cucumber1, primary = ta
   -- "$lamrun" learn run2 --name learned_put -o one.act
 expect learn_accuracy 0 "accuracy [0-9]+ % \([0-9]+ of [0-9]+ true primitives found\)" -- "$lamrun" learn run2 --name x --truth run2 -o x.act
 expect learn_vote 0 "^ +1 +arm_move\(main\) +2 +2 +2 +kept ×2" -- "$lamrun" learn recording1.csv run2 run3 --name learned_put
+expect learn_plots 0 "wrote learned_put.act" -- "$lamrun" learn run2 run3 --name learned_put --out plots
+expect plot_segmentation 0 "<title>Segmentation of run2/trace.csv</title>" -- cat plots/segmentation_1.svg
+expect plot_parts 0 "class='part'" -- cat plots/segmentation_2.svg
+expect plot_measures 0 "combined measure \(eq. 3.9\)" -- cat plots/measures_1.svg
 expect learned_checks 0 "^ok:" -- "$lamrun" check learned_put.act
 expect learned_sec 0 "main, secondary +: N N N T T" -- cat learned_put.act
 expect learned_rules 0 "manipulator, main +: 1, 3" -- cat learned_put.act

@@ -86,6 +86,7 @@ struct LearnOptions {
   std::string name;                               ///< the learned action's id
   std::filesystem::path output;                   ///< -o; default ID.act
   std::vector<std::filesystem::path> truth;       ///< --truth, one per recording: truth.json or a run's trace
+  std::filesystem::path plots;                    ///< --out DIR: the segmentation and measures SVGs
   bool quiet = false;
 };
 int learn(const LearnOptions& options, const CommonOptions& common);

@@ -12,6 +12,7 @@
 #include "lam/learning/combination.hpp"
 #include "lam/learning/evaluation.hpp"
 #include "lam/learning/library_match.hpp"
+#include "lam/learning/plots.hpp"
 
 namespace lam::tools {
 
@@ -75,6 +76,20 @@ int learn(const LearnOptions& o, const CommonOptions& options) {
     return 2;
   }
 
+  if (!o.plots.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(o.plots, ec);
+    for (std::size_t i = 0; i < demos.size(); ++i) {
+      for (const auto& [name, svg] : {std::pair{"segmentation", segmentation_svg(demos[i])}, std::pair{"measures", measures_svg(demos[i])}}) {
+        const std::filesystem::path file = o.plots / fmt::format("{}_{}.svg", name, i + 1);
+        std::ofstream(file) << svg;
+        if (!std::filesystem::exists(file)) {
+          std::cerr << fmt::format("lamrun learn: cannot write {}\n", file.string());
+          return 2;
+        }
+      }
+    }
+  }
   const CombinedAction action = combine(demos);
   std::ostream& out = std::cout;
   for (std::size_t i = 0; i < demos.size(); ++i) {

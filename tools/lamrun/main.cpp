@@ -148,6 +148,10 @@ int main(int argc, char** argv) {
       ->expected(1)
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  learn_cmd->add_option("--out", learn_options.plots,
+                        "write per recording segmentation_N.svg (Figures 3.10-3.14, 3.17) and measures_N.svg "
+                        "(Figure 3.15) here")
+      ->type_name("DIR");
   add_quiet(*learn_cmd);
 
   for (CLI::App* sub : {learn_cmd, check_cmd, list_cmd, show_cmd, fsm_cmd, plugins_cmd, view_cmd, bench_cmd}) add_library(*sub);

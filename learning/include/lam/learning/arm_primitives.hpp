@@ -10,6 +10,7 @@
 #include "lam/learning/learned_primitive.hpp"
 #include "lam/learning/learning_params.hpp"
 #include "lam/learning/recording.hpp"
+#include "lam/learning/segmentation.hpp"
 
 namespace lam::learning {
 
@@ -19,7 +20,8 @@ struct TargetObject {
   const ObjectTrack* track = nullptr;
 };
 
+/// `seen`, when given, gets what the segmentation saw (its plot).
 std::vector<LearnedPrimitive> find_arm_primitives(const Recording& recording, const std::vector<TargetObject>& targets,
-                                                  const LearningParams& params = {});
+                                                  const LearningParams& params = {}, SegmentationTrace* seen = nullptr);
 
 }  // namespace lam::learning

@@ -36,6 +36,7 @@ struct Demonstration {
   std::vector<RowRules> rules;           ///< the detection rules its changes show (detection_rules.hpp)
   std::vector<LearnedPrimitive> primitives;  ///< arm and hand, by start time, columns assigned
   double duration = 0.0;                 ///< s, of the recording
+  SegmentationTrace arm_segmentation, hand_segmentation;  ///< what the segmentations saw (plots)
 };
 
 /// Analyses one recording. Throws RecordingError (naming the file) when no relation changes,

@@ -12,6 +12,7 @@
 #include "lam/learning/learned_primitive.hpp"
 #include "lam/learning/learning_params.hpp"
 #include "lam/learning/recording.hpp"
+#include "lam/learning/segmentation.hpp"
 
 namespace lam::learning {
 
@@ -28,6 +29,7 @@ inline constexpr double kPostureTolerance = 0.35;
 /// The primitives; a hand_preshape is named after the grasp type of `postures` (those with as
 /// many joints as the recording's hand) its end posture is nearest, when one is that near.
 std::vector<LearnedPrimitive> find_hand_primitives(const Recording& recording, const LearningParams& params = {},
-                                                   const std::vector<GraspPosture>& postures = {});
+                                                   const std::vector<GraspPosture>& postures = {},
+                                                   SegmentationTrace* seen = nullptr);
 
 }  // namespace lam::learning

@@ -4,8 +4,11 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <Eigen/Core>
+
+#include "lam/learning/target_measures.hpp"
 
 namespace lam::learning {
 
@@ -28,13 +31,16 @@ struct LearnedPrimitive {
   double angle = 0.0;                               ///< arm_rotate, rad
   Eigen::Vector3d amplitude = Eigen::Vector3d::Zero();  ///< arm_move_periodic: a of eq. 2.10
   double omega = 0.0;                                   ///< arm_move_periodic, rad/s
+  /// arm_move: the objects it was measured against and the measures (eqs. 3.3–3.9, Figure 3.15).
+  std::vector<std::string> candidates;
+  TargetMeasures measures;
   std::string shape;  ///< hand_preshape: the robot's grasp type its posture is nearest, if any is near
   double t_start = 0.0, t_end = 0.0;
   /// When it first moves faster than the motion threshold (its slow start, included in
   /// t_start, may reach back into the column before): what assigns it its column.
   double t_onset = 0.0;
-  /// arm_move: the hand's velocity as the stroke ends (m/s); fast where something cut it short.
-  Eigen::Vector3d end_velocity = Eigen::Vector3d::Zero();
+  /// arm_move: where the tool centre point went, from its start to its end (m).
+  Eigen::Vector3d displacement = Eigen::Vector3d::Zero();
   int column = 0;  ///< 1-based SEC column it starts in
 
   /// What the vote of thesis Table 3.3 counts: the type, and an arm_move's target.

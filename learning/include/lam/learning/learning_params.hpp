@@ -23,8 +23,8 @@ struct LearningParams {
   double press_force = 3.0;         ///< N: moving while touching an object, a median upward wrist
                                     ///< force over it is a press (arm_exert)
   double carry_on = 0.02;           ///< m: how far past its end a motion cut short by a change goes
-  double cut_window = 0.15;         ///< s: a motion ending this close to a change of column, still
-                                    ///< faster than half arm_speed, was cut short by it
+  double cut_window = 0.15;         ///< s: a motion that ends this soon after a change of column
+                                    ///< it was still moving at (faster than arm_speed) was cut short
   double tactile_touch = 0.5;       ///< N summed over the pads: the hand touches something
   double tactile_window = 0.3;      ///< s after a hand motion in which its tactile event may come
 };

@@ -6,6 +6,7 @@
 // trace.csv and a human demonstration are read alike (thesis 3.1).
 
 #include <filesystem>
+#include <istream>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -58,5 +59,7 @@ struct Recording {
 /// two samples, time goes back, or no relation is recorded. Of two samples with the same time
 /// the first is kept.
 Recording read_recording(const std::filesystem::path& path);
+/// The same from a stream; `name` is what messages call it.
+Recording read_recording(std::istream& in, const std::string& name);
 
 }  // namespace lam::learning

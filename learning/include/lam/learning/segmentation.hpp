@@ -18,9 +18,18 @@ struct Segment {
   bool operator==(const Segment&) const = default;
 };
 
-/// A zero-phase moving average over `window` seconds (centred, shorter at the ends): it removes
-/// sensor noise and a demonstrator's tremor (8–12 Hz, a period of about 0.1 s) before the
-/// trajectory is differentiated.
+/// What a segmentation saw, for its plot (Figures 3.10–3.14): the filtered speed per sample, the
+/// threshold it was compared with, the motions it found (small ones dropped) and their parts.
+struct SegmentationTrace {
+  std::vector<double> t;
+  std::vector<double> speed;
+  double threshold = 0.0;
+  std::vector<Segment> motions, parts;
+};
+
+/// A zero-phase moving average over `window` seconds (centred on each sample with as many samples
+/// either side; narrower at the ends): it removes sensor noise and a demonstrator's tremor
+/// (8–12 Hz, a period of about 0.1 s) before the trajectory is differentiated.
 std::vector<Eigen::VectorXd> low_pass(const std::vector<double>& t, const std::vector<Eigen::VectorXd>& x,
                                       double window);
 
