@@ -142,7 +142,7 @@ int main(int argc, char** argv) {
   learn_cmd->add_option("--name", learn_options.name, "the learned action's id")->required()->type_name("ID");
   learn_cmd->add_option("-o,--output", learn_options.output, "where the .act file goes (default ID.act)")->type_name("FILE");
   learn_cmd->add_option("--truth", learn_options.truth,
-                        "the primitives really performed, one per recording: truth.json (lamrun demonstrate) or a run's "
+                        "the primitives really performed, one per recording: a truth.json (docs/learning.md) or a run's "
                         "trace; prints accuracy and precision (thesis 3.4.1)")
       ->type_name("FILE")
       ->expected(1)
