@@ -193,18 +193,9 @@ std::vector<LearnedPrimitive> find_arm_primitives(const Recording& r, const std:
     }
     return path >= params.small_translation || turned >= params.small_rotation;
   };
+  SegmentationTrace trace = segment(r.t, velocity, moving, creeping, params.arm_k, params.arm_speed, large);
   std::vector<Stroke> strokes;
-  SegmentationTrace trace;
-  trace.threshold = params.arm_speed;
-  trace.t = r.t;
-  for (const Eigen::VectorXd& v : velocity) trace.speed.push_back(v.norm());
-  for (const Segment& motion : keep_if(widen(moving_segments(moving), creeping), large)) {
-    trace.motions.push_back(motion);
-    for (const Segment& part : keep_if(split_by_direction(velocity, motion, params.arm_k, params.arm_speed), large)) {
-      strokes.push_back(stroke(part));
-      trace.parts.push_back(part);
-    }
-  }
+  for (const Segment& part : trace.parts) strokes.push_back(stroke(part));
   if (seen) *seen = std::move(trace);
 
   std::vector<LearnedPrimitive> out;

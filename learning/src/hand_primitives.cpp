@@ -61,39 +61,32 @@ std::vector<LearnedPrimitive> find_hand_primitives(const Recording& r, const Lea
   for (std::size_t i = 0; i < n; ++i) touch[i] = flag ? r.grasped[i] : r.tactile[i] > params.tactile_touch;
 
   std::vector<LearnedPrimitive> out;
-  SegmentationTrace trace;
-  trace.threshold = params.hand_rate;
-  trace.t = r.t;
-  for (const Eigen::VectorXd& v : velocity) trace.speed.push_back(v.norm());
-  for (const Segment& motion : keep_if(widen(moving_segments(moving), creeping), large)) {
-    trace.motions.push_back(motion);
-    for (const Segment& part : keep_if(split_by_direction(velocity, motion, params.hand_k, params.hand_rate), large)) {
-      trace.parts.push_back(part);
-      LearnedPrimitive p;
-      p.t_start = r.t[part.begin];
-      p.t_end = r.t[part.end];
-      std::size_t first = part.begin;
-      while (first < part.end && !moving[first]) ++first;
-      p.t_onset = r.t[first];
-      std::size_t window = part.end;
-      while (window + 1 < n && r.t[window + 1] <= p.t_end + params.tactile_window) ++window;
-      const bool before = touch[part.begin];
-      bool on = false, off = false;
-      for (std::size_t i = part.begin + 1; i <= window; ++i) {
-        on = on || (!touch[i - 1] && touch[i]);
-        off = off || (touch[i - 1] && !touch[i]);
-      }
-      p.type = !before && on ? PrimitiveType::hand_grasp
-               : before && off ? PrimitiveType::hand_release
-                               : PrimitiveType::hand_preshape;
-      if (!out.empty() && p.type == PrimitiveType::hand_preshape && out.back().type != PrimitiveType::hand_preshape &&
-          p.t_start - out.back().t_end <= kSettle) {
-        out.back().t_end = p.t_end;
-        continue;
-      }
-      if (p.type == PrimitiveType::hand_preshape) p.shape = nearest_grasp_type(r.hand_q[part.end], postures);
-      out.push_back(p);
+  SegmentationTrace trace = segment(r.t, velocity, moving, creeping, params.hand_k, params.hand_rate, large);
+  for (const Segment& part : trace.parts) {
+    LearnedPrimitive p;
+    p.t_start = r.t[part.begin];
+    p.t_end = r.t[part.end];
+    std::size_t first = part.begin;
+    while (first < part.end && !moving[first]) ++first;
+    p.t_onset = r.t[first];
+    std::size_t window = part.end;
+    while (window + 1 < n && r.t[window + 1] <= p.t_end + params.tactile_window) ++window;
+    const bool before = touch[part.begin];
+    bool on = false, off = false;
+    for (std::size_t i = part.begin + 1; i <= window; ++i) {
+      on = on || (!touch[i - 1] && touch[i]);
+      off = off || (touch[i - 1] && !touch[i]);
     }
+    p.type = !before && on ? PrimitiveType::hand_grasp
+             : before && off ? PrimitiveType::hand_release
+                             : PrimitiveType::hand_preshape;
+    if (!out.empty() && p.type == PrimitiveType::hand_preshape && out.back().type != PrimitiveType::hand_preshape &&
+        p.t_start - out.back().t_end <= kSettle) {
+      out.back().t_end = p.t_end;
+      continue;
+    }
+    if (p.type == PrimitiveType::hand_preshape) p.shape = nearest_grasp_type(r.hand_q[part.end], postures);
+    out.push_back(p);
   }
   if (seen) *seen = std::move(trace);
   return out;

@@ -86,6 +86,20 @@ std::vector<Segment> split_by_direction(const std::vector<Eigen::VectorXd>& velo
   return out;
 }
 
+SegmentationTrace segment(const std::vector<double>& t, const std::vector<Eigen::VectorXd>& velocity,
+                          const std::vector<bool>& moving, const std::vector<bool>& creeping, double k,
+                          double min_speed, const std::function<bool(const Segment&)>& large) {
+  SegmentationTrace trace;
+  trace.t = t;
+  trace.threshold = min_speed;
+  for (const Eigen::VectorXd& v : velocity) trace.speed.push_back(v.norm());
+  trace.motions = keep_if(widen(moving_segments(moving), creeping), large);
+  for (const Segment& motion : trace.motions)
+    for (const Segment& part : keep_if(split_by_direction(velocity, motion, k, min_speed), large))
+      trace.parts.push_back(part);
+  return trace;
+}
+
 std::vector<Segment> keep_if(const std::vector<Segment>& segments, const std::function<bool(const Segment&)>& keep) {
   std::vector<Segment> out;
   std::copy_if(segments.begin(), segments.end(), std::back_inserter(out), keep);

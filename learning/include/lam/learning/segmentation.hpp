@@ -51,6 +51,14 @@ std::vector<Segment> widen(const std::vector<Segment>& segments, const std::vect
 std::vector<Segment> split_by_direction(const std::vector<Eigen::VectorXd>& velocity, Segment segment, double k,
                                         double min_speed);
 
+/// The thesis's two steps in one: the motions where `moving` holds, widened while `creeping`,
+/// those not `large` dropped; each cut where its direction turns (eq. 3.2 with k, samples slower
+/// than `min_speed` undirected), the parts not `large` dropped. The trace holds the speed, the
+/// motions and the parts; `min_speed` is its threshold.
+SegmentationTrace segment(const std::vector<double>& t, const std::vector<Eigen::VectorXd>& velocity,
+                          const std::vector<bool>& moving, const std::vector<bool>& creeping, double k,
+                          double min_speed, const std::function<bool(const Segment&)>& large);
+
 /// The segments for which `keep` holds (the small, noisy motions removed).
 std::vector<Segment> keep_if(const std::vector<Segment>& segments, const std::function<bool(const Segment&)>& keep);
 
