@@ -36,7 +36,10 @@ std::span<const ParamSpec> robot_property_specs() {
         spec("force_kp", K::quantity, D::none, "K_p of the force controller (eq. 2.14)"),
         spec("force_ki", K::quantity, D::none, "K_I of the force controller (eq. 2.14), 1/s"),
         spec("retries", K::quantity, D::none, "recoveries before an action fails"),
+        spec("mount", K::symbol, D::none, "what carries the hand: arm (the default), or floating — a free-floating "
+             "hand, as a virtual-reality demonstration moves it (lamrun demonstrate --operator vr)"),
     };
+    p.back().choices = {"arm", "floating"};
     // The distance thresholds D_ij of thesis Table 2.3.
     for (const char* d : {"d11", "d21", "d51", "d52", "d61", "d62", "d71", "d72", "d81", "d91"})
       p.push_back(spec(d, K::quantity, D::length, "distance threshold of Table 2.3"));
@@ -50,6 +53,11 @@ const Value* RobotDecl::property(std::string_view name) const {
     if (n == name) return &v;
   }
   return nullptr;
+}
+
+bool RobotDecl::floating() const {
+  const Value* v = property("mount");
+  return v && v->symbol() && v->symbol()->name == "floating";
 }
 
 double RobotDecl::number(std::string_view name, double fallback) const {

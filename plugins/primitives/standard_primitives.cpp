@@ -64,7 +64,7 @@ class DmpMotion {
     dmp_.emplace(from, to, duration, weights);
     dmp_->join(from.position, arm.velocity());  // joining: continue the motion before
     duration_ = duration;
-    goal_ = to.position;
+    goal_ = to;
   }
   PrimitiveStatus tick(ArmDriver& arm, double dt) {
     arm.command_pose(dmp_->step(dt));
@@ -72,12 +72,12 @@ class DmpMotion {
     return settled ? PrimitiveStatus::done() : PrimitiveStatus::running();
   }
   void hold(ArmDriver& arm) const { arm.command_pose(arm.pose()); }
-  const Eigen::Vector3d& goal() const { return goal_; }
+  const motion::Pose& goal() const { return goal_; }
 
  private:
   std::optional<motion::CartesianDmp> dmp_;
   double duration_ = 1.0;
-  Eigen::Vector3d goal_ = Eigen::Vector3d::Zero();
+  motion::Pose goal_;
 };
 
 class ArmMove : public Primitive {
@@ -202,6 +202,10 @@ class ArmMove : public Primitive {
   }
   std::optional<Eigen::Vector3d> goal() const override {
     if (!error_.empty()) return std::nullopt;
+    return motion_.goal().position;
+  }
+  std::optional<motion::Pose> goal_pose() const override {
+    if (!error_.empty()) return std::nullopt;
     return motion_.goal();
   }
   std::optional<std::string> unfinished(const PrimitiveContext& ctx) const override { return off_goal(ctx); }
@@ -290,6 +294,7 @@ class ArmRotate : public Primitive {
     return motion_.tick(ctx.arm(), dt);
   }
   void stop(PrimitiveContext& ctx) override { motion_.hold(ctx.arm()); }
+  std::optional<motion::Pose> goal_pose() const override { return motion_.goal(); }
 
  private:
   DmpMotion motion_;

@@ -91,6 +91,10 @@ class BOOST_SYMBOL_VISIBLE Primitive : public Component {
   virtual void stop(PrimitiveContext& context) = 0;
   /// Where the primitive is taking the end effector, for traces and plots; none by default.
   virtual std::optional<Eigen::Vector3d> goal() const { return std::nullopt; }
+  /// The whole pose a motion to one pose ends at (arm_move, arm_rotate), once started: what a
+  /// demonstrating operator reaches for in its own way (docs/learning.md). None by default, and
+  /// when the goal could not be resolved.
+  virtual std::optional<motion::Pose> goal_pose() const { return std::nullopt; }
   /// Why the relations may not move on to the next column while this primitive runs: it has not
   /// yet done what the column is for (arm_move(goal) before main is at the goal: a pushed object
   /// that slips from under the hand leaves it early, thesis Figure 4.3). Nothing by default.

@@ -54,6 +54,8 @@ struct RobotDecl {
   Eigen::Vector3d start() const { return vector3("start", kDefaultStart); }
   /// How far from the base, horizontally, the hand can go (`reach = …`).
   double reach() const { return number("reach", kDefaultReach); }
+  /// `mount = floating`: no arm carries the hand (a virtual-reality demonstration's hand).
+  bool floating() const;
   static inline const Eigen::Vector3d kDefaultStart{0.40, 0.0, 0.45};
   static constexpr double kDefaultReach = 0.85;
   /// The number of fingers the hand declares (`hand = NAME(…, fingers = 3)`); 0 when it does not.

@@ -53,8 +53,11 @@ class Trace {
   void describe(int id, ViewBody body) { bodies_.emplace(id, std::move(body)); }
   bool described(int id) const { return bodies_.count(id) > 0; }
   const std::map<int, ViewBody>& bodies() const { return bodies_; }
+  /// Which columns write_csv writes: all of trace.csv, or the sensors' alone — a recording
+  /// (docs/learning.md), without the engine's action, column, primitive and goal columns.
+  enum class Columns { all, sensors };
   /// Writes trace.csv: header row, then one row per sample; '.' decimals.
-  void write_csv(std::ostream& out) const;
+  void write_csv(std::ostream& out, Columns columns = Columns::all) const;
 
  private:
   std::vector<TraceSample> samples_;
