@@ -35,14 +35,17 @@ int mode(const std::vector<int>& counts) {
   return best;
 }
 
-/// The i-th primitive of `kind` averaged over the recordings that have one.
+/// The i-th of the `kept` primitives of `kind`, averaged over the recordings that have exactly
+/// `kept` of them: only there is the i-th one the same motion in each (a recording with one more,
+/// a reach split by a hesitation, would put an approach beside a descent).
 LearnedPrimitive average(const std::vector<std::vector<const LearnedPrimitive*>>& per_recording, const std::string& kind,
-                         int occurrence) {
+                         int occurrence, int kept) {
   std::vector<const LearnedPrimitive*> found;
   for (const auto& column : per_recording) {
-    int seen = 0;
+    std::vector<const LearnedPrimitive*> of_kind;
     for (const LearnedPrimitive* p : column)
-      if (p->kind() == kind && seen++ == occurrence) found.push_back(p);
+      if (p->kind() == kind) of_kind.push_back(p);
+    if (static_cast<int>(of_kind.size()) == kept) found.push_back(of_kind[static_cast<std::size_t>(occurrence)]);
   }
   if (found.empty()) return {};
   LearnedPrimitive out = *found.front();
@@ -169,7 +172,8 @@ CombinedAction combine(const std::vector<Demonstration>& demos) {
         for (int i = 0; i < (kept.count(kind) ? kept.at(kind) : 0); ++i) order.push_back(kind);
     std::vector<LearnedPrimitive> primitives;
     std::map<std::string, int> occurrence;
-    for (const std::string& kind : order) primitives.push_back(average(per_recording, kind, occurrence[kind]++));
+    for (const std::string& kind : order)
+      primitives.push_back(average(per_recording, kind, occurrence[kind]++, kept.count(kind) ? kept.at(kind) : 1));
     for (LearnedPrimitive& p : primitives) p.column = c;
     out.columns.push_back(std::move(primitives));
   }

@@ -1,12 +1,14 @@
 #include "lam/learning/evaluation.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
+
+#include "lam/learning/recording.hpp"
 
 namespace lam::learning {
 
@@ -56,6 +58,29 @@ std::vector<TruePrimitive> read_truth(const std::filesystem::path& path) {
   return out;
 }
 
+namespace {
+
+/// Adds a sample of the engine's columns: a new primitive where its number changes.
+void follow(std::vector<TruePrimitive>& out, int& last, double t, int number, int column, const std::string& type,
+            const std::string& target) {
+  if (number == 0) return;
+  if (number != last) {
+    out.push_back({type == "arm_move" ? fmt::format("arm_move({})", target) : type, column, t, t});
+    last = number;
+  }
+  out.back().t_end = t;
+}
+
+}  // namespace
+
+std::vector<TruePrimitive> truth_of(const Trace& trace) {
+  std::vector<TruePrimitive> out;
+  int last = 0;
+  for (const TraceSample& s : trace.samples())
+    follow(out, last, s.t, s.primitive_number, s.column, s.primitive, s.primitive_target);
+  return out;
+}
+
 std::vector<TruePrimitive> truth_from_trace(const std::filesystem::path& given) {
   std::filesystem::path path = given;
   if (std::filesystem::is_directory(path)) path /= "trace.csv";
@@ -63,36 +88,49 @@ std::vector<TruePrimitive> truth_from_trace(const std::filesystem::path& given) 
   if (!in) throw std::runtime_error(fmt::format("{}: cannot be read", path.string()));
   std::string line;
   std::getline(in, line);
-  std::map<std::string, std::size_t> index;
+  std::map<std::string, std::size_t, std::less<>> index;
   {
-    std::stringstream header(line);
-    std::string cell;
-    for (std::size_t i = 0; std::getline(header, cell, ','); ++i) index[cell] = i;
+    const std::vector<std::string_view> header = split_csv(line);
+    for (std::size_t i = 0; i < header.size(); ++i) index.emplace(std::string(header[i]), i);
   }
   for (const char* needed : {"t", "column", "primitive", "primitive_target", "primitive_number"})
     if (!index.count(needed))
       throw std::runtime_error(fmt::format("{}: no '{}' column: not a run's trace, it holds no ground truth", path.string(), needed));
   std::vector<TruePrimitive> out;
   int last = 0;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream row(line);
-    std::string cell;
-    while (std::getline(row, cell, ',')) cells.push_back(cell);
-    while (cells.size() < index.size()) cells.emplace_back();
-    const std::string& number = cells[index["primitive_number"]];
-    if (number.empty()) continue;
-    const double t = std::stod(cells[index["t"]]);
-    const int n = std::stoi(number);
-    if (n != last) {
-      const std::string& type = cells[index["primitive"]];
-      const std::string& target = cells[index["primitive_target"]];
-      out.push_back({type == "arm_move" ? fmt::format("arm_move({})", target) : type, std::stoi(cells[index["column"]]), t, t});
-      last = n;
+  for (int row = 2; std::getline(in, line); ++row) {
+    const std::vector<std::string_view> cells = split_csv(line);
+    const auto cell = [&](const char* name) {
+      const std::size_t i = index.find(name)->second;
+      return i < cells.size() ? std::string(cells[i]) : std::string();
+    };
+    if (cell("primitive_number").empty()) continue;
+    try {
+      follow(out, last, std::stod(cell("t")), std::stoi(cell("primitive_number")), std::stoi(cell("column")),
+             cell("primitive"), cell("primitive_target"));
+    } catch (const std::logic_error&) {
+      throw std::runtime_error(fmt::format("{}:{}: the time, column or primitive number is not a number", path.string(), row));
     }
-    out.back().t_end = t;
   }
   return out;
+}
+
+void write_truth(const std::filesystem::path& path, const std::vector<TruePrimitive>& truth,
+                 const std::map<std::string, std::string>& about) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [key, value] : about) j[key] = value;
+  nlohmann::json primitives = nlohmann::json::array();
+  for (const TruePrimitive& p : truth) {
+    const std::size_t paren = p.kind.find('(');
+    const auto ms = [](double t) { return std::round(t * 1000.0) / 1000.0; };
+    nlohmann::json e{{"type", p.kind.substr(0, paren)}, {"column", p.column}, {"t_start", ms(p.t_start)}, {"t_end", ms(p.t_end)}};
+    if (paren != std::string::npos) e["target"] = p.kind.substr(paren + 1, p.kind.size() - paren - 2);
+    primitives.push_back(std::move(e));
+  }
+  j["primitives"] = std::move(primitives);
+  std::ofstream out(path);
+  out << j.dump(2) << "\n";
+  if (!out) throw std::runtime_error(fmt::format("{}: cannot be written", path.string()));
 }
 
 }  // namespace lam::learning

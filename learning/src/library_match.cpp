@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <optional>
+#include <string>
 
 namespace lam::learning {
 
@@ -46,6 +47,28 @@ std::vector<const ActionDef*> matching_actions(const Ontology& library, const Ro
   std::vector<const ActionDef*> out;
   for (const ActionDef& a : library.actions())
     if (matches_action(a, roles, sec)) out.push_back(&a);
+  return out;
+}
+
+std::string kind_of(const PrimitiveCall& call) {
+  if (call.name != "arm_move") return call.name;
+  const Value* target = call.arg("target");
+  return "arm_move(" + (target && target->symbol() ? target->symbol()->name : std::string("free")) + ")";
+}
+
+std::vector<ColumnComparison> compare_primitives(const ActionDef& library_action,
+                                                 const std::vector<std::vector<LearnedPrimitive>>& learned) {
+  std::vector<ColumnComparison> out;
+  const std::size_t columns = std::max(library_action.steps.size(), learned.size());
+  for (std::size_t c = 0; c < columns; ++c) {
+    ColumnComparison row;
+    row.column = static_cast<int>(c) + 1;
+    if (c < library_action.steps.size())
+      for (const PrimitiveCall& call : library_action.steps[c]) row.library.push_back(kind_of(call));
+    if (c < learned.size())
+      for (const LearnedPrimitive& p : learned[c]) row.learned.push_back(p.kind());
+    out.push_back(std::move(row));
+  }
   return out;
 }
 

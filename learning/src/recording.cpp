@@ -9,9 +9,7 @@
 
 namespace lam::learning {
 
-namespace {
-
-std::vector<std::string_view> split(std::string_view line) {
+std::vector<std::string_view> split_csv(std::string_view line) {
   std::vector<std::string_view> cells;
   std::size_t start = 0;
   while (true) {
@@ -21,6 +19,8 @@ std::vector<std::string_view> split(std::string_view line) {
     start = comma + 1;
   }
 }
+
+namespace {
 
 bool ends_with(std::string_view s, std::string_view suffix) {
   return s.size() > suffix.size() && s.substr(s.size() - suffix.size()) == suffix;
@@ -122,7 +122,7 @@ Recording read_recording(std::istream& in, const std::string& where) {
   if (line.find('"') != std::string::npos)
     throw RecordingError(fmt::format("{}:1: quoted cells are not part of the recording layout", where));
   const std::string header_line = line;
-  const std::vector<std::string_view> header = split(header_line);
+  const std::vector<std::string_view> header = split_csv(header_line);
   const Columns columns = parse_header(header, where);
 
   Recording r;
@@ -134,7 +134,7 @@ Recording read_recording(std::istream& in, const std::string& where) {
   while (std::getline(in, line)) {
     ++line_no;
     if (line.empty()) continue;
-    const std::vector<std::string_view> cells = split(line);
+    const std::vector<std::string_view> cells = split_csv(line);
     if (cells.size() != header.size())
       throw RecordingError(fmt::format("{}:{}: {} cells, the header has {}", where, line_no, cells.size(), header.size()));
     auto cell_name = [&](std::size_t i) { return std::string(header[i]); };

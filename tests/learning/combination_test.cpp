@@ -95,6 +95,27 @@ TEST(Combination, OffsetsAreAveragedInTheTargetsFrame) {
   EXPECT_NEAR(a.columns[1][0].offset.z(), 0.15, 1e-12);
 }
 
+// A recording with one more arm_move(main) than the kept two (an approach split by a
+// hesitation) is left out of their averages: its second one is not the others' second.
+TEST(Combination, RepeatedPrimitivesAreAveragedOverTheRecordingsThatHaveAsMany) {
+  std::vector<Demonstration> demos(3);
+  for (int d = 0; d < 3; ++d) {
+    demos[d].path = "demo" + std::to_string(d + 1);
+    demos[d].roles.objects = {{Role::manipulator, "hand"}, {Role::main, "bottle"}};
+    demos[d].roles.principal = {Role::manipulator, Role::main};
+    demos[d].sec = SecMatrix({{{Role::manipulator, Role::main}, {Rel::N, Rel::T}}});
+    const std::vector<double> ends = d == 0 ? std::vector<double>{0.12, 0.10, 0.02} : std::vector<double>{0.11, 0.02};
+    for (double z : ends) {
+      demos[d].primitives.push_back(primitive("arm_move(main)", 1));
+      demos[d].primitives.back().offset = {0, 0, z};
+    }
+  }
+  const CombinedAction a = combine(demos);
+  ASSERT_EQ(a.columns[0].size(), 2u);  // two, as most recordings have
+  EXPECT_NEAR(a.columns[0][0].offset.z(), 0.11, 1e-12);  // the approach
+  EXPECT_NEAR(a.columns[0][1].offset.z(), 0.02, 1e-12);  // the descent, not (0.10 + 0.02 + 0.02) / 3
+}
+
 TEST(Combination, AColumnWhereNoPrimitiveHasAMajorityKeepsTheCommonest) {
   std::vector<Demonstration> demos = table_3_3();
   demos.resize(3);

@@ -6,9 +6,11 @@
 // (type, and target for arm_move) in the same SEC column is not yet matched.
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
+#include "lam/core/trace.hpp"
 #include "lam/learning/learned_primitive.hpp"
 
 namespace lam::learning {
@@ -35,5 +37,12 @@ std::vector<TruePrimitive> read_truth(const std::filesystem::path& path);
 /// The primitives a run really executed, from its trace.csv's engine columns (action, column,
 /// primitive) — the ground truth when a run's own trace is learned from.
 std::vector<TruePrimitive> truth_from_trace(const std::filesystem::path& trace);
+/// The same from a run's samples in memory.
+std::vector<TruePrimitive> truth_of(const Trace& trace);
+
+/// Writes truth.json in read_truth's layout; `about` (who demonstrated, the seed) are added as
+/// top-level strings. Throws std::runtime_error when the file cannot be written.
+void write_truth(const std::filesystem::path& path, const std::vector<TruePrimitive>& truth,
+                 const std::map<std::string, std::string>& about = {});
 
 }  // namespace lam::learning

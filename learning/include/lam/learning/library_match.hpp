@@ -13,4 +13,19 @@ namespace lam::learning {
 
 std::vector<const ActionDef*> matching_actions(const Ontology& library, const RoleBinding& roles, const SecMatrix& sec);
 
+/// A library primitive as the learner names what it finds: "arm_move(main)", "hand_grasp".
+std::string kind_of(const PrimitiveCall& call);
+
+/// How the learned primitives of one SEC column differ from a library action's (thesis 3.2.4,
+/// the comparison of Figure 3.19 with Figure 2.2): the kinds in order, each side.
+struct ColumnComparison {
+  int column = 0;  ///< 1-based: the primitives of the transition from this column to the next
+  std::vector<std::string> learned, library;
+  bool same() const { return learned == library; }
+};
+/// Per transition of the library action, the learned primitives beside its own; `learned`
+/// holds the learned primitives by column (CombinedAction::columns).
+std::vector<ColumnComparison> compare_primitives(const ActionDef& library_action,
+                                                 const std::vector<std::vector<LearnedPrimitive>>& learned);
+
 }  // namespace lam::learning

@@ -62,4 +62,7 @@ Recording read_recording(const std::filesystem::path& path);
 /// The same from a stream; `name` is what messages call it.
 Recording read_recording(std::istream& in, const std::string& name);
 
+/// The cells of one line of trace.csv's layout (no quoting: no cell holds a comma).
+std::vector<std::string_view> split_csv(std::string_view line);
+
 }  // namespace lam::learning
