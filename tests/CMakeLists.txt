@@ -51,6 +51,7 @@ lam_test_program(dsl_tests
 lam_test_program(learning_tests
   learning/arm_primitives_test.cpp
   learning/combination_test.cpp
+  learning/evaluation_test.cpp
   learning/hand_primitives_test.cpp
   learning/plots_test.cpp
   learning/recording_test.cpp
@@ -118,3 +119,7 @@ lam_test_program(replay_browser_tests tools/replay_browser_test.cpp)
 target_link_libraries(replay_browser_tests PRIVATE PNG::PNG nlohmann_json::nlohmann_json Eigen3::Eigen)
 target_compile_definitions(replay_browser_tests PRIVATE LAM_LAMRUN="$<TARGET_FILE:lamrun>")
 add_dependencies(replay_browser_tests lamrun)
+
+lam_test_program(demonstrator_tests demonstrator/human_reach_test.cpp demonstrator/tremor_test.cpp
+                 demonstrator/human_operator_test.cpp)
+target_link_libraries(demonstrator_tests PRIVATE lam::demonstrator lam_primitives)

@@ -11,7 +11,7 @@ source "$(dirname "$0")/expect.sh"
 printf 'action a {\n  roles manipulator, mian\n}\n' > "$tmp/bad.act"
 expect check_error      1 "^$tmp/bad.act:2:22: error: unknown role 'mian' \(did you mean 'main'\?\)" -- "$lamrun" check "$tmp/bad.act"
 expect check_caret      1 "^                     \^$" -- "$lamrun" check "$tmp/bad.act"
-expect check_library    0 "^ok: 7 files, 31 actions" -- "$lamrun" check actions/std.act
+expect check_library    0 "^ok: 8 files, 31 actions" -- "$lamrun" check actions/std.act
 expect check_examples   0 "^ok:" -- "$lamrun" check examples/chained.act
 expect check_missing    2 "nowhere.act: error: cannot open the file" -- "$lamrun" check "$tmp/nowhere.act"
 expect list             0 "put_on_top +Put on top" -- "$lamrun" list
@@ -252,7 +252,7 @@ else echo "ok   library_examples"; fi
 
 # The examples in the README and the language guide are real, checked files.
 sed -n '/^import "std.act"/,/^task tap_it/p' README.md > "$tmp/readme.act"
-expect readme_example   0 "^ok: 8 files, 32 actions" -- "$lamrun" check "$tmp/readme.act"
+expect readme_example   0 "^ok: 9 files, 32 actions" -- "$lamrun" check "$tmp/readme.act"
 sed -n '/^action put_on_top "Put on top" {/,/^}/p' docs/dsl.md > "$tmp/dsl_action.act"
 expect dsl_md_action    0 "^ok: 1 file, 1 actions" -- "$lamrun" check "$tmp/dsl_action.act"
 # The language guide's example is the library's own put_on_top, word for word.
