@@ -71,6 +71,9 @@ add_test(NAME lamrun_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/lamrun_test.s
 add_test(NAME lamrun_learn COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/lamrun_learn_test.sh $<TARGET_FILE:lamrun>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+add_test(NAME lamrun_demonstrate COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/lamrun_demonstrate_test.sh $<TARGET_FILE:lamrun>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 add_test(NAME lamrun_view COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/lamrun_view_test.sh $<TARGET_FILE:lamrun>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(lamrun_view PROPERTIES TIMEOUT 300)

@@ -57,6 +57,9 @@ struct RunHooks {
   std::function<void(const ActionResult&)> on_action;
   std::function<void(const Trace&)> on_sample;
   std::function<void(const Trace&, const TaskResult&, const std::filesystem::path& out)> on_end;
+  /// Who performs the primitives: given the robot's, the factory the run uses instead (lamrun
+  /// demonstrate: a simulated operator's).
+  std::function<PrimitiveFactory(PrimitiveFactory robot)> performer;
 };
 
 int plugins(const CommonOptions& options);
@@ -64,6 +67,14 @@ int plugins(const CommonOptions& options);
 int plot_pngs(const std::filesystem::path& run_dir);
 int run(const std::filesystem::path& file, const std::string& task, const CommonOptions& options,
         const RunOptions& run_options, const RunHooks& hooks = {});
+
+/// lamrun demonstrate FILE.act [TASK] --operator NAME (docs/learning.md): the task performed
+/// by a simulated human operator, recorded for lamrun learn.
+struct DemonstrateOptions {
+  std::string operator_name = "kinesthetic";
+};
+int demonstrate(const std::filesystem::path& file, const std::string& task, const CommonOptions& options,
+                const RunOptions& run_options, const DemonstrateOptions& demonstrate_options);
 
 /// lamrun bench FILE.act [CAMPAIGN] (docs/campaigns.md).
 struct BenchOptions {
@@ -87,6 +98,7 @@ struct LearnOptions {
   std::filesystem::path output;                   ///< -o; default ID.act
   std::vector<std::filesystem::path> truth;       ///< --truth, one per recording: truth.json or a run's trace
   std::filesystem::path plots;                    ///< --out DIR: the segmentation and measures SVGs
+  std::string compare;                            ///< --compare ACTION; default the first with the learned SEC
   bool quiet = false;
 };
 int learn(const LearnOptions& options, const CommonOptions& common);

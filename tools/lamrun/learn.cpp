@@ -47,6 +47,10 @@ int learn(const LearnOptions& o, const CommonOptions& options) {
     std::cerr << "lamrun learn: the action library (std.act) has errors\n";
     return 2;
   }
+  if (!o.compare.empty() && !library.program.ontology.find(o.compare)) {
+    std::cerr << fmt::format("lamrun learn: --compare {}: the library has no such action\n", o.compare);
+    return 2;
+  }
   if (library.program.ontology.find(o.name)) {
     std::cerr << fmt::format("lamrun learn: '{}' is already an action of the library; name the learned one "
                              "otherwise (e.g. --name learned_{})\n", o.name, o.name);
@@ -125,9 +129,26 @@ int learn(const LearnOptions& o, const CommonOptions& options) {
     }
     for (const std::string& note : action.notes) out << "note: " << note << "\n";
     std::string same;
-    for (const ActionDef* a : matching_actions(library.program.ontology, action.roles, action.sec))
-      same += (same.empty() ? "" : ", ") + a->id;
+    const std::vector<const ActionDef*> matching = matching_actions(library.program.ontology, action.roles, action.sec);
+    for (const ActionDef* a : matching) same += (same.empty() ? "" : ", ") + a->id;
     out << (same.empty() ? "\nits SEC is that of no library action\n" : "\nits SEC is that of the library's " + same + "\n");
+    // The learned primitives beside a library action's (thesis Figure 3.19 against Figure 2.2).
+    const ActionDef* compared = !o.compare.empty() ? library.program.ontology.find(o.compare)
+                                : matching.empty() ? nullptr : matching.front();
+    if (compared) {
+      const auto listed = [](const std::vector<std::string>& kinds) {
+        std::string s;
+        for (const std::string& k : kinds) s += (s.empty() ? "" : ", ") + k;
+        return s.empty() ? std::string("-") : s;
+      };
+      const std::vector<ColumnComparison> rows = compare_primitives(*compared, action.columns);
+      const bool all = std::all_of(rows.begin(), rows.end(), [](const ColumnComparison& r) { return r.same(); });
+      out << fmt::format("primitives against {}'s: {}\n", compared->id, all ? "the same in every column" : "they differ");
+      for (const ColumnComparison& r : rows)
+        out << (r.same() ? fmt::format("  {:>2}  same       {}\n", r.column, listed(r.learned))
+                         : fmt::format("  {:>2}  learned    {}\n      {:<10} {}\n", r.column, listed(r.learned),
+                                       compared->id, listed(r.library)));
+    }
   }
 
   const std::string text = write_action(o.name, action, demos);

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
                "  lamrun plot RUN_DIR      render a run's plots to PNG (or run with --png)\n"
                "  lamrun view RUN_DIR      serve a run's replay.html on 127.0.0.1 (--live FILE.act: run and watch)\n"
                "  lamrun bench FILE.act    run a campaign's trials in parallel; results, summary, affordances\n"
+               "  lamrun demonstrate FILE.act     a simulated human operator performs a task, recorded to learn from\n"
                "  lamrun learn REC... --name ID   learn an action from recordings (demonstrations or runs)\n\n"
                "Exit codes: 0 success, 1 an action failed or a checked file has errors,\n"
                "2 the input or the set-up is wrong.",
@@ -132,6 +133,23 @@ int main(int argc, char** argv) {
                         "write a campaign directory's results from its trials (after a Slurm job ended by other means)")
       ->type_name("DIR");
 
+  std::filesystem::path demonstrate_file;
+  std::string demonstrate_task;
+  DemonstrateOptions demonstrate_options;
+  auto* demonstrate_cmd = app.add_subcommand(
+      "demonstrate",
+      "a simulated human operator performs a task's action in the simulation; writes recording.csv and truth.json "
+      "beside the run's outputs, to learn from (thesis 3.1; docs/learning.md)");
+  demonstrate_cmd->add_option("file", demonstrate_file, "the .act file whose task to demonstrate")
+      ->required()
+      ->type_name("FILE.act");
+  demonstrate_cmd->add_option("task", demonstrate_task, "the task, when the file has several")->type_name("TASK");
+  demonstrate_cmd->add_option("--operator", demonstrate_options.operator_name,
+                              "kinesthetic: the operator guides the robot's arm and hand (thesis 3.1.1); vr: a "
+                              "free-floating hand, noisier (thesis 3.1.2; on the robot declared with mount = floating, unless --robot)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"kinesthetic", "vr"}));
+
   LearnOptions learn_options;
   auto* learn_cmd = app.add_subcommand(
       "learn", "learn an action from recordings of it: its SEC, roles and primitives (thesis 3.2; docs/learning.md)");
@@ -152,13 +170,19 @@ int main(int argc, char** argv) {
                         "write per recording segmentation_N.svg (Figures 3.10-3.14, 3.17) and measures_N.svg "
                         "(Figure 3.15) here")
       ->type_name("DIR");
+  learn_cmd->add_option("--compare", learn_options.compare,
+                        "the library action whose primitives to compare the learned ones with, column by column "
+                        "(default: the first with the learned SEC)")
+      ->type_name("ACTION");
   add_quiet(*learn_cmd);
 
-  for (CLI::App* sub : {learn_cmd, check_cmd, list_cmd, show_cmd, fsm_cmd, plugins_cmd, view_cmd, bench_cmd}) add_library(*sub);
+  for (CLI::App* sub : {demonstrate_cmd, learn_cmd, check_cmd, list_cmd, show_cmd, fsm_cmd, plugins_cmd, view_cmd, bench_cmd}) add_library(*sub);
   for (CLI::App* sub : {check_cmd, view_cmd, bench_cmd}) add_quiet(*sub);
   add_robot(*check_cmd, "check every task against this robot, whatever its scene names");
   add_run(*view_cmd);
   add_run(*bench_cmd);
+  add_run(*demonstrate_cmd);
+  add_quiet(*demonstrate_cmd);
 
   try {
     app.parse(argc, argv);
@@ -184,6 +208,10 @@ int main(int argc, char** argv) {
       learn_options.quiet = common.quiet;
       if (learn_options.output.empty()) learn_options.output = learn_options.name + ".act";
       return learn(learn_options, common);
+    }
+    if (*demonstrate_cmd) {
+      run_options.seed_given = demonstrate_cmd->count("--seed") > 0;
+      return demonstrate(demonstrate_file, demonstrate_task, common, run_options, demonstrate_options);
     }
     if (*bench_cmd) {
       if (bench_cmd->count("--seed")) bench_options.seed = run_options.seed;

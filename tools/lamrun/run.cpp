@@ -165,9 +165,12 @@ int run(const std::filesystem::path& file, const std::string& task_name, const C
   const auto wall_start = std::chrono::steady_clock::now();
   TaskResult result;
   try {
-    result = run_task({task, &program.ontology, &program.classes, &scene, &placed}, *backend,
-                      [&](const std::string& name) { return registry.create_as<Primitive>(ComponentKind::primitive, name); },
-                      sensors, settings, &trace);
+    PrimitiveFactory primitives = [&](const std::string& name) {
+      return registry.create_as<Primitive>(ComponentKind::primitive, name);
+    };
+    if (hooks.performer) primitives = hooks.performer(std::move(primitives));
+    result = run_task({task, &program.ontology, &program.classes, &scene, &placed}, *backend, primitives, sensors,
+                      settings, &trace);
   } catch (const std::exception& e) {
     std::cerr << "\nlamrun: " << e.what() << "\n";
     return 2;
