@@ -11,16 +11,8 @@ out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 actions="pick_and_place poke push_apart push_by_holding push_together push_with_grasp put_on_top take_down"
 
-# shifted FILE DRAW IMPORT: the benchmark with every object moved by one shift of up to 5 cm in x
-# and y (drawn from DRAW, the same for all objects, so that what touches stays touching).
-shifted() {
-  awk -v seed="$2" -v import="$3" 'BEGIN { srand(seed); dx = -0.05 + rand() * 0.1; dy = -0.05 + rand() * 0.1 }
-    /^import/ && import != "" { print "import \"" import "\""; next }
-    { while (match($0, /at \(-?[0-9.]+, -?[0-9.]+/)) {
-        split(substr($0, RSTART + 4, RLENGTH - 4), xy, ", ")
-        $0 = substr($0, 1, RSTART - 1) sprintf("at (%.3f\001 %.3f", xy[1] + dx, xy[2] + dy) substr($0, RSTART + RLENGTH) }
-      gsub(/\001/, ","); print }' "$1"
-}
+# shifted FILE DRAW IMPORT: the benchmark shifted about the table (scripts/shift-scene.awk).
+shifted() { awk -v seed="$2" -v import="$3" -f scripts/shift-scene.awk "$1"; }
 
 jobs=()
 for a in $actions; do
