@@ -74,6 +74,9 @@ add_test(NAME lamrun_learn COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/lamrun_lear
 add_test(NAME lamrun_demonstrate COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/lamrun_demonstrate_test.sh $<TARGET_FILE:lamrun>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+add_test(NAME lamrun_bag COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/lamrun_bag_test.sh $<TARGET_FILE:lamrun>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 add_test(NAME lamrun_view COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/lamrun_view_test.sh $<TARGET_FILE:lamrun>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(lamrun_view PROPERTIES TIMEOUT 300)

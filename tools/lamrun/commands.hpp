@@ -99,6 +99,7 @@ struct LearnOptions {
   std::vector<std::filesystem::path> truth;       ///< --truth, one per recording: truth.json or a run's trace
   std::filesystem::path plots;                    ///< --out DIR: the segmentation and measures SVGs
   std::string compare;                            ///< --compare ACTION; default the first with the learned SEC
+  std::optional<std::filesystem::path> topics;    ///< --topics: a bag's topics (docs/learning.md)
   bool quiet = false;
 };
 int learn(const LearnOptions& options, const CommonOptions& common);

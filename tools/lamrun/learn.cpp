@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "bag_recording.hpp"
 #include "commands.hpp"
 #include "lam/learning/action_writer.hpp"
 #include "lam/learning/combination.hpp"
@@ -47,6 +48,10 @@ int learn(const LearnOptions& o, const CommonOptions& options) {
     std::cerr << "lamrun learn: the action library (std.act) has errors\n";
     return 2;
   }
+  if (o.topics && !std::filesystem::exists(*o.topics)) {
+    std::cerr << fmt::format("lamrun learn: --topics {}: no such file\n", o.topics->string());
+    return 2;
+  }
   if (!o.compare.empty() && !library.program.ontology.find(o.compare)) {
     std::cerr << fmt::format("lamrun learn: --compare {}: the library has no such action\n", o.compare);
     return 2;
@@ -66,7 +71,8 @@ int learn(const LearnOptions& o, const CommonOptions& options) {
     }
   std::vector<Demonstration> demos;
   try {
-    for (const std::filesystem::path& path : o.recordings) demos.push_back(analyse(read_recording(path), {}, postures));
+    for (const std::filesystem::path& path : o.recordings)
+      demos.push_back(analyse(path.extension() == ".bag" ? read_bag(path, o.topics) : read_recording(path), {}, postures));
   } catch (const RecordingError& e) {
     std::cerr << "lamrun learn: " << e.what() << "\n";
     return 2;
@@ -151,6 +157,15 @@ int learn(const LearnOptions& o, const CommonOptions& options) {
     }
   }
 
+  // Every change of column needs a primitive (docs/dsl.md); one no recording shows a motion for
+  // is a relation that changed by itself, or flickered longer than the debounce.
+  for (std::size_t c = 0; c < action.columns.size(); ++c)
+    if (action.columns[c].empty()) {
+      std::cerr << fmt::format("lamrun learn: the change from SEC column {} to {} has no primitive in any recording: a "
+                               "relation changed there without the hand moving (a contact flickering, or an object "
+                               "settling); no action can be written\n", c + 1, c + 2);
+      return 2;
+    }
   const std::string text = write_action(o.name, action, demos);
   // What is written must load: lamrun check would say the same.
   const dsl::LoadResult written = dsl::load_source(text, o.output.string(), load);

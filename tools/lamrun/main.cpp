@@ -154,7 +154,8 @@ int main(int argc, char** argv) {
   auto* learn_cmd = app.add_subcommand(
       "learn", "learn an action from recordings of it: its SEC, roles and primitives (thesis 3.2; docs/learning.md)");
   learn_cmd->add_option("recordings", learn_options.recordings,
-                        "recordings of one action: CSV in trace.csv's layout, or run directories holding trace.csv")
+                        "recordings of one action: CSV in trace.csv's layout, run directories holding trace.csv, or "
+                        "ROS 1 bags (.bag, with --topics)")
       ->required()
       ->type_name("REC");
   learn_cmd->add_option("--name", learn_options.name, "the learned action's id")->required()->type_name("ID");
@@ -170,6 +171,10 @@ int main(int argc, char** argv) {
                         "write per recording segmentation_N.svg (Figures 3.10-3.14, 3.17) and measures_N.svg "
                         "(Figure 3.15) here")
       ->type_name("DIR");
+  learn_cmd->add_option("--topics", learn_options.topics,
+                        "for .bag recordings (ROS 1, read with python3-rosbag): a JSON file mapping the recording's "
+                        "streams to topics, the objects' names and sizes (docs/learning.md)")
+      ->type_name("FILE");
   learn_cmd->add_option("--compare", learn_options.compare,
                         "the library action whose primitives to compare the learned ones with, column by column "
                         "(default: the first with the learned SEC)")
