@@ -43,7 +43,8 @@ std::vector<std::string> category_of(const RoleBinding& r, const SecMatrix& sec)
 
 std::vector<std::string> primitive_lines(const Demonstration& d) {
   std::vector<std::string> lines;
-  const int columns = d.primitives.empty() ? 0 : d.primitives.back().column;
+  int columns = 0;  // the primitives are in time order; a long one may start before the last column's
+  for (const LearnedPrimitive& p : d.primitives) columns = std::max(columns, p.column);
   for (int c = 1; c <= std::max(columns, 1); ++c) {
     std::vector<std::string> parts;
     for (std::size_t i = 0; i < d.primitives.size(); ++i) {

@@ -60,12 +60,15 @@ std::vector<TruePrimitive> read_truth(const std::filesystem::path& path) {
 
 namespace {
 
-/// Adds a sample of the engine's columns: a new primitive where its number changes.
+/// Adds a sample of the engine's columns: a new primitive where its number changes. An
+/// arm_move(goal) goes to a place on the secondary object (docs/dsl.md): the object a person
+/// reaches for there, and the one a learner can find (a place is no object).
 void follow(std::vector<TruePrimitive>& out, int& last, double t, int number, int column, const std::string& type,
             const std::string& target) {
   if (number == 0) return;
   if (number != last) {
-    out.push_back({type == "arm_move" ? fmt::format("arm_move({})", target) : type, column, t, t});
+    const std::string reached = target == "goal" ? "secondary" : target;
+    out.push_back({type == "arm_move" ? fmt::format("arm_move({})", reached) : type, column, t, t});
     last = number;
   }
   out.back().t_end = t;

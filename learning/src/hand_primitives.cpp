@@ -71,12 +71,19 @@ std::vector<LearnedPrimitive> find_hand_primitives(const Recording& r, const Lea
     p.t_onset = r.t[first];
     std::size_t window = part.end;
     while (window + 1 < n && r.t[window + 1] <= p.t_end + params.tactile_window) ++window;
-    const bool before = touch[part.begin];
+    // Whether the hand held something as the motion began: a little before the motion found, too
+    // (the sensor lets go as the fingers start to open, before they are fast enough to count).
+    std::size_t start = part.begin;
+    while (start > 0 && r.t[start - 1] >= p.t_start - params.tactile_lead) --start;
+    const bool before = touch[start];
     bool on = false, off = false;
-    for (std::size_t i = part.begin + 1; i <= window; ++i) {
+    for (std::size_t i = start + 1; i <= window; ++i) {
       on = on || (!touch[i - 1] && touch[i]);
       off = off || (touch[i - 1] && !touch[i]);
     }
+    // Fingers that move while they hold on all along give under the load they carry (a cup
+    // swinging as the arm moves): a holding hand makes no preshape.
+    if (before && !on && !off) continue;
     p.type = !before && on ? PrimitiveType::hand_grasp
              : before && off ? PrimitiveType::hand_release
                              : PrimitiveType::hand_preshape;

@@ -14,7 +14,8 @@
 namespace lam::learning {
 namespace {
 
-/// Two primitives over 0.4 s: a preshape in column 1, then an arm_move to main, as a run records them.
+/// Three primitives over 0.4 s, as a run records them: a preshape and an arm_move to main in
+/// column 1, then an arm_move to the goal in column 2.
 Trace run() {
   Trace trace;
   for (int k = 0; k <= 40; ++k) {
@@ -23,8 +24,8 @@ Trace run() {
     s.action = 1;
     s.column = k < 30 ? 1 : 2;
     s.primitive = k < 10 ? "hand_preshape" : "arm_move";
-    s.primitive_target = k < 10 ? "" : "main";
-    s.primitive_number = k < 10 ? 1 : 2;
+    s.primitive_target = k < 10 ? "" : k < 35 ? "main" : "goal";
+    s.primitive_number = k < 10 ? 1 : k < 35 ? 2 : 3;
     s.ee.position = {0.4, 0.0, 0.3 - 0.002 * k};
     s.hand_q = {0.0, 0.1};
     s.objects["cup"].position = {0.5, 0.0, 0.05};
@@ -36,20 +37,23 @@ Trace run() {
 
 TEST(Truth, TheRunsPrimitivesWithTheirColumnsAndTimesSurviveTruthJson) {
   const std::vector<TruePrimitive> truth = truth_of(run());
-  ASSERT_EQ(truth.size(), 2u);
+  ASSERT_EQ(truth.size(), 3u);
   EXPECT_EQ(truth[0].kind, "hand_preshape");
   EXPECT_EQ(truth[1].kind, "arm_move(main)");
   EXPECT_EQ(truth[1].column, 1);  // the column it started in
   EXPECT_NEAR(truth[1].t_start, 0.10, 1e-12);
-  EXPECT_NEAR(truth[1].t_end, 0.40, 1e-12);
+  EXPECT_NEAR(truth[1].t_end, 0.34, 1e-12);
+  EXPECT_EQ(truth[2].kind, "arm_move(secondary)");  // a goal is a place on the secondary object
+  EXPECT_EQ(truth[2].column, 2);
 
   const std::filesystem::path path = std::filesystem::temp_directory_path() / "lam_truth_test.json";
   write_truth(path, truth, {{"operator", "kinesthetic"}});
   const std::vector<TruePrimitive> back = read_truth(path);
-  ASSERT_EQ(back.size(), 2u);
+  ASSERT_EQ(back.size(), 3u);
   EXPECT_EQ(back[1].kind, "arm_move(main)");
   EXPECT_EQ(back[1].column, 1);
-  EXPECT_NEAR(back[1].t_end, 0.40, 1e-9);
+  EXPECT_NEAR(back[1].t_end, 0.34, 1e-9);
+  EXPECT_EQ(back[2].kind, "arm_move(secondary)");
   std::ifstream in(path);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("\"operator\": \"kinesthetic\""), std::string::npos);

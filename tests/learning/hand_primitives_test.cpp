@@ -39,6 +39,18 @@ TEST(HandPrimitives, ClosingToATouchIsAGraspOpeningFromOneARelease) {
   EXPECT_LT(p[0].t_end, p[1].t_start);
 }
 
+// Fingers that give a little while they hold (the load swinging as the arm carries it) make no
+// primitive: the hand neither takes nor lets go, and a holding hand is not shaped anew.
+TEST(HandPrimitives, FingersThatGiveWhileTheyHoldAreNoPrimitive) {
+  SyntheticRecording s({0.5, 0, 0.3}, 3);
+  Phase give = fingers(0.45, 3.0, true);
+  s.wait(0.3).then(fingers(0.6, 3.0, true)).wait(0.5).then(give).wait(0.5).then(fingers(-0.4, 0, false)).wait(0.5);
+  const auto p = find_hand_primitives(s.build());
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_EQ(p[0].type, PrimitiveType::hand_grasp);
+  EXPECT_EQ(p[1].type, PrimitiveType::hand_release);
+}
+
 TEST(HandPrimitives, WithoutAGraspFlagThePadsTell) {
   SyntheticRecording s({0.5, 0, 0.3}, 3);
   s.wait(0.3).then(fingers(0.6, 3.0, false)).wait(0.5);

@@ -18,8 +18,9 @@ struct Phase {
   double turn = 0.0;                 ///< about this axis, rad, over the phase
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
   Eigen::VectorXd q;                 ///< the fingers at the end (empty: as they are)
-  double tactile = 0.0;              ///< from when the fingers are half way
+  double tactile = 0.0;              ///< from `touch_at` of the phase on (half way)
   bool grasped = false;              ///< likewise
+  double touch_at = 0.5;
   std::map<std::string, Rel> relations;  ///< "a|b" → value, from the phase's middle on
   std::vector<std::string> carried;      ///< objects that move with the hand
 };
@@ -45,9 +46,11 @@ class SyntheticRecording {
       turn_ = Eigen::Quaterniond(Eigen::AngleAxisd(phase.turn * s, phase.axis)) * turned_from;
       q_ = q_from + (q_to - q_from) * s;
       for (const std::string& name : phase.carried) objects_[name] += at_ - before;
-      if (tau >= 0.5) {
+      if (tau >= phase.touch_at) {
         tactile_ = phase.tactile;
         grasped_ = phase.grasped;
+      }
+      if (tau >= 0.5) {
         for (const auto& [pair, value] : phase.relations) relations_[pair] = value;
       }
       sample();

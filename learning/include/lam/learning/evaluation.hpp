@@ -35,7 +35,8 @@ Evaluation evaluate(const std::vector<TruePrimitive>& truth, const std::vector<L
 std::vector<TruePrimitive> read_truth(const std::filesystem::path& path);
 
 /// The primitives a run really executed, from its trace.csv's engine columns (action, column,
-/// primitive) — the ground truth when a run's own trace is learned from.
+/// primitive) — the ground truth when a run's own trace is learned from. An arm_move(goal) is
+/// arm_move(secondary): the goal is a place on the secondary object.
 std::vector<TruePrimitive> truth_from_trace(const std::filesystem::path& trace);
 /// The same from a run's samples in memory.
 std::vector<TruePrimitive> truth_of(const Trace& trace);

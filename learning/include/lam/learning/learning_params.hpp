@@ -27,6 +27,7 @@ struct LearningParams {
                                     ///< it was still moving at (faster than arm_speed) was cut short
   double tactile_touch = 0.5;       ///< N summed over the pads: the hand touches something
   double tactile_window = 0.3;      ///< s after a hand motion in which its tactile event may come
+  double tactile_lead = 0.2;        ///< s before a hand motion in which its release may begin
 };
 
 }  // namespace lam::learning
