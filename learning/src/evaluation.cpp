@@ -12,14 +12,28 @@
 
 namespace lam::learning {
 
-Evaluation evaluate(const std::vector<TruePrimitive>& truth, const std::vector<LearnedPrimitive>& found) {
+namespace {
+
+/// "arm_move(R)" with R named by the object the role binds, when it binds one.
+std::string by_object(const std::string& kind, const RoleBinding* roles) {
+  if (!roles || !kind.starts_with("arm_move(")) return kind;
+  const std::optional<Role> role = role_from_name(kind.substr(9, kind.size() - 10));
+  const auto bound = role ? roles->objects.find(*role) : roles->objects.end();
+  return bound == roles->objects.end() ? kind : "arm_move(" + bound->second + ")";
+}
+
+}  // namespace
+
+Evaluation evaluate(const std::vector<TruePrimitive>& truth, const std::vector<LearnedPrimitive>& found,
+                    const RoleBinding* roles) {
   Evaluation e;
   e.truth = static_cast<int>(truth.size());
   e.found = static_cast<int>(found.size());
   std::vector<bool> matched(truth.size(), false);
   for (const LearnedPrimitive& p : found) {
+    const std::string kind = by_object(p.kind(), roles);
     for (std::size_t i = 0; i < truth.size(); ++i) {
-      if (matched[i] || truth[i].column != p.column || truth[i].kind != p.kind()) continue;
+      if (matched[i] || truth[i].column != p.column || by_object(truth[i].kind, roles) != kind) continue;
       matched[i] = true;
       ++e.correct;
       break;

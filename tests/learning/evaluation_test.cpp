@@ -60,6 +60,27 @@ TEST(Truth, TheRunsPrimitivesWithTheirColumnsAndTimesSurviveTruthJson) {
   std::filesystem::remove(path);
 }
 
+// Two roles of one object are one target: pick and place's move to its secondary, the table it
+// was taken from, is found as a move to the primary, the same table.
+TEST(Evaluation, ATargetIsTheObjectItsRoleNames) {
+  const std::vector<TruePrimitive> truth{{"arm_move(secondary)", 3, 0.0, 1.0}, {"hand_release", 4, 1.0, 2.0}};
+  LearnedPrimitive move;
+  move.type = PrimitiveType::arm_move;
+  move.target = "primary";
+  move.column = 3;
+  LearnedPrimitive release;
+  release.type = PrimitiveType::hand_release;
+  release.column = 4;
+  RoleBinding roles;
+  roles.objects = {{Role::manipulator, "hand"}, {Role::main, "apple"}, {Role::primary, "table"}, {Role::secondary, "table"}};
+  EXPECT_EQ(evaluate(truth, {move, release}).correct, 1);  // by role names alone, the move is a miss
+  const Evaluation e = evaluate(truth, {move, release}, &roles);
+  EXPECT_EQ(e.correct, 2);
+  EXPECT_DOUBLE_EQ(e.accuracy(), 1.0);
+  roles.objects[Role::secondary] = "tray";
+  EXPECT_EQ(evaluate(truth, {move, release}, &roles).correct, 1);  // another object is another target
+}
+
 TEST(Truth, ARunsTraceCsvGivesTheSameTruthAsItsSamples) {
   const std::filesystem::path path = std::filesystem::temp_directory_path() / "lam_truth_trace.csv";
   {

@@ -55,6 +55,13 @@ ACT
 done
 
 # Bad input: exit 2 and a sentence naming the file and what is wrong.
+# A relation that changes by itself after the last column (the board parting from the table for
+# the recording's last 0.3 s, nothing moving): a change of column no motion made.
+awk -F, -v OFS=, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "rel_board1__table") c = i; print; next }
+  { rows[NR] = $0 } END { for (r = 2; r <= NR; r++) { $0 = rows[r]; if (r > NR - 30) $c = "N"; print } }' \
+  "$tmp/recording1.csv" > "$tmp/parting.csv"
+expect refuse_change_without_motion 2 "has no primitive in any recording: a relation changed there without the hand moving" \
+  -- "$lamrun" learn "$tmp/parting.csv" --name a -o "$tmp/a.act"
 head -2 "$tmp/run1/trace.csv" > "$tmp/one_sample.csv"
 expect refuse_one_sample 2 "one_sample.csv: 1 sample; a recording needs at least two" -- "$lamrun" learn "$tmp/one_sample.csv" --name a -o "$tmp/a.act"
 sed '1s/,ee_z,/,ee_height,/' "$tmp/run1/trace.csv" > "$tmp/no_ee.csv"

@@ -120,7 +120,7 @@ int learn(const LearnOptions& o, const CommonOptions& options) {
     out << "  primitives (column: found):\n";
     for (const std::string& line : primitive_lines(d)) out << "    " << line << "\n";
     if (!truths.empty()) {
-      const Evaluation e = evaluate(truths[i], d.primitives);
+      const Evaluation e = evaluate(truths[i], d.primitives, &d.roles);
       out << fmt::format("  accuracy {} ({} of {} true primitives found), precision {} ({} of {} found are true)\n",
                          percent(e.accuracy()), e.correct, e.truth, percent(e.precision()), e.correct, e.found);
     }

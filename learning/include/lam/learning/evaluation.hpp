@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "lam/core/trace.hpp"
+#include "lam/learning/demonstration.hpp"
 #include "lam/learning/learned_primitive.hpp"
 
 namespace lam::learning {
@@ -27,7 +28,10 @@ struct Evaluation {
   double precision() const { return found ? static_cast<double>(correct) / found : 1.0; }
 };
 
-Evaluation evaluate(const std::vector<TruePrimitive>& truth, const std::vector<LearnedPrimitive>& found);
+/// With `roles`, a motion's target is the object its role names: two roles of one object (pick
+/// and place's primary and secondary, both the table) are one target.
+Evaluation evaluate(const std::vector<TruePrimitive>& truth, const std::vector<LearnedPrimitive>& found,
+                    const RoleBinding* roles = nullptr);
 
 /// Reads truth.json: {"primitives": [{"type": "arm_move", "target": "main", "column": 1,
 /// "t_start": 0.0, "t_end": 1.2}, …]} (`lamrun demonstrate` writes it). Throws
