@@ -15,7 +15,7 @@ out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 actions="put_on_top take_down pick_and_place push_apart stir cut"
 operators="kinesthetic vr"
-shifted() { awk -v seed="$2" -v import="$3" -f scripts/shift-scene.awk "$1"; }
+source scripts/learning-results.sh
 
 jobs=()
 for a in $actions; do
@@ -76,12 +76,7 @@ for a in $actions; do
                 END { if (n) printf "%d of %d columns", same, n; else print "-" }' "$dir/learn.txt" 2>/dev/null || echo -)
     row="| $a | $op | $(cat "$dir/succeeded.txt")/6 | $acc | $pre | $sec | $cols"
     for robot in lwr_sdh panda; do
-      ok=0
-      for draw in 101 102 103; do
-        grep -q '"sec_match": true' "$dir/fresh_${robot}_$draw/report.json" 2>/dev/null &&
-          grep -q '"outcome": "success"' "$dir/fresh_${robot}_$draw/report.json" && ok=$((ok + 1))
-      done
-      row="$row | $ok/3"
+      row="$row | $(successes "$dir/fresh_${robot}_")"
     done
     echo "$row |"
   done

@@ -11,8 +11,7 @@ out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 actions="pick_and_place poke push_apart push_by_holding push_together push_with_grasp put_on_top take_down"
 
-# shifted FILE DRAW IMPORT: the benchmark shifted about the table (scripts/shift-scene.awk).
-shifted() { awk -v seed="$2" -v import="$3" -f scripts/shift-scene.awk "$1"; }
+source scripts/learning-results.sh
 
 jobs=()
 for a in $actions; do
@@ -64,12 +63,7 @@ for a in $actions; do
   pre=$(grep -o "precision [0-9]* %" "$log" | awk '{ s += $2; n++ } END { if (n) printf "%.0f %%", s / n; else print "-" }')
   row="| $a | $sec | $roles | $acc | $pre"
   for robot in lwr_sdh panda; do
-    ok=0
-    for draw in 101 102 103; do
-      grep -q '"sec_match": true' "$out/$a/fresh_${robot}_$draw/report.json" 2>/dev/null &&
-        grep -q '"outcome": "success"' "$out/$a/fresh_${robot}_$draw/report.json" && ok=$((ok + 1))
-    done
-    row="$row | $ok/3"
+    row="$row | $(successes "$out/$a/fresh_${robot}_")"
   done
   echo "$row |"
 done
