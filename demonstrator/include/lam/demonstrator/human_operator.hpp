@@ -32,7 +32,7 @@ class HumanOperator {
   /// The operator's way of performing the primitive of that name; nullptr when the robot's
   /// factory has no such primitive.
   std::shared_ptr<Primitive> primitive(const std::string& name);
-  /// As a factory for run_task.
+  /// As a factory for run_task; it refers to this operator, which must outlive the run.
   PrimitiveFactory factory();
 
   const OperatorModel& model() const;
