@@ -53,6 +53,7 @@ lam_test_program(learning_tests
   learning/combination_test.cpp
   learning/evaluation_test.cpp
   learning/hand_primitives_test.cpp
+  learning/library_match_test.cpp
   learning/plots_test.cpp
   learning/recording_test.cpp
   learning/segmentation_test.cpp

@@ -67,6 +67,10 @@ std::vector<ColumnComparison> compare_primitives(const ActionDef& library_action
       for (const PrimitiveCall& call : library_action.steps[c]) row.library.push_back(kind_of(call));
     if (c < learned.size())
       for (const LearnedPrimitive& p : learned[c]) row.learned.push_back(p.kind());
+    std::vector<std::string> reached = row.library;
+    for (std::string& k : reached)
+      if (k == "arm_move(goal)") k = "arm_move(secondary)";
+    row.same = reached == row.learned;
     out.push_back(std::move(row));
   }
   return out;

@@ -148,10 +148,10 @@ int learn(const LearnOptions& o, const CommonOptions& options) {
         return s.empty() ? std::string("-") : s;
       };
       const std::vector<ColumnComparison> rows = compare_primitives(*compared, action.columns);
-      const bool all = std::all_of(rows.begin(), rows.end(), [](const ColumnComparison& r) { return r.same(); });
+      const bool all = std::all_of(rows.begin(), rows.end(), [](const ColumnComparison& r) { return r.same; });
       out << fmt::format("primitives against {}'s: {}\n", compared->id, all ? "the same in every column" : "they differ");
       for (const ColumnComparison& r : rows)
-        out << (r.same() ? fmt::format("  {:>2}  same       {}\n", r.column, listed(r.learned))
+        out << (r.same ? fmt::format("  {:>2}  same       {}\n", r.column, listed(r.learned))
                          : fmt::format("  {:>2}  learned    {}\n      {:<10} {}\n", r.column, listed(r.learned),
                                        compared->id, listed(r.library)));
     }

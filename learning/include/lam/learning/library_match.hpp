@@ -21,7 +21,9 @@ std::string kind_of(const PrimitiveCall& call);
 struct ColumnComparison {
   int column = 0;  ///< 1-based: the primitives of the transition from this column to the next
   std::vector<std::string> learned, library;
-  bool same() const { return learned == library; }
+  /// The same kinds in the same order, a library arm_move(goal) taken as arm_move(secondary):
+  /// the goal is a place on the secondary object, which is what a learner can find.
+  bool same = false;
 };
 /// Per transition of the library action, the learned primitives beside its own; `learned`
 /// holds the learned primitives by column (CombinedAction::columns).
