@@ -57,6 +57,10 @@ struct RunHooks {
   std::function<void(const ActionResult&)> on_action;
   std::function<void(const Trace&)> on_sample;
   std::function<void(const Trace&, const TaskResult&, const std::filesystem::path& out)> on_end;
+  /// Which robot the task runs on, once the file is loaded and before anything is built: given
+  /// the program, the robot --robot or the scene names, and whether --robot named it, the robot to
+  /// use; std::invalid_argument refuses the run (exit 2 with its message).
+  std::function<std::string(const dsl::Program&, const std::string& robot, bool named)> robot;
   /// Who performs the primitives: given the robot's, the factory the run uses instead (lamrun
   /// demonstrate: a simulated operator's).
   std::function<PrimitiveFactory(PrimitiveFactory robot)> performer;

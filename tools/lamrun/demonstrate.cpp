@@ -21,27 +21,6 @@ int demonstrate(const std::filesystem::path& file, const std::string& task, cons
     std::cerr << fmt::format("lamrun demonstrate: no operator '{}'; there are kinesthetic and vr\n", d.operator_name);
     return 2;
   }
-  // The robots the file knows: in virtual reality the operator's hand is a free-floating one
-  // (thesis 3.1.2), a robot declared with `mount = floating`; kinesthetic guidance needs an arm.
-  PluginRegistry registry;
-  registry.load_from(PluginRegistry::search_path(options.plugin_path));
-  const std::optional<dsl::LoadResult> loaded = load_to_run(file, options, registry);
-  if (!loaded) return 2;
-  const auto& robots = loaded->program.robots;
-  CommonOptions with_robot = options;
-  if (model->name == "vr" && with_robot.robot.empty()) {
-    for (const auto& [name, robot] : robots)
-      if (robot.floating()) {
-        with_robot.robot = name;
-        break;
-      }
-    if (with_robot.robot.empty()) {
-      std::cerr << "lamrun demonstrate: --operator vr moves a free-floating hand, and no robot is declared with "
-                   "`mount = floating` (docs/robots.md); declare one or name a robot with --robot\n";
-      return 2;
-    }
-  }
-
   std::unique_ptr<demonstrator::HumanOperator> human;
   unsigned seed_used = run_options.seed;
   std::string robot_used;
@@ -51,11 +30,22 @@ int demonstrate(const std::filesystem::path& file, const std::string& task, cons
     seed_used = seed;
     robot_used = robot;
   };
-  hooks.performer = [&](PrimitiveFactory robot) {
-    if (const auto r = robots.find(robot_used); model->name == "kinesthetic" && r != robots.end() && r->second.floating())
+  // In virtual reality the operator's hand is a free-floating one (thesis 3.1.2), a robot declared
+  // with `mount = floating`; kinesthetic guidance needs an arm.
+  hooks.robot = [&](const dsl::Program& program, const std::string& robot, bool named) {
+    if (model->name == "vr" && !named) {
+      for (const auto& [name, declared] : program.robots)
+        if (declared.floating()) return name;
+      throw std::invalid_argument("--operator vr moves a free-floating hand, and no robot is declared with "
+                                  "`mount = floating` (docs/robots.md); declare one or name a robot with --robot");
+    }
+    if (const auto r = program.robots.find(robot); model->name == "kinesthetic" && r != program.robots.end() && r->second.floating())
       throw std::invalid_argument(fmt::format("{} is a free-floating hand (mount = floating): kinesthetic guidance "
                                               "moves a robot's arm; demonstrate with --operator vr or another robot",
-                                              robot_used));
+                                              robot));
+    return robot;
+  };
+  hooks.performer = [&](PrimitiveFactory robot) {
     // The operator's own randomness: drawn from the run's seed, apart from the world's.
     human = std::make_unique<demonstrator::HumanOperator>(*model, seed_used * 2654435761u + 1u, std::move(robot));
     return human->factory();
@@ -80,7 +70,7 @@ int demonstrate(const std::filesystem::path& file, const std::string& task, cons
                                model->name, (out / "recording.csv").string(), (out / "recording.csv").string(),
                                (out / "truth.json").string());
   };
-  const int status = run(file, task, with_robot, run_options, hooks);
+  const int status = run(file, task, options, run_options, hooks);
   return written ? status : 2;
 }
 

@@ -99,7 +99,15 @@ int run(const std::filesystem::path& file, const std::string& task_name, const C
     return 2;
   }
   const Scene& scene = program.scenes.at(task->scene);
-  const std::string robot_name = !options.robot.empty() ? options.robot : scene.robot.value_or("");
+  std::string robot_name = !options.robot.empty() ? options.robot : scene.robot.value_or("");
+  if (hooks.robot) {
+    try {
+      robot_name = hooks.robot(program, robot_name, !options.robot.empty());
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "lamrun: " << e.what() << "\n";
+      return 2;
+    }
+  }
   if (robot_name.empty()) {
     std::cerr << fmt::format("lamrun: scene {} has no robot; add `robot NAME` to it or pass --robot NAME\n", scene.name);
     return 2;
