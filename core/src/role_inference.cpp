@@ -25,6 +25,49 @@ const std::string& other(const ObjectPairRelations& r, const std::string& o) {
   return r.a == o ? r.b : r.a;
 }
 
+const std::vector<Rel>* relation(const std::vector<ObjectPairRelations>& relations, const std::string& a,
+                                 const std::string& b) {
+  for (const auto& r : relations)
+    if ((r.a == a && r.b == b) || (r.a == b && r.b == a)) return &r.values;
+  return nullptr;
+}
+
+/// The object a held object is used on, as a tool: its relation with the held object goes N…T…N,
+/// the manipulator holds the held object whenever they touch, and never touches it itself. Of
+/// several, the one touched first (the cucumber the knife cuts, not the board the blade meets
+/// below it), then the longest. Empty when the held object is no tool (it is put somewhere, or
+/// touches only what it lies on).
+std::string acted_on_by(const std::vector<ObjectPairRelations>& relations, const std::string& manipulator,
+                        const std::string& held) {
+  const std::vector<Rel>* holding = relation(relations, manipulator, held);
+  if (!holding) return {};
+  std::string best;
+  std::size_t best_first = 0, best_length = 0;
+  for (const auto& r : relations) {
+    if (!involves(r, held)) continue;
+    const std::string& o = other(r, held);
+    if (o == manipulator || !n_t_n(r.values) || r.values.size() != holding->size()) continue;
+    if (const std::vector<Rel>* touched = relation(relations, manipulator, o);
+        touched && std::find(touched->begin(), touched->end(), Rel::T) != touched->end())
+      continue;
+    std::size_t first = r.values.size(), length = 0;
+    bool held_throughout = true;
+    for (std::size_t i = 0; i < r.values.size(); ++i) {
+      if (r.values[i] != Rel::T) continue;
+      first = std::min(first, i);
+      ++length;
+      held_throughout = held_throughout && (*holding)[i] == Rel::T;
+    }
+    if (!held_throughout) continue;
+    if (best.empty() || first < best_first || (first == best_first && length > best_length)) {
+      best = o;
+      best_first = first;
+      best_length = length;
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
 InferredRoles infer_roles(const std::vector<ObjectPairRelations>& relations,
@@ -75,17 +118,29 @@ InferredRoles infer_roles(const std::vector<ObjectPairRelations>& relations,
     return out;
   }
   out.objects[Role::manipulator] = manipulator;
-  out.objects[Role::main] = main;
   out.notes.push_back(manipulator + " is the manipulator: its relation with " + main +
                       " goes N…T…N and it touches nothing at the start and the end");
-  out.notes.push_back(main + (best >= 2   ? " is the main object: it both leaves and joins other objects"
-                               : best == 1 ? " is the main object: it changes its contacts with other objects"
-                                           : " is the main object: the only one the manipulator touches and lets go"));
+  // With a tool, main is defined with regard to the tool (thesis Table 2.1): what the held object
+  // touches and leaves while the manipulator holds it, and the manipulator itself never touches.
+  std::string tool;
+  if (const std::string acted_on = acted_on_by(relations, manipulator, main); !acted_on.empty()) {
+    tool = main;
+    main = acted_on;
+    out.objects[Role::tool] = tool;
+    out.notes.push_back(tool + " is the tool: held by " + manipulator + ", it touches " + main +
+                        " and leaves it again");
+    out.notes.push_back(main + " is the main object: its relation with the tool goes N…T…N");
+  } else {
+    out.notes.push_back(main + (best >= 2   ? " is the main object: it both leaves and joins other objects"
+                                 : best == 1 ? " is the main object: it changes its contacts with other objects"
+                                             : " is the main object: the only one the manipulator touches and lets go"));
+  }
+  out.objects[Role::main] = main;
 
   for (const auto& r : relations) {
     if (!involves(r, main)) continue;
     const std::string& o = other(r, main);
-    if (o == manipulator) continue;
+    if (o == manipulator || o == tool) continue;
     if (!out.objects.count(Role::primary) && r.values.front() == Rel::T && changes(r.values, Rel::T, Rel::N)) {
       out.objects[Role::primary] = o;
       out.notes.push_back(o + " is the primary object: main goes from T to N with it");
@@ -111,7 +166,7 @@ InferredRoles infer_roles(const std::vector<ObjectPairRelations>& relations,
     for (const auto& r : relations) {
       if (!involves(r, o) || !constant_t(r.values)) continue;
       const std::string& s = other(r, o);
-      if (s == main || s == manipulator) continue;
+      if (s == main || s == manipulator || s == tool) continue;
       auto hs = heights.find(s), ho = heights.find(o);
       if (hs == heights.end() || ho == heights.end()) {
         out.notes.push_back(s + " constantly touches " + o + ", but without heights it is unknown "

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include <Eigen/Geometry>
+#include <Eigen/QR>
 
 #include "lam/learning/segmentation.hpp"
 #include "lam/learning/target_measures.hpp"
@@ -13,12 +15,27 @@ namespace lam::learning {
 
 namespace {
 
-/// The cut that goes back and forth: half strokes this many or more, each this short, a gap
-/// this short between them, each turned at least this much (cos) from the one before.
-constexpr std::size_t kPeriodicStrokes = 4;
-constexpr double kStrokeDuration = 1.5;   // s
+/// The saw that goes back and forth: half strokes this many or more — or two pressed into what
+/// the hand touches (a knife pushed through a cucumber meets the board after two or three) —,
+/// each this short, a gap this short between them, each turned at least this much (cos) from the
+/// one before and about as long. A reach and the correction of its overshoot are no pair: the
+/// correction is far shorter; a hand that wanders off and back (in the air) presses on nothing.
+constexpr std::size_t kPeriodicStrokes = 3;
+constexpr std::size_t kPressedStrokes = 2;
+constexpr double kStrokeDuration = 2.5;   // s: a saw at 1.8 rad/s takes 1.75 s a stroke
 constexpr double kStrokeGap = 0.3;        // s
 constexpr double kReversal = -0.5;        // cos between successive strokes
+constexpr double kSimilarStrokes = 2.0;   // the longer of two at most this many times the shorter
+/// The hand going round (a stir): successive strokes turned from each other the same way in one
+/// plane, each by at least kTurn, their axes within kSamePlane (cos) of the first's, together
+/// one and a half turns or more. A stroke of it is an arc, cut where it turned from its own
+/// average direction: longer than a saw's.
+constexpr double kTurn = 15.0 * M_PI / 180.0;
+constexpr double kRoundStrokeDuration = 3.0;  // s
+constexpr double kSamePlane = 0.7;
+constexpr double kCircling = 3.0 * M_PI;
+/// A held object no further than this from where it first was has not left its place yet (m).
+constexpr double kStillThere = 0.02;
 /// A motion found by the speed threshold extends while the hand is still this fraction as fast.
 constexpr double kCreep = 0.2;
 
@@ -72,6 +89,7 @@ LearnedPrimitive arm_move(const Recording& r, const std::vector<TargetObject>& t
   const Eigen::Vector3d start = s.from, end = s.to;
   std::vector<Eigen::Vector3d> places;
   std::vector<const TargetObject*> which;
+  std::vector<bool> holding;
   for (const TargetObject& target : targets) {
     // What the hand carries is a target only where it was at the start: the hand takes it back
     // (or lifts it from there).
@@ -80,8 +98,11 @@ LearnedPrimitive arm_move(const Recording& r, const std::vector<TargetObject>& t
     if (!at) continue;
     places.push_back(*at);
     which.push_back(&target);
+    // Lifted from where it lay: the motion starts at it, however far its centre is from the grasp.
+    const std::optional<Eigen::Vector3d> now = position_at(*target.track, s.segment.begin);
+    holding.push_back(&target == held && now && (*now - *at).norm() < kStillThere);
   }
-  const TargetMeasures m = target_measures(start, end, places);
+  const TargetMeasures m = target_measures(start, end, places, kDefaultAlpha, 0.02, holding);
   for (const TargetObject* t : which) p.candidates.push_back(t->role);
   p.measures = m;
   if (m.best < 0 || m.combined[static_cast<std::size_t>(m.best)] > params.free_measure) {
@@ -106,24 +127,62 @@ LearnedPrimitive arm_rotate(const Recording& r, const Stroke& s) {
   return p;
 }
 
-LearnedPrimitive periodic(const Recording& r, const std::vector<Stroke>& strokes) {
+/// The least-squares a and b of x(τ) − x(0) = a sin(ωτ) + b (cos(ωτ) − 1) (eq. 2.10 from where
+/// the motion starts) over samples [begin, end] at a given ω, and the squared error left.
+struct PeriodicFit {
+  Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();
+  double error = 0.0;
+};
+
+PeriodicFit fit_periodic(const Recording& r, std::size_t begin, std::size_t end, double omega) {
+  const auto n = static_cast<Eigen::Index>(end - begin + 1);
+  Eigen::MatrixX2d basis(n, 2);
+  Eigen::MatrixX3d moved(n, 3);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const std::size_t i = begin + static_cast<std::size_t>(k);
+    const double tau = r.t[i] - r.t[begin];
+    basis(k, 0) = std::sin(omega * tau);
+    basis(k, 1) = std::cos(omega * tau) - 1.0;
+    moved.row(k) = (r.ee[i].position - r.ee[begin].position).transpose();
+  }
+  const Eigen::Matrix<double, 2, 3> ab = basis.colPivHouseholderQr().solve(moved);
+  PeriodicFit out;
+  out.a = ab.row(0).transpose();
+  out.b = ab.row(1).transpose();
+  out.error = (basis * ab - moved).squaredNorm();
+  return out;
+}
+
+/// The periodic motion over the strokes, from a first guess of ω (the strokes' rhythm): the
+/// frequency that fits the hand's path best within a factor of two of the guess, and its a and b.
+LearnedPrimitive periodic(const Recording& r, const std::vector<Stroke>& strokes, double omega_guess) {
   LearnedPrimitive p;
   p.type = PrimitiveType::arm_move_periodic;
-  p.t_start = r.t[strokes.front().segment.begin];
-  p.t_end = r.t[strokes.back().segment.end];
-  std::vector<double> lengths, half_periods;
-  for (std::size_t i = 0; i < strokes.size(); ++i) {
-    lengths.push_back(strokes[i].displacement().norm());
-    if (i > 0) {
-      auto mid = [&](const Stroke& s) { return (r.t[s.segment.begin] + r.t[s.segment.end]) / 2; };
-      half_periods.push_back(mid(strokes[i]) - mid(strokes[i - 1]));
+  const std::size_t begin = strokes.front().segment.begin, end = strokes.back().segment.end;
+  p.t_start = r.t[begin];
+  p.t_end = r.t[end];
+  constexpr int kSteps = 121;
+  PeriodicFit best;
+  best.error = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < kSteps; ++k) {
+    const double omega = omega_guess * std::pow(4.0, static_cast<double>(k) / (kSteps - 1) - 0.5);
+    const PeriodicFit f = fit_periodic(r, begin, end, omega);
+    if (f.error < best.error) {
+      best = f;
+      p.omega = omega;
     }
   }
-  // x(t) = x(0) + a sin(ωt) (eq. 2.10): a half stroke goes 2|a| in half a period; the first one
-  // leaves along a.
-  p.amplitude = strokes.front().displacement().normalized() * median(lengths) / 2;
-  p.omega = M_PI / median(half_periods);
+  p.amplitude = best.a;
+  p.cosine = best.b;
   return p;
+}
+
+/// The rhythm of strokes that go back and forth: a half stroke takes half a period.
+double back_and_forth_omega(const Recording& r, const std::vector<Stroke>& strokes) {
+  std::vector<double> half_periods;
+  auto mid = [&](const Stroke& s) { return (r.t[s.segment.begin] + r.t[s.segment.end]) / 2; };
+  for (std::size_t i = 1; i < strokes.size(); ++i) half_periods.push_back(mid(strokes[i]) - mid(strokes[i - 1]));
+  return M_PI / median(half_periods);
 }
 
 /// A press the hand keeps up through a stroke (thesis eqs. 2.13–2.14): touching an object, the
@@ -153,11 +212,39 @@ std::optional<LearnedPrimitive> pressing(const Recording& r, const std::vector<T
   return p;
 }
 
-bool reverses(const Recording& r, const Stroke& a, const Stroke& b) {
-  const double cos = a.displacement().normalized().dot(b.displacement().normalized());
-  return cos < kReversal && r.t[b.segment.begin] - r.t[a.segment.end] <= kStrokeGap &&
-         r.t[a.segment.end] - r.t[a.segment.begin] <= kStrokeDuration &&
-         r.t[b.segment.end] - r.t[b.segment.begin] <= kStrokeDuration;
+
+/// b goes on from a at once, and neither takes longer than `longest` (s).
+bool follows(const Recording& r, const Stroke& a, const Stroke& b, double longest) {
+  return r.t[b.segment.begin] - r.t[a.segment.end] <= kStrokeGap && r.t[a.segment.end] - r.t[a.segment.begin] <= longest &&
+         r.t[b.segment.end] - r.t[b.segment.begin] <= longest;
+}
+
+/// The last of the strokes from `first` on that go round the same way, and how far they turned
+/// (rad); `first` itself when the next one does not.
+std::size_t circling_end(const Recording& r, const std::vector<Stroke>& strokes, std::size_t first, double& turned) {
+  turned = 0.0;
+  Eigen::Vector3d plane = Eigen::Vector3d::Zero();
+  std::size_t j = first;
+  for (; j + 1 < strokes.size() && follows(r, strokes[j], strokes[j + 1], kRoundStrokeDuration); ++j) {
+    const Eigen::Vector3d u = strokes[j].displacement(), v = strokes[j + 1].displacement();
+    if (u.norm() == 0.0 || v.norm() == 0.0) break;
+    const Eigen::Vector3d axis = u.normalized().cross(v.normalized());
+    const double angle = std::atan2(axis.norm(), u.normalized().dot(v.normalized()));
+    if (angle < kTurn || angle > M_PI - kTurn) break;
+    if (j == first) plane = axis.normalized();
+    else if (axis.normalized().dot(plane) < kSamePlane) break;
+    turned += angle;
+  }
+  return j;
+}
+
+/// b goes back the way a came, about as far (a saw's strokes; not a long reach and the short
+/// correction of its overshoot, nor a turn of the wrist that hardly moves the hand).
+bool reverses(const Recording& r, const Stroke& a, const Stroke& b, double shortest) {
+  const double la = a.displacement().norm(), lb = b.displacement().norm();
+  if (la < shortest || lb < shortest || std::max(la, lb) > kSimilarStrokes * std::min(la, lb)) return false;
+  const double cos = a.displacement().dot(b.displacement()) / (la * lb);
+  return cos < kReversal && follows(r, a, b, kStrokeDuration);
 }
 
 }  // namespace
@@ -204,12 +291,35 @@ std::vector<LearnedPrimitive> find_arm_primitives(const Recording& r, const std:
     while (i < s.end && !moving[i]) ++i;
     return r.t[i];
   };
+  auto run = [&](std::size_t i, std::size_t j) {
+    return std::vector<Stroke>(strokes.begin() + static_cast<std::ptrdiff_t>(i),
+                               strokes.begin() + static_cast<std::ptrdiff_t>(j) + 1);
+  };
   for (std::size_t i = 0; i < strokes.size();) {
     std::size_t j = i;
-    while (j + 1 < strokes.size() && reverses(r, strokes[j], strokes[j + 1])) ++j;
-    if (j - i + 1 >= kPeriodicStrokes) {
-      out.push_back(periodic(r, {strokes.begin() + static_cast<std::ptrdiff_t>(i),
-                                 strokes.begin() + static_cast<std::ptrdiff_t>(j) + 1}));
+    while (j + 1 < strokes.size() && reverses(r, strokes[j], strokes[j + 1], params.small_translation)) ++j;
+    double turned = 0.0;
+    const std::size_t round = circling_end(r, strokes, i, turned);
+    // Sawing pressed down is an arm_exert, then the strokes (thesis Figure 2.19's cut).
+    auto whole = [&](std::size_t last) {
+      return Stroke{{strokes[i].segment.begin, strokes[last].segment.end}, strokes[i].from, strokes[last].to, 0.0};
+    };
+    std::optional<LearnedPrimitive> press = j > i ? pressing(r, targets, whole(j), params.press_force) : std::nullopt;
+    const std::size_t strokes_back_and_forth = j - i + 1;
+    const bool back_and_forth = strokes_back_and_forth >= kPeriodicStrokes ||
+                                (strokes_back_and_forth >= kPressedStrokes && press);
+    if (back_and_forth || turned >= kCircling) {
+      if (!back_and_forth) {
+        j = round;
+        press = pressing(r, targets, whole(j), params.press_force);
+      }
+      const double guess = back_and_forth ? back_and_forth_omega(r, run(i, j))
+                                          : turned / (r.t[strokes[j].segment.end] - r.t[strokes[i].segment.begin]);
+      if (press) {
+        press->t_onset = onset(strokes[i].segment);
+        out.push_back(*press);
+      }
+      out.push_back(periodic(r, run(i, j), guess));
       out.back().t_onset = onset(strokes[i].segment);
       i = j + 1;
       continue;

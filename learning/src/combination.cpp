@@ -50,7 +50,8 @@ LearnedPrimitive average(const std::vector<std::vector<const LearnedPrimitive*>>
   if (found.empty()) return {};
   LearnedPrimitive out = *found.front();
   const double n = static_cast<double>(found.size());
-  Eigen::Vector3d offset = Eigen::Vector3d::Zero(), axis = Eigen::Vector3d::Zero(), amplitude = Eigen::Vector3d::Zero();
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero(), axis = Eigen::Vector3d::Zero(), amplitude = Eigen::Vector3d::Zero(),
+                  cosine = Eigen::Vector3d::Zero();
   double angle = 0.0, omega = 0.0, duration = 0.0;
   int initial = 0;
   for (const LearnedPrimitive* p : found) {
@@ -58,6 +59,7 @@ LearnedPrimitive average(const std::vector<std::vector<const LearnedPrimitive*>>
     axis += p->axis * p->angle;
     angle += p->angle;
     amplitude += p->amplitude;
+    cosine += p->cosine;
     omega += p->omega;
     duration += p->t_end - p->t_start;
     initial += p->initial ? 1 : 0;
@@ -66,6 +68,7 @@ LearnedPrimitive average(const std::vector<std::vector<const LearnedPrimitive*>>
   out.axis = axis.norm() > 0.0 ? axis.normalized() : out.axis;
   out.angle = angle / n;
   out.amplitude = amplitude / n;
+  out.cosine = cosine / n;
   out.omega = omega / n;
   out.initial = 2 * initial > static_cast<int>(found.size());
   std::map<std::string, int> shapes;  // the grasp type most of them took

@@ -112,6 +112,9 @@ Demonstration analyse(const Recording& r, const LearningParams& params, const st
       const std::string& ob = d.roles.objects.at(b);
       for (std::size_t k = 0; k < r.relations.size(); ++k) {
         const RelationTrack& track = r.relations[k];
+        // Where a tool lies before it is taken up and after it is put down is not part of what it
+        // does (the spoon's table, which the bowl stands on too).
+        if ((a == Role::tool || b == Role::tool) && all.values[k].front() == Rel::T) continue;
         if ((track.a == oa && track.b == ob) || (track.a == ob && track.b == oa)) {
           rows.push_back({a, b});
           row_series.push_back(series[k]);
@@ -163,6 +166,22 @@ Demonstration analyse(const Recording& r, const LearningParams& params, const st
     const double starts = std::min(p.t_onset + params.filter_window / 2, p.t_end);
     const auto after = std::upper_bound(d.column_start.begin(), d.column_start.end(), starts);
     p.column = std::clamp(static_cast<int>(after - d.column_start.begin()), 1, last);
+  }
+  // A column no motion starts in, ended by a relation that changed while the hand only began to
+  // move (a knife lifted out of a cut leaves the board under it before it is faster than the
+  // threshold), is the start of the motion that follows at once: the action needs it there, or
+  // its column would wait forever; the motion goes on in the next column, as the library writes
+  // a motion that passes two changes.
+  for (int c = 1; c < last; ++c) {
+    const bool empty = std::none_of(d.primitives.begin(), d.primitives.end(), [&](const LearnedPrimitive& p) { return p.column == c; });
+    if (!empty) continue;
+    const auto next = std::find_if(d.primitives.begin(), d.primitives.end(), [&](const LearnedPrimitive& p) {
+      return p.column == c + 1 && p.type == PrimitiveType::arm_move;
+    });
+    if (next == d.primitives.end() || next->t_start - d.column_start[static_cast<std::size_t>(c)] > params.slow_start) continue;
+    LearnedPrimitive begun = *next;
+    begun.column = c;
+    d.primitives.insert(next, std::move(begun));
   }
   return d;
 }

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "lam/learning/learning_params.hpp"
 #include "lam/learning/recording.hpp"
 
 namespace lam::learning {
@@ -74,28 +75,51 @@ std::vector<TruePrimitive> read_truth(const std::filesystem::path& path) {
 
 namespace {
 
-/// Adds a sample of the engine's columns: a new primitive where its number changes. An
+/// Follows the engine's columns sample by sample: a new primitive where its number changes. An
 /// arm_move(goal) goes to a place on the secondary object (docs/dsl.md): the object a person
-/// reaches for there, and the one a learner can find (a place is no object).
-void follow(std::vector<TruePrimitive>& out, int& last, double t, int number, int column, const std::string& type,
-            const std::string& target) {
-  if (number == 0) return;
-  if (number != last) {
-    const std::string reached = target == "goal" ? "secondary" : target;
-    out.push_back({type == "arm_move" ? fmt::format("arm_move({})", reached) : type, column, t, t});
-    last = number;
+/// reaches for there, and the one a learner can find (a place is no object). A primitive is named
+/// by what it did, in the thesis's terms (3.2.3.2): an arm_move that only turned the hand where
+/// it was (a new heading) is an arm_rotate.
+class TruthFollower {
+ public:
+  void add(double t, int number, int column, const std::string& type, const std::string& target,
+           const motion::Pose& ee) {
+    if (number == 0) return;
+    if (number != last_) {
+      finish();
+      const std::string reached = target == "goal" ? "secondary" : target;
+      out_.push_back({type == "arm_move" ? fmt::format("arm_move({})", reached) : type, column, t, t});
+      start_ = ee;
+      last_ = number;
+    }
+    out_.back().t_end = t;
+    end_ = ee;
   }
-  out.back().t_end = t;
-}
+  std::vector<TruePrimitive> take() {
+    finish();
+    return std::move(out_);
+  }
+
+ private:
+  void finish() {
+    if (out_.empty() || !out_.back().kind.starts_with("arm_move(")) return;
+    const LearningParams thesis;
+    if ((end_.position - start_.position).norm() < thesis.rotate_translation &&
+        end_.orientation.angularDistance(start_.orientation) > thesis.rotate_angle)
+      out_.back().kind = "arm_rotate";
+  }
+  std::vector<TruePrimitive> out_;
+  int last_ = 0;
+  motion::Pose start_, end_;
+};
 
 }  // namespace
 
 std::vector<TruePrimitive> truth_of(const Trace& trace) {
-  std::vector<TruePrimitive> out;
-  int last = 0;
+  TruthFollower truth;
   for (const TraceSample& s : trace.samples())
-    follow(out, last, s.t, s.primitive_number, s.column, s.primitive, s.primitive_target);
-  return out;
+    truth.add(s.t, s.primitive_number, s.column, s.primitive, s.primitive_target, s.ee);
+  return truth.take();
 }
 
 std::vector<TruePrimitive> truth_from_trace(const std::filesystem::path& given) {
@@ -110,11 +134,11 @@ std::vector<TruePrimitive> truth_from_trace(const std::filesystem::path& given) 
     const std::vector<std::string_view> header = split_csv(line);
     for (std::size_t i = 0; i < header.size(); ++i) index.emplace(std::string(header[i]), i);
   }
-  for (const char* needed : {"t", "column", "primitive", "primitive_target", "primitive_number"})
+  for (const char* needed : {"t", "column", "primitive", "primitive_target", "primitive_number", "ee_x", "ee_y",
+                             "ee_z", "ee_qw", "ee_qx", "ee_qy", "ee_qz"})
     if (!index.count(needed))
       throw std::runtime_error(fmt::format("{}: no '{}' column: not a run's trace, it holds no ground truth", path.string(), needed));
-  std::vector<TruePrimitive> out;
-  int last = 0;
+  TruthFollower truth;
   for (int row = 2; std::getline(in, line); ++row) {
     const std::vector<std::string_view> cells = split_csv(line);
     const auto cell = [&](const char* name) {
@@ -123,13 +147,18 @@ std::vector<TruePrimitive> truth_from_trace(const std::filesystem::path& given) 
     };
     if (cell("primitive_number").empty()) continue;
     try {
-      follow(out, last, std::stod(cell("t")), std::stoi(cell("primitive_number")), std::stoi(cell("column")),
-             cell("primitive"), cell("primitive_target"));
+      motion::Pose ee;
+      ee.position = {std::stod(cell("ee_x")), std::stod(cell("ee_y")), std::stod(cell("ee_z"))};
+      ee.orientation = Eigen::Quaterniond(std::stod(cell("ee_qw")), std::stod(cell("ee_qx")), std::stod(cell("ee_qy")),
+                                          std::stod(cell("ee_qz")));
+      truth.add(std::stod(cell("t")), std::stoi(cell("primitive_number")), std::stoi(cell("column")),
+                cell("primitive"), cell("primitive_target"), ee);
     } catch (const std::logic_error&) {
-      throw std::runtime_error(fmt::format("{}:{}: the time, column or primitive number is not a number", path.string(), row));
+      throw std::runtime_error(
+          fmt::format("{}:{}: the time, column, primitive number or hand pose is not a number", path.string(), row));
     }
   }
-  return out;
+  return truth.take();
 }
 
 void write_truth(const std::filesystem::path& path, const std::vector<TruePrimitive>& truth,

@@ -60,7 +60,8 @@ std::string LearnedPrimitive::call() const {
       return fmt::format("arm_rotate(axis = {}, angle = {:g} deg, duration = {})", unit_vector(axis),
                          std::round(angle * 180.0 / M_PI), seconds(duration));
     case PrimitiveType::arm_move_periodic:
-      return fmt::format("arm_move_periodic(a = {}, omega = {:g} rad/s, duration = {})", vector_cm(amplitude),
+      return fmt::format("arm_move_periodic(a = {}{}, omega = {:g} rad/s, duration = {})", vector_cm(amplitude),
+                         cosine.norm() >= 0.0005 ? ", b = " + vector_cm(cosine) : std::string(),
                          std::round(omega * 10.0) / 10.0, seconds(duration));
     case PrimitiveType::arm_exert:
       return fmt::format("arm_exert(force = ({:g} N, {:g} N, {:g} N))", std::round(force.x()) + 0.0,

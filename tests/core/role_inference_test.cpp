@@ -68,6 +68,42 @@ TEST(RoleInference, AnObjectPutBackOnWhatItCameFromHasThatAsPrimaryAndSecondary)
   EXPECT_EQ(roles.objects, expected);
 }
 
+// With a tool, main is defined with regard to the tool (thesis Table 2.1): the spoon the hand
+// holds touches the bowl and leaves it; the hand never touches the bowl.
+TEST(RoleInference, AStirredBowlIsMainAndTheSpoonHeldIsTheTool) {
+  const InferredRoles roles = infer_roles({{"hand", "spoon", rels("NTTTN")}, {"spoon", "bowl", rels("NNTNN")},
+                                           {"spoon", "table", rels("TNNNT")}, {"bowl", "table", rels("TTTTT")},
+                                           {"hand", "bowl", rels("NNNNN")}, {"hand", "table", rels("NNNNN")}});
+  const std::map<Role, std::string> expected = {
+      {Role::manipulator, "hand"}, {Role::tool, "spoon"}, {Role::main, "bowl"}, {Role::main_support, "table"}};
+  EXPECT_EQ(roles.objects, expected);
+}
+
+// The knife cuts the cucumber and meets the board under it: main is what it touched first.
+TEST(RoleInference, ACutCucumberIsMainAndTheBoardItLiesOnItsSupport) {
+  const InferredRoles roles =
+      infer_roles({{"hand", "knife", rels("NTTTTTN")}, {"knife", "cucumber", rels("NNTTTNN")},
+                   {"knife", "board", rels("NNNTNNN")}, {"knife", "table", rels("TNNNNNT")},
+                   {"cucumber", "board", rels("TTTTTTT")}, {"board", "table", rels("TTTTTTT")},
+                   {"hand", "cucumber", rels("NNNNNNN")}, {"hand", "board", rels("NNNNNNN")}},
+                  {{"table", 0.0}, {"board", 0.01}, {"cucumber", 0.04}, {"knife", 0.01}});
+  EXPECT_EQ(roles.objects.at(Role::tool), "knife");
+  EXPECT_EQ(roles.objects.at(Role::main), "cucumber");
+  EXPECT_EQ(roles.objects.at(Role::main_support), "board");
+}
+
+// What the hand carries and leaves touching something is put there, not used as a tool; what
+// the hand itself touches is no tool's main.
+TEST(RoleInference, AHeldObjectIsNoToolWhereItStaysOrWhereTheHandTouchesToo) {
+  const InferredRoles put = infer_roles({{"hand", "cube", rels("NTTN")}, {"cube", "box", rels("NNTT")},
+                                         {"cube", "table", rels("TNNN")}, {"hand", "box", rels("NNNN")}});
+  EXPECT_FALSE(put.objects.count(Role::tool));
+  EXPECT_EQ(put.objects.at(Role::main), "cube");
+  const InferredRoles touched = infer_roles({{"hand", "spoon", rels("NTTTN")}, {"spoon", "bowl", rels("NNTNN")},
+                                             {"hand", "bowl", rels("NNTNN")}, {"spoon", "table", rels("TNNNT")}});
+  EXPECT_FALSE(touched.objects.count(Role::tool));
+}
+
 TEST(RoleInference, WithoutAnNTNRelationNoRolesAreFound) {
   const InferredRoles roles = infer_roles({{"a", "b", rels("TTT")}, {"b", "c", rels("NNN")}});
   EXPECT_TRUE(roles.objects.empty());

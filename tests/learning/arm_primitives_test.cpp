@@ -111,5 +111,45 @@ TEST(ArmPrimitives, GoingBackAndForthIsOnePeriodicMotionWithItsAmplitudeAndFrequ
   EXPECT_NEAR(p[0].t_end - p[0].t_start, 3.0, 0.4);
 }
 
+TEST(ArmPrimitives, GoingRoundIsOnePeriodicMotionWithBothAmplitudes) {
+  // A stir: a 5 cm by 3 cm ellipse at 1 rad/s, twice round (the library's stir, thesis eq. 2.10).
+  SyntheticRecording s({0.5, 0, 0.3}, 1);
+  s.wait(0.5).oscillate({0, -0.05, 0}, 1.0, 12.6, {0.03, 0, 0}).wait(0.5);
+  const auto p = found(s);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].type, PrimitiveType::arm_move_periodic);
+  EXPECT_NEAR(p[0].omega, 1.0, 0.05);
+  EXPECT_NEAR(p[0].amplitude.y(), -0.05, 0.005);
+  EXPECT_NEAR(p[0].cosine.x(), 0.03, 0.005);
+  EXPECT_NEAR(p[0].t_end - p[0].t_start, 12.6, 1.0);
+}
+
+TEST(ArmPrimitives, AReachAndTheCorrectionOfItsOvershootAreNoPeriodicMotion) {
+  SyntheticRecording s({0.5, 0, 0.3}, 1);
+  Phase reach, back;
+  reach.to = {0.5, 0.3, 0.3};  // 4 cm past the goal at 0.26 m …
+  back.to = {0.5, 0.26, 0.3};  // … and back
+  back.duration = 0.4;
+  s.wait(0.5).then(reach).then(back).wait(0.5);
+  const auto p = found(s);
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_EQ(p[0].type, PrimitiveType::arm_move);
+  EXPECT_EQ(p[1].type, PrimitiveType::arm_move);
+}
+
+TEST(ArmPrimitives, ACornerOrTwoIsNoPeriodicMotion) {
+  // Up, across, down, back: each stroke turned from the last, but not once round and a half.
+  SyntheticRecording s({0.5, 0, 0.3}, 1);
+  Phase up, across, down, back;
+  up.to = {0.5, 0, 0.45};
+  across.to = {0.5, 0.2, 0.45};
+  down.to = {0.5, 0.2, 0.3};
+  back.to = {0.5, 0, 0.3};
+  s.wait(0.5).then(up).then(across).then(down).then(back).wait(0.5);
+  const auto p = found(s);
+  ASSERT_EQ(p.size(), 4u);
+  for (const LearnedPrimitive& m : p) EXPECT_EQ(m.type, PrimitiveType::arm_move);
+}
+
 }  // namespace
 }  // namespace lam::learning

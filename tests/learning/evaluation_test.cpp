@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -94,6 +95,38 @@ TEST(Truth, ARunsTraceCsvGivesTheSameTruthAsItsSamples) {
     EXPECT_EQ(from_csv[i].column, from_samples[i].column);
     EXPECT_NEAR(from_csv[i].t_start, from_samples[i].t_start, 1e-9);
   }
+  std::filesystem::remove(path);
+}
+
+// The library turns a held spoon towards the bowl with an arm_move to a new heading; what the
+// hand did is a turn where it was, and the truth names it so (thesis 3.2.3.2: under 5 cm, over
+// 15°). A move that also goes somewhere stays a move.
+TEST(Truth, AnArmMoveThatOnlyTurnsTheHandIsAnArmRotate) {
+  auto turning = [](double degrees, double metres) {
+    Trace trace;
+    for (int k = 0; k <= 20; ++k) {
+      TraceSample s;
+      s.t = k * 0.01;
+      s.action = 1;
+      s.column = 1;
+      s.primitive = "arm_move";
+      s.primitive_target = "tool";
+      s.primitive_number = 1;
+      s.ee.position = {0.4 + metres * k / 20, 0.0, 0.3};
+      s.ee.orientation = Eigen::AngleAxisd(degrees * M_PI / 180 * k / 20, Eigen::Vector3d::UnitZ());
+      trace.add(std::move(s));
+    }
+    return trace;
+  };
+  EXPECT_EQ(truth_of(turning(30, 0.01)).at(0).kind, "arm_rotate");
+  EXPECT_EQ(truth_of(turning(30, 0.08)).at(0).kind, "arm_move(tool)");
+  EXPECT_EQ(truth_of(turning(10, 0.0)).at(0).kind, "arm_move(tool)");
+  const std::filesystem::path path = std::filesystem::temp_directory_path() / "lam_truth_turn.csv";
+  {
+    std::ofstream out(path);
+    turning(30, 0.01).write_csv(out);
+  }
+  EXPECT_EQ(truth_from_trace(path).at(0).kind, "arm_rotate");
   std::filesystem::remove(path);
 }
 

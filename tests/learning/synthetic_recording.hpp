@@ -62,10 +62,13 @@ class SyntheticRecording {
     return *this;
   }
   /// x(t) = x(0) + a sin(ωt) for `duration` seconds.
-  SyntheticRecording& oscillate(const Eigen::Vector3d& a, double omega, double duration) {
+  /// x(t) = x(0) + a sin(ωt) + b cos(ωt) − b (thesis eq. 2.10): back and forth with b = 0, round
+  /// (a stir) with a and b across each other.
+  SyntheticRecording& oscillate(const Eigen::Vector3d& a, double omega, double duration,
+                                const Eigen::Vector3d& b = Eigen::Vector3d::Zero()) {
     const Eigen::Vector3d origin = at_;
     for (int i = 1; i <= static_cast<int>(duration * 100); ++i) {
-      at_ = origin + a * std::sin(omega * i * 0.01);
+      at_ = origin + a * std::sin(omega * i * 0.01) + b * (std::cos(omega * i * 0.01) - 1);
       sample();
     }
     return *this;

@@ -35,6 +35,17 @@ TEST(TargetMeasures, AMotionStraightAwayFromWhereItStartsIsAwayFromThatObject) {
   EXPECT_EQ(m.best, 0);
 }
 
+TEST(TargetMeasures, ALongObjectLiftedByItsEndIsWhatTheMotionLeaves) {
+  // A spoon held by its handle, 7 cm from its centre, lifted 15 cm: from the handle the centre
+  // lies to the side, but the lift goes away from the spoon held.
+  const Eigen::Vector3d handle(0.07, 0, 0.02), over(0.07, 0, 0.17);
+  const std::vector<Eigen::Vector3d> objects = {{0, 0, 0.01}, {0.3, 0.1, 0.05}};
+  EXPECT_GT(target_measures(handle, over, objects).direction[0], 0.5);
+  const TargetMeasures held = target_measures(handle, over, objects, kDefaultAlpha, 0.02, {true, false});
+  EXPECT_LT(held.direction[0], 0.1);
+  EXPECT_EQ(held.best, 0);
+}
+
 TEST(TargetMeasures, NoObjectNoTarget) { EXPECT_EQ(target_measures({0, 0, 0}, {1, 0, 0}, {}).best, -1); }
 
 }  // namespace

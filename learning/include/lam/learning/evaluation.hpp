@@ -40,7 +40,8 @@ std::vector<TruePrimitive> read_truth(const std::filesystem::path& path);
 
 /// The primitives a run really executed, from its trace.csv's engine columns (action, column,
 /// primitive) — the ground truth when a run's own trace is learned from. An arm_move(goal) is
-/// arm_move(secondary): the goal is a place on the secondary object.
+/// arm_move(secondary): the goal is a place on the secondary object; an arm_move that only turned
+/// the hand (under 5 cm, over 15°: thesis 3.2.3.2) is an arm_rotate.
 std::vector<TruePrimitive> truth_from_trace(const std::filesystem::path& trace);
 /// The same from a run's samples in memory.
 std::vector<TruePrimitive> truth_of(const Trace& trace);

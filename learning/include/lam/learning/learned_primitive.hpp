@@ -30,6 +30,7 @@ struct LearnedPrimitive {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< arm_rotate, in the world's axes
   double angle = 0.0;                               ///< arm_rotate, rad
   Eigen::Vector3d amplitude = Eigen::Vector3d::Zero();  ///< arm_move_periodic: a of eq. 2.10
+  Eigen::Vector3d cosine = Eigen::Vector3d::Zero();     ///< arm_move_periodic: b of eq. 2.10
   double omega = 0.0;                                   ///< arm_move_periodic, rad/s
   /// arm_move: the objects it was measured against and the measures (eqs. 3.3–3.9, Figure 3.15).
   std::vector<std::string> candidates;

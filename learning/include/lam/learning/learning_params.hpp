@@ -25,6 +25,8 @@ struct LearningParams {
   double carry_on = 0.02;           ///< m: how far past its end a motion cut short by a change goes
   double cut_window = 0.15;         ///< s: a motion that ends this soon after a change of column
                                     ///< it was still moving at (faster than arm_speed) was cut short
+  double slow_start = 0.5;          ///< s: a motion this soon after a change no motion caused
+                                    ///< began before it, too slowly to be seen
   double tactile_touch = 0.5;       ///< N summed over the pads: the hand touches something
   double tactile_window = 0.3;      ///< s after a hand motion in which its tactile event may come
   double tactile_lead = 0.2;        ///< s before a hand motion in which its release may begin

@@ -21,10 +21,12 @@ struct TargetMeasures {
 inline constexpr double kDefaultAlpha = 0.5;
 
 /// The measures of the motion S → E against each object. Where a motion starts at an object (S
-/// within `at_object` of it, so that P_j − S has no direction), the direction used is the one
-/// from the object to E: a motion straight away from where it starts counts as away from it.
+/// within `at_object` of it, so that P_j − S has no direction, or the hand holds it: `held`, one
+/// flag an object, may be empty), the direction used is the one from the object to E: a motion
+/// straight away from where it starts counts as away from it — a spoon lifted by its handle, far
+/// from its centre, as much as a cube lifted by its middle.
 TargetMeasures target_measures(const Eigen::Vector3d& start, const Eigen::Vector3d& end,
                                const std::vector<Eigen::Vector3d>& objects, double alpha = kDefaultAlpha,
-                               double at_object = 0.02);
+                               double at_object = 0.02, const std::vector<bool>& held = {});
 
 }  // namespace lam::learning
