@@ -305,9 +305,13 @@ std::vector<LearnedPrimitive> find_arm_primitives(const Recording& r, const std:
       return Stroke{{strokes[i].segment.begin, strokes[last].segment.end}, strokes[i].from, strokes[last].to, 0.0};
     };
     std::optional<LearnedPrimitive> press = j > i ? pressing(r, targets, whole(j), params.press_force) : std::nullopt;
+    // Pressed both ways, as a saw is; a push and the hand's withdrawal from it is not.
+    bool each_pressed = j > i;
+    for (std::size_t k = i; k <= j && each_pressed; ++k)
+      each_pressed = pressing(r, targets, strokes[k], params.press_force).has_value();
     const std::size_t strokes_back_and_forth = j - i + 1;
     const bool back_and_forth = strokes_back_and_forth >= kPeriodicStrokes ||
-                                (strokes_back_and_forth >= kPressedStrokes && press);
+                                (strokes_back_and_forth >= kPressedStrokes && each_pressed);
     if (back_and_forth || turned >= kCircling) {
       if (!back_and_forth) {
         j = round;
