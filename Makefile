@@ -33,7 +33,7 @@ test: build
 fuzz: deps
 	@cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DLAM_FUZZ=ON > /dev/null
-	@cmake --build build-fuzz -j $(JOBS) --target act_fuzzer recording_fuzzer
+	@cmake --build build-fuzz -j $(JOBS) --target act_fuzzer recording_fuzzer adt_fuzzer
 
 clean:
 	rm -rf $(BUILD_DIR) build-fuzz

@@ -6,3 +6,7 @@ target_link_options(act_fuzzer PRIVATE -fsanitize=fuzzer)
 add_executable(recording_fuzzer recording_fuzzer.cpp)
 target_link_libraries(recording_fuzzer PRIVATE lam::learning lam::core)
 target_link_options(recording_fuzzer PRIVATE -fsanitize=fuzzer)
+
+add_executable(adt_fuzzer adt_fuzzer.cpp)
+target_link_libraries(adt_fuzzer PRIVATE lam::adt lam::core)
+target_link_options(adt_fuzzer PRIVATE -fsanitize=fuzzer)

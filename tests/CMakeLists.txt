@@ -48,6 +48,12 @@ lam_test_program(dsl_tests
   dsl/scene_checks_test.cpp
 )
 
+lam_test_program(adt_tests
+  adt/adt_from_run_test.cpp
+  adt/adt_xml_test.cpp
+)
+target_link_libraries(adt_tests PRIVATE lam::adt)
+
 lam_test_program(learning_tests
   learning/arm_primitives_test.cpp
   learning/combination_test.cpp

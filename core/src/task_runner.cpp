@@ -90,6 +90,7 @@ TaskResult run_task(const RunInputs& in, Backend& backend, const PrimitiveFactor
       }
     }
     world.sample();
+    r.record = world.action_record();
     r.t_end = backend.time();
     r.column_reached = engine.current_column();
     r.recoveries = engine.recoveries();

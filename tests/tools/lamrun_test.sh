@@ -234,6 +234,19 @@ expect run_rolls_off    1 "the end state did not hold: within 0.5 s of reaching 
 # (the frame `rest`), not held in the opening under the rim (thesis Table B.5 no. 3).
 printf 'import "std.act"\nscene s {\n  robot lwr_sdh\n  object orange1 : orange at (0.4442, -0.0790) yaw 3.66 deg\n  object bucket1 : orange_bucket at (0.5287, 0.1684) yaw 7.47 deg\n}\ntask t in s {\n  put_on_top(main = orange1, primary = table, secondary = bucket1)\n}\n' > "$tmp/into_bucket.act"
 expect run_into_bucket  0 "t: success in" -- "$lamrun" --out "$tmp/into_bucket" "$tmp/into_bucket.act"
+# Every executed action leaves its action data table (docs/adt.md), read back strictly.
+expect adt_written      0 "01_put_on_top.xml: ok: put_on_top\(main = cucumber1, primary = table, secondary = board1\), 4 chunks, success" -- "$lamrun" adt check "$tmp/ode/put_on_top/adt/01_put_on_top.xml"
+expect adt_tool         0 "<name>spoon1</name>" -- grep -A1 "<tool>" "$tmp/ode/stir/adt/01_stir.xml"
+expect adt_offset       0 '<offset role="main" object="cucumber1">' -- cat "$tmp/ode/put_on_top/adt/01_put_on_top.xml"
+expect adt_failure      0 "ok: cut\(tool = knife1, main = cup1\), [0-9] chunks?, failure" -- "$lamrun" adt check "$tmp/ode/cut_cup/adt/01_cut.xml"
+expect adt_chained      0 "^3 action data tables$" -- "$lamrun" adt list "$tmp/ode/chained"
+expect adt_list         0 "^put_on_top +main = cucumber1 \(cucumber\), primary = table \(kitchen_table\), secondary = board1 \(gray_board\) +success" -- "$lamrun" adt list "$tmp/ode/put_on_top"
+sed 's|<grasp_ungrasp>grasp</grasp_ungrasp>|<grasp_ungrasp>squeeze</grasp_ungrasp>|' "$tmp/ode/put_on_top/adt/01_put_on_top.xml" > "$tmp/broken_adt.xml"
+expect adt_broken       2 "broken_adt.xml:[0-9]+: <grasp_ungrasp>: 'squeeze' is none of grasp, ungrasp, none" -- "$lamrun" adt check "$tmp/broken_adt.xml"
+mkdir -p "$tmp/adt_db" && cp "$tmp/broken_adt.xml" "$tmp/ode/put_on_top/adt/01_put_on_top.xml" "$tmp/adt_db/"
+expect adt_list_broken  2 "1 action data table, 1 broken" -- "$lamrun" adt list "$tmp/adt_db"
+expect adt_list_nodir   2 "nowhere is not a folder" -- "$lamrun" adt list "$tmp/nowhere"
+expect adt_check_none   2 "cannot be read" -- "$lamrun" adt check "$tmp/nowhere.xml"
 expect help_own_options 0 "^ok$" -- bash -c "\"$lamrun\" check --help | grep -q -- --backend && echo leaked || echo ok"
 expect help_list_options 0 "^ok$" -- bash -c "\"$lamrun\" list --help | grep -q -- '--seed\|--out\|--quiet' && echo leaked || echo ok"
 expect help_backend_name 0 "--backend NAME +the world a run acts in: ode, or kinematic for fast dry runs \(default: ode\)" -- "$lamrun" --help

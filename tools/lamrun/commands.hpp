@@ -95,6 +95,13 @@ struct BenchOptions {
 int bench(const std::filesystem::path& file, const CommonOptions& options, const RunOptions& run_options,
           const BenchOptions& bench_options);
 
+/// lamrun adt check FILE...: reads each action data table strictly (docs/adt.md); 0 when all are
+/// sound, 2 when any is not, each error named.
+int adt_check(const std::vector<std::filesystem::path>& files, bool quiet);
+/// lamrun adt list DIR...: the ADTs in the folders (a database) and below, one a line: action,
+/// objects, outcome, source. Broken files are named on stderr and make the exit 2.
+int adt_list(const std::vector<std::filesystem::path>& dirs);
+
 /// lamrun learn REC... --name ID (docs/learning.md).
 struct LearnOptions {
   std::vector<std::filesystem::path> recordings;  ///< CSV files, or run directories holding trace.csv

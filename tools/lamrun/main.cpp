@@ -19,7 +19,9 @@ int main(int argc, char** argv) {
                "  lamrun view RUN_DIR      serve a run's replay.html on 127.0.0.1 (--live FILE.act: run and watch)\n"
                "  lamrun bench FILE.act    run a campaign's trials in parallel; results, summary, affordances\n"
                "  lamrun demonstrate FILE.act     a simulated human operator performs a task, recorded to learn from\n"
-               "  lamrun learn REC... --name ID   learn an action from recordings (demonstrations or runs)\n\n"
+               "  lamrun learn REC... --name ID   learn an action from recordings (demonstrations or runs)\n"
+               "  lamrun adt check FILE...        validate action data tables (a run writes one an action in adt/)\n"
+               "  lamrun adt list DIR...          the action data tables of a database\n\n"
                "Exit codes: 0 success, 1 an action failed or a checked file has errors,\n"
                "2 the input or the set-up is wrong.",
                "lamrun"};
@@ -181,6 +183,17 @@ int main(int argc, char** argv) {
       ->type_name("ACTION");
   add_quiet(*learn_cmd);
 
+  auto* adt_cmd = app.add_subcommand("adt", "action data tables: one XML file per executed action (thesis 3.3.1; docs/adt.md)");
+  adt_cmd->require_subcommand(1);
+  std::vector<std::filesystem::path> adt_files, adt_dirs;
+  auto* adt_check_cmd = adt_cmd->add_subcommand("check", "read ADT files strictly; exit 2 naming file, line and element of any error");
+  adt_check_cmd->add_option("files", adt_files, "ADT files (adt/NN_ACTION.xml of a run)")->required()->type_name("FILE");
+  add_quiet(*adt_check_cmd);
+  auto* adt_list_cmd = adt_cmd->add_subcommand("list", "list a database's ADTs: action, objects, outcome, source");
+  adt_list_cmd->add_option("dirs", adt_dirs, "folders searched for *.xml, with their subfolders (run directories, a database)")
+      ->required()
+      ->type_name("DIR");
+
   for (CLI::App* sub : {demonstrate_cmd, learn_cmd, check_cmd, list_cmd, show_cmd, fsm_cmd, plugins_cmd, view_cmd, bench_cmd}) add_library(*sub);
   for (CLI::App* sub : {check_cmd, view_cmd, bench_cmd}) add_quiet(*sub);
   add_robot(*check_cmd, "check every task against this robot, whatever its scene names");
@@ -209,6 +222,8 @@ int main(int argc, char** argv) {
     if (*fsm_cmd) return fsm(action, dot, extra, common);
     if (*plugins_cmd) return plugins(common);
     if (*plot_cmd) return plot_pngs(plot_dir);
+    if (*adt_check_cmd) return adt_check(adt_files, common.quiet);
+    if (*adt_list_cmd) return adt_list(adt_dirs);
     if (*learn_cmd) {
       learn_options.quiet = common.quiet;
       if (learn_options.output.empty()) learn_options.output = learn_options.name + ".act";

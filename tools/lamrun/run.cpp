@@ -17,6 +17,8 @@
 #include "plots.hpp"
 #include "replay.hpp"
 #include "sec_json.hpp"
+#include "lam/adt/adt_from_run.hpp"
+#include "lam/adt/adt_xml.hpp"
 #include "lam/core/did_you_mean.hpp"
 #include "lam/core/plugin_registry.hpp"
 #include "lam/core/task_runner.hpp"
@@ -204,6 +206,17 @@ int run(const std::filesystem::path& file, const std::string& task_name, const C
     if (run_options.png && plot_pngs(out) != 0) return 2;
   }
   replay::write(trace, result, {file.string(), robot_name, run_options.backend, seed}, out);
+  // One action data table per executed action (thesis 3.3.1; docs/adt.md).
+  for (const ActionResult& a : result.actions) {
+    if (a.outcome == "not_run") continue;
+    try {
+      adt::write_adt(out / "adt" / fmt::format("{:02}_{}.xml", a.index, a.action),
+                     adt::adt_of(a, scene, robot_name, "../trace.csv"));
+    } catch (const adt::AdtError& e) {
+      std::cerr << "lamrun: " << e.what() << "\n";
+      return 2;
+    }
+  }
   if (hooks.on_end) hooks.on_end(trace, result, out);
 
   // The summary: on stdout, or on stderr with --json (stdout holds only JSON lines). --quiet
@@ -226,7 +239,8 @@ int run(const std::filesystem::path& file, const std::string& task_name, const C
   }
   if (run_options.json) {
     nlohmann::json outputs{{"dir", out.string()}, {"report", (out / "report.json").string()},
-                           {"trace", (out / "trace.csv").string()}, {"replay", (out / "replay.html").string()}};
+                           {"trace", (out / "trace.csv").string()}, {"replay", (out / "replay.html").string()},
+                           {"adt", (out / "adt").string()}};
     std::cout << nlohmann::json{{"event", "result"},
                                 {"outcome", outcome},
                                 {"task", task->name},

@@ -48,16 +48,59 @@ void ActionWorld::start_primitive(const PrimitiveCall& call) {
   const Value* target = call.arg("target");
   primitive_target_ = target && target->symbol() ? target->symbol()->name : std::string();
   ++primitive_number_;
+  finish_primitive("interrupted");
+  ExecutedPrimitive executed;
+  executed.column = column_;
+  executed.call = call;
+  executed.t_start = backend_.time();
+  executed.ee_start = backend_.arm().pose();
+  if (const std::optional<Role> role = role_from_name(primitive_target_)) {
+    const auto bound = context_.bindings().objects.find(*role);
+    if (bound != context_.bindings().objects.end()) {
+      executed.target_object = bound->second;
+      if (const PerceivedObject* o = find(context_.latest(), bound->second))
+        executed.target_place = ObjectPlace{o->position, o->yaw.value_or(0.0)};
+    }
+  }
   running_->start(call, context_);
+  executed.goal = running_->goal_pose();
+  action_record_.primitives.push_back(std::move(executed));
 }
 
 PrimitiveStatus ActionWorld::tick_primitive(double dt) {
   const PrimitiveStatus status = running_ ? running_->tick(context_, dt) : PrimitiveStatus::done();
   advance(dt);
+  if (status.kind == PrimitiveStatus::Kind::done) finish_primitive("done");
+  if (status.kind == PrimitiveStatus::Kind::failed) finish_primitive("failed");
   return status;
 }
 
+void ActionWorld::finish_primitive(const char* ended) {
+  if (action_record_.primitives.empty() || action_record_.primitives.back().t_end >= 0.0) return;
+  ExecutedPrimitive& p = action_record_.primitives.back();
+  p.t_end = backend_.time();
+  p.ee_end = backend_.arm().pose();
+  p.ended = ended;
+}
+
+ColumnEntry ActionWorld::snapshot(int column) const {
+  ColumnEntry e;
+  e.column = column;
+  e.t = backend_.time();
+  e.ee = backend_.arm().pose();
+  e.grasped = context_.grasped();
+  for (const PerceivedObject& o : context_.latest()) e.objects[o.name] = {o.position, o.yaw.value_or(0.0)};
+  return e;
+}
+
+void ActionWorld::sample() {
+  record(backend_.perception().perceive());
+  finish_primitive("interrupted");
+  action_record_.end = snapshot(column_);
+}
+
 void ActionWorld::stop_primitive() {
+  finish_primitive("stopped");
   if (running_) running_->stop(context_);
   running_.reset();
   primitive_name_.clear();
@@ -70,6 +113,7 @@ std::optional<std::string> ActionWorld::primitive_unfinished() const {
 void ActionWorld::start_recovery(bool open_hand) {
   const std::vector<double> closing =
       context_.bindings().robot.closing(context_.preshape_in_use(), backend_.hand().joints().size());
+  finish_primitive("interrupted");
   recovery_.start(backend_.arm(), backend_.hand(), open_hand, closing, start_orientation_);
   primitive_name_ = "(recovery)";
 }
@@ -90,6 +134,7 @@ void ActionWorld::reperceive() {
 
 void ActionWorld::enter_column(int column) {
   column_ = column;
+  action_record_.entries.push_back(snapshot(column));
   backend_.arm().command_force(Eigen::Vector3d::Zero());  // a force lasts for its transition
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "action_context.hpp"
+#include "lam/core/action_record.hpp"
 #include "lam/core/engine.hpp"
 #include "lam/core/task_runner.hpp"
 #include "recovery_motion.hpp"
@@ -39,8 +40,10 @@ class ActionWorld : public ExecutionWorld {
 
   /// What the arm is doing: the running primitive, "(recovery)", "(retract)", or nothing.
   const std::string& primitive_name() const { return primitive_name_; }
-  /// One more trace sample, from a new picture (at the action's end).
-  void sample() { record(backend_.perception().perceive()); }
+  /// One more trace sample, from a new picture, and the scene as the action ends.
+  void sample();
+  /// What the action did so far, column by column (its action data table's stuff).
+  const ActionRecord& action_record() const { return action_record_; }
   /// The hand rises straight up by `height` over `duration` (thesis 2.1.1: "then it retracts and
   /// the action ends"): between two actions of a task, so that the next one does not start among
   /// the objects the last one left, nor preshape the hand around what it just let go. It rises
@@ -54,6 +57,9 @@ class ActionWorld : public ExecutionWorld {
   /// One control tick of the world: step, picture, relations, maybe a trace sample.
   void advance(double dt);
   void record(const std::vector<PerceivedObject>& now);
+  ColumnEntry snapshot(int column) const;
+  /// Closes the primitive the record has open, if any, with how it ended.
+  void finish_primitive(const char* ended);
 
   ActionContext context_;
   Backend& backend_;
@@ -72,6 +78,7 @@ class ActionWorld : public ExecutionWorld {
   int primitive_number_ = 0;      ///< primitives started so far in this action
   Eigen::Quaterniond start_orientation_ = Eigen::Quaterniond::Identity();  ///< the hand's, as the action began
   int column_ = 1;
+  ActionRecord action_record_;
 };
 
 }  // namespace lam::run

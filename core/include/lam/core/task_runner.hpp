@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "lam/core/action_record.hpp"
 #include "lam/core/backend.hpp"
 #include "lam/core/engine.hpp"
 #include "lam/core/ontology.hpp"
@@ -65,6 +66,8 @@ struct ActionResult {
   double t_start = 0.0, t_end = 0.0;
   SecMatrix sec_expected, sec_observed;
   bool sec_match = false;
+  /// What it did column by column: the scene as each began, the primitives with their goals.
+  ActionRecord record;
   /// The object bound to a role ("hand" for the manipulator); empty when the role is unbound.
   std::string object(Role role) const;
 };
