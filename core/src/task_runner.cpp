@@ -103,14 +103,22 @@ TaskResult run_task(const RunInputs& in, Backend& backend, const PrimitiveFactor
       }
     }
     r.sec_observed = extract_sec(observed);
-    r.sec_match = compare_sec(action->sec, r.sec_observed).equal;
-    if (engine.state() == EngineState::Success) {
+    const SecComparison sec = compare_sec(action->sec, r.sec_observed);
+    r.sec_match = sec.equal;
+    // The end state reached is not the action done: after a recovery the scene may match the
+    // last column by itself (the object fell where it was to go); an action succeeds only with
+    // its SEC.
+    const bool not_through_its_sec = engine.state() == EngineState::Success && !sec.equal;
+    if (engine.state() == EngineState::Success && !not_through_its_sec) {
       r.outcome = "success";
       if (i + 1 < count) world.retract(kRetractHeight, kRetractClearance, kRetractDuration);
       continue;
     }
     r.outcome = "failure";
     r.reason = result.interrupted ? "the run was interrupted"
+               : not_through_its_sec
+                   ? fmt::format("action {}: the relations reached its last column, but not through its SEC ({})",
+                                 action->id, sec.differences.empty() ? "it differs" : sec.differences.front())
                : engine.finished() ? engine.failure_reason()
                                    : fmt::format("action {}: it took longer than {} s of simulated time", action->id,
                                                  settings.action_time_limit);

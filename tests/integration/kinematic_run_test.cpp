@@ -134,6 +134,23 @@ TEST(KinematicRun, AnObjectTakenFromTheHandIsRecovered) {
   EXPECT_TRUE(a.sec_match) << to_string(a.sec_observed);
 }
 
+// The apple snatched while carried lands on the box by itself: after the recovery the scene
+// matches put_on_top's last column, but the action did not get it there — its SEC skipped the
+// column where the hand holds the apple on the box. That is no success.
+TEST(KinematicRun, AnEndStateReachedWithoutTheActionsSecIsAFailure) {
+  const auto r = run("object a : red_apple at (0.5, 0.0)\nobject b : box at (0.55, 0.25)",
+                     "put_on_top(main = a, primary = table, secondary = b)\n"
+                     "fault when action 1 column 3 : snatch()\n"
+                     "fault when action 1 column 3 : move(a, by = (5 cm, 25 cm, 8 cm))");
+  ASSERT_FALSE(r->result.success);
+  const ActionResult& a = r->result.actions[0];
+  EXPECT_EQ(a.outcome, "failure");
+  EXPECT_FALSE(a.sec_match);
+  EXPECT_THAT(a.reason, HasSubstr("the relations reached its last column, but not through its SEC"));
+  ASSERT_EQ(a.recoveries.size(), 1u);
+  EXPECT_EQ(a.recoveries[0].resumed_at, 5);  // the last column, as seen
+}
+
 TEST(KinematicRun, AnImpossibleActionFailsAfterTheRetryBoundWithItsReason) {
   // Nothing can be put on top of an object that is not there: the box is removed first.
   const auto r = run("object a : red_apple at (0.5, 0.0)\nobject b : box at (0.55, 0.25)",
