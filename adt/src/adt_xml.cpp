@@ -22,8 +22,9 @@ std::string place_text(const ObjectPlace& p) {
   return fmt::format("{:.4f} {:.4f} {:.4f} {:.4f}", p.position.x(), p.position.y(), p.position.z(), p.yaw);
 }
 
+// As it is, not normalised: what is read back writes the same text again.
 std::string pose_text(const motion::Pose& p) {
-  const Eigen::Quaterniond q = p.orientation.normalized();
+  const Eigen::Quaterniond& q = p.orientation;
   return fmt::format("{:.4f} {:.4f} {:.4f} {:.5f} {:.5f} {:.5f} {:.5f}", p.position.x(), p.position.y(),
                      p.position.z(), q.w(), q.x(), q.y(), q.z());
 }
@@ -121,7 +122,7 @@ motion::Pose pose_of(const Where& w, const XMLElement* e) {
   p.position = {v[0], v[1], v[2]};
   const Eigen::Quaterniond q(v[3], v[4], v[5], v[6]);
   if (std::abs(q.norm() - 1.0) > 1e-3) w.fail(e, fmt::format("the quaternion's norm is {:g}, not 1", q.norm()));
-  p.orientation = q.normalized();
+  p.orientation = q;  // unit within 1e-3; kept as written
   return p;
 }
 
