@@ -137,6 +137,34 @@ TEST(ArmPrimitives, AReachAndTheCorrectionOfItsOvershootAreNoPeriodicMotion) {
   EXPECT_EQ(p[1].type, PrimitiveType::arm_move);
 }
 
+// A knife pressed through a cucumber meets the board after two or three strokes: two strokes,
+// each pressed down into what the hand touches, are a saw (an arm_exert, then the strokes). A
+// push pressed along the table and the hand's withdrawal from it are not.
+TEST(ArmPrimitives, TwoStrokesEachPressedAreASawAPushAndItsWithdrawalAreNot) {
+  auto two_strokes = [](bool back_pressed) {
+    SyntheticRecording s({0.5, 0, 0.1}, 1);
+    s.object("main", {0.5, 0.0, 0.05});
+    s.relation("hand", "main", Rel::T);
+    Phase forward, back;
+    forward.to = {0.5, 0.03, 0.1};
+    forward.force = {0, 0, 8};  // the table pushes back up
+    back.to = {0.5, 0.0, 0.1};
+    back.force = back_pressed ? Eigen::Vector3d(0, 0, 8) : Eigen::Vector3d::Zero();
+    s.wait(0.5).then(forward);
+    if (!back_pressed) s.relation("hand", "main", Rel::N);  // the hand leaves what it pushed
+    s.then(back).wait(0.5);
+    return found(s, {"main"});
+  };
+  const auto saw = two_strokes(true);
+  ASSERT_EQ(saw.size(), 2u);
+  EXPECT_EQ(saw[0].type, PrimitiveType::arm_exert);
+  EXPECT_NEAR(saw[0].force.z(), -8.0, 1e-9);
+  EXPECT_EQ(saw[1].type, PrimitiveType::arm_move_periodic);
+  const auto push = two_strokes(false);
+  for (const LearnedPrimitive& p : push) EXPECT_NE(p.type, PrimitiveType::arm_move_periodic);
+  EXPECT_EQ(push.back().type, PrimitiveType::arm_move);
+}
+
 TEST(ArmPrimitives, ACornerOrTwoIsNoPeriodicMotion) {
   // Up, across, down, back: each stroke turned from the last, but not once round and a half.
   SyntheticRecording s({0.5, 0, 0.3}, 1);

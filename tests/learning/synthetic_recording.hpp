@@ -23,6 +23,7 @@ struct Phase {
   double touch_at = 0.5;
   std::map<std::string, Rel> relations;  ///< "a|b" → value, from the phase's middle on
   std::vector<std::string> carried;      ///< objects that move with the hand
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();  ///< felt at the wrist through the phase (and after)
 };
 
 class SyntheticRecording {
@@ -38,6 +39,7 @@ class SyntheticRecording {
     const Eigen::VectorXd q_from = q_;
     const Eigen::VectorXd q_to = phase.q.size() ? phase.q : q_;
     const int steps = static_cast<int>(phase.duration * 100);
+    force_ = phase.force;
     for (int i = 1; i <= steps; ++i) {
       const double tau = static_cast<double>(i) / steps;
       const double s = tau * tau * tau * (10 - 15 * tau + 6 * tau * tau);  // minimum jerk
@@ -89,7 +91,7 @@ class SyntheticRecording {
     recording_.hand_q.push_back(q_);
     recording_.tactile.push_back(tactile_);
     recording_.grasped.push_back(grasped_);
-    recording_.force.push_back(Eigen::Vector3d::Zero());
+    recording_.force.push_back(force_);
     for (const auto& [name, where] : objects_) {
       ObjectTrack& track = tracks_[name];
       track.name = name;
@@ -111,6 +113,7 @@ class SyntheticRecording {
   Eigen::VectorXd q_;
   double tactile_ = 0.0;
   bool grasped_ = false;
+  Eigen::Vector3d force_ = Eigen::Vector3d::Zero();
   std::map<std::string, Eigen::Vector3d> objects_;
   std::map<std::string, Rel> relations_;
   std::map<std::string, ObjectTrack> tracks_;
