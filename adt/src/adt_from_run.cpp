@@ -115,8 +115,7 @@ ActionDataTable adt_of(const ActionResult& action, const Scene& scene, const std
       out.ended = p.ended.empty() ? "interrupted" : p.ended;
       out.goal = p.goal;
       if (p.target_place) {
-        const Value* target = p.call.arg("target");
-        out.offset = TargetOffset{target && target->symbol() ? target->symbol()->name : std::string(), p.target_object,
+        out.offset = TargetOffset{p.call.symbol("target"), p.target_object,
                                   in_frame_of(*p.target_place, p.ee_end)};
       }
       chunk.primitives.push_back(std::move(out));

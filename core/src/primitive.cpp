@@ -252,6 +252,16 @@ const Value* PrimitiveCall::arg(std::string_view arg_name) const {
   return nullptr;
 }
 
+double PrimitiveCall::number(std::string_view arg_name, double fallback) const {
+  const Value* v = arg(arg_name);
+  return v && v->quantity() ? v->quantity()->value : fallback;
+}
+
+std::string PrimitiveCall::symbol(std::string_view arg_name, std::string fallback) const {
+  const Value* v = arg(arg_name);
+  return v && v->symbol() ? v->symbol()->name : fallback;
+}
+
 std::vector<BindIssue> bind_call(const Call& call, const PrimitiveSignature& signature,
                                  const std::vector<std::string>& roles, PrimitiveCall& out) {
   std::vector<BindIssue> issues;

@@ -105,11 +105,6 @@ class Wander {
   double start_ = 0.0, duration_ = 1.0;
 };
 
-double number(const PrimitiveCall& c, std::string_view name, double fallback) {
-  const Value* v = c.arg(name);
-  return v && v->quantity() ? v->quantity()->value : fallback;
-}
-
 /// The call with one argument set to a number or a symbol.
 PrimitiveCall with_arg(PrimitiveCall call, const std::string& name, Value value) {
   std::erase_if(call.args, [&](const Argument& a) { return a.name == name; });
@@ -140,7 +135,7 @@ class Reach : public OperatorPrimitive {
     robot_->start(call, octx);  // resolves the goal; it moves nothing yet
     goal_ = robot_->goal_pose();
     t_ = 0.0;
-    max_force_ = number(call, "max_force", 0.0);
+    max_force_ = call.number("max_force", 0.0);
     if (!goal_) return;
     const motion::Pose from = s_->intended.value_or(ctx.arm().pose());
     reach_ = HumanReach::plan(from, *goal_, s_->model, s_->rng);
@@ -223,15 +218,14 @@ class Fingers : public OperatorPrimitive {
   void start(const PrimitiveCall& call, PrimitiveContext& ctx) override {
     call_ = call;
     if (call.name != "hand_preshape")
-      call_ = with_arg(call, "speed", Value{Quantity{number(call, "speed", 0.5) * s_->uniform(s_->model.finger_speed_min, 1.0)}});
+      call_ = with_arg(call, "speed", Value{Quantity{call.number("speed", 0.5) * s_->uniform(s_->model.finger_speed_min, 1.0)}});
     t_ = 0.0;
     delay_ = s_->uniform(0.0, s_->model.reaction_max);
     phase_ = Phase::waiting;
     wander_.draw(*s_, delay_);
     other_.reset();
     if (detour_ && ctx.robot() && s_->chance(s_->model.preshape_change_probability)) {
-      const Value* shape = call.arg("shape");
-      const std::string meant = shape && shape->symbol() ? shape->symbol()->name : ctx.default_preshape();
+      const std::string meant = call.symbol("shape", ctx.default_preshape());
       std::vector<std::string> others = ctx.robot()->preshapes();
       std::erase(others, meant);
       if (!others.empty())

@@ -52,8 +52,7 @@ std::vector<const ActionDef*> matching_actions(const Ontology& library, const Ro
 
 std::string kind_of(const PrimitiveCall& call) {
   if (call.name != "arm_move") return call.name;
-  const Value* target = call.arg("target");
-  return "arm_move(" + (target && target->symbol() ? target->symbol()->name : std::string("free")) + ")";
+  return "arm_move(" + call.symbol("target", "free") + ")";
 }
 
 std::vector<ColumnComparison> compare_primitives(const ActionDef& library_action,

@@ -15,20 +15,11 @@ namespace lam::primitives {
 
 namespace {
 
-const Value* arg(const PrimitiveCall& c, std::string_view name) { return c.arg(name); }
-double number(const PrimitiveCall& c, std::string_view name, double fallback) {
-  const Value* v = arg(c, name);
-  return v && v->quantity() ? v->quantity()->value : fallback;
-}
 Eigen::Vector3d vector3(const PrimitiveCall& c, std::string_view name) {
-  const Value* v = arg(c, name);
+  const Value* v = c.arg(name);
   if (!v || !v->vector()) return Eigen::Vector3d::Zero();
   const auto& e = v->vector()->elements;
   return {e.size() > 0 ? e[0].value : 0.0, e.size() > 1 ? e[1].value : 0.0, e.size() > 2 ? e[2].value : 0.0};
-}
-std::string symbol(const PrimitiveCall& c, std::string_view name, std::string fallback = {}) {
-  const Value* v = arg(c, name);
-  return v && v->symbol() ? v->symbol()->name : fallback;
 }
 
 
@@ -48,7 +39,7 @@ double axes_heading(const std::optional<PerceivedObject>& o) { return o ? own_he
 /// the hand, or on what it holds, passes the limit.
 class ForceGuard {
  public:
-  void start(const PrimitiveCall& call) { limit_ = number(call, "max_force", 0.0); }
+  void start(const PrimitiveCall& call) { limit_ = call.number("max_force", 0.0); }
   bool tripped(const ArmDriver& arm) const { return limit_ > 0.0 && arm.external_force().norm() > limit_; }
 
  private:
@@ -86,17 +77,17 @@ class ArmMove : public Primitive {
     error_.clear();
     unreachable_ = false;
     main_to_.reset();
-    const std::string target = symbol(call, "target");
+    const std::string target = call.symbol("target");
     const RobotDecl* robot = ctx.robot();
     const Eigen::Vector3d base = robot ? robot->base() : Eigen::Vector3d::Zero();
     GoalRequest r;
     r.target_name = target;
-    r.initial = symbol(call, "pose", "current") == "initial";
+    r.initial = call.symbol("pose", "current") == "initial";
     r.hand = ctx.arm().pose();
     r.in_hand = ctx.held();
     r.base = base;
     const auto seen = [&](std::string_view key) -> std::optional<PerceivedObject> {
-      const std::string name = symbol(call, key);
+      const std::string name = call.symbol(key);
       const std::optional<Role> role = name.empty() ? std::nullopt : role_from_name(name);
       const PerceivedObject* o = role ? ctx.object(*role, false) : nullptr;
       return o ? std::optional<PerceivedObject>(*o) : std::nullopt;
@@ -129,22 +120,22 @@ class ArmMove : public Primitive {
       r.declared = ctx.declared_frame(*role);
       r.target_in_hand = r.in_hand && r.in_hand->role == *role;
     }
-    r.from = symbol(call, "from", "center");
-    if (const std::string held = symbol(call, "held"); !held.empty()) r.held_point = held;
+    r.from = call.symbol("from", "center");
+    if (const std::string held = call.symbol("held"); !held.empty()) r.held_point = held;
     r.offset = vector3(call, "offset");
-    r.own_axes = symbol(call, "axes", "world") == "own";
+    r.own_axes = call.symbol("axes", "world") == "own";
     r.along = vector3(call, "along");
     r.over = seen("over");
     r.away_from = seen("away_from");
     r.toward = seen("toward");
     r.facing = seen("facing");
     r.bearing = seen("bearing");
-    if (const Value* heading = arg(call, "heading"); heading && heading->quantity()) r.heading = heading->quantity()->value;
-    if (const double extra = number(call, "yaw", 0.0); extra != 0.0) r.yaw = extra;
+    if (const Value* heading = call.arg("heading"); heading && heading->quantity()) r.heading = heading->quantity()->value;
+    if (const double extra = call.number("yaw", 0.0); extra != 0.0) r.yaw = extra;
     if (robot) r.grasp_height = robot->preshape_height(ctx.preshape_in_use());
     r.fingers_deeper = ctx.preshape_deeper();
     r.fingers_lead = ctx.fingers_lead();
-    r.aim_tcp = symbol(call, "aim", "hand") == "tcp";
+    r.aim_tcp = call.symbol("aim", "hand") == "tcp";
     const ResolvedGoal resolved = resolve_goal(r);
     if (!resolved.error.empty()) {
       error_ = resolved.error;
@@ -164,11 +155,11 @@ class ArmMove : public Primitive {
       return;
     }
     const double distance = (goal.position - ctx.arm().pose().position).norm();
-    double duration = number(call, "duration", 0.0);
+    double duration = call.number("duration", 0.0);
     if (duration <= 0.0) duration = std::max(0.8, distance / 0.15);  // about 15 cm/s
-    motion_.start(ctx.arm().pose(), goal, duration, symbol(call, "dmp", "straight") == "half_sine", ctx.arm());
+    motion_.start(ctx.arm().pose(), goal, duration, call.symbol("dmp", "straight") == "half_sine", ctx.arm());
     guard_.start(call);
-    enter_ = number(call, "enter", 0.0);
+    enter_ = call.number("enter", 0.0);
     target_ = target;
     target_role_ = role_from_name(target);
   }
@@ -238,15 +229,15 @@ class ArmMovePeriodic : public Primitive {
  public:
   void start(const PrimitiveCall& call, PrimitiveContext& ctx) override {
     Eigen::Vector3d a = vector3(call, "a"), b = vector3(call, "b");
-    if (const std::string along = symbol(call, "along"); !along.empty()) {
+    if (const std::string along = call.symbol("along"); !along.empty()) {
       // In the object's axes: a saw stroke along the blade, whichever way the knife lies.
       const Eigen::AngleAxisd turn(axes_heading(now(ctx, along)), Eigen::Vector3d::UnitZ());
       a = turn * a;
       b = turn * b;
     }
-    motion_ = {ctx.arm().pose().position, a, b, number(call, "omega", 1.0)};
+    motion_ = {ctx.arm().pose().position, a, b, call.number("omega", 1.0)};
     pose_ = ctx.arm().pose();
-    duration_ = number(call, "duration", motion_.period());
+    duration_ = call.number("duration", motion_.period());
     t_ = 0.0;
     guard_.start(call);
   }
@@ -274,14 +265,14 @@ class ArmRotate : public Primitive {
  public:
   void start(const PrimitiveCall& call, PrimitiveContext& ctx) override {
     Eigen::Vector3d axis = vector3(call, "axis").normalized();
-    if (const std::string along = symbol(call, "along"); !along.empty()) {
+    if (const std::string along = call.symbol("along"); !along.empty()) {
       // In the object's axes: x along it (a spoon's from its handle to its head), z up.
       axis = Eigen::AngleAxisd(axes_heading(now(ctx, along)), Eigen::Vector3d::UnitZ()) * axis;
     }
-    const double angle = number(call, "angle", 0.0);
+    const double angle = call.number("angle", 0.0);
     motion::Pose goal = ctx.arm().pose();
     goal.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(angle, axis)) * goal.orientation;
-    double duration = number(call, "duration", 0.0);
+    double duration = call.number("duration", 0.0);
     if (duration <= 0.0) duration = std::max(0.8, std::abs(angle) / (M_PI / 3));  // 60°/s
     motion_.start(ctx.arm().pose(), goal, duration, false, ctx.arm());
     guard_.start(call);
@@ -305,7 +296,7 @@ class ArmExert : public Primitive {
  public:
   void start(const PrimitiveCall& call, PrimitiveContext& ctx) override {
     force_ = vector3(call, "force");
-    duration_ = number(call, "duration", 0.0);
+    duration_ = call.number("duration", 0.0);
     t_ = 0.0;
     ctx.arm().command_force(force_);
   }
@@ -363,7 +354,7 @@ bool strikes(std::string_view grasp_type) { return grasp_type == "point" || gras
 class HandPreshape : public Primitive {
  public:
   void start(const PrimitiveCall& call, PrimitiveContext& ctx) override {
-    const std::string shape = symbol(call, "shape", ctx.default_preshape());
+    const std::string shape = call.symbol("shape", ctx.default_preshape());
     q_ = ctx.preshape(shape);
     error_ = q_.empty() ? fmt::format("the robot has no preshape '{}'", shape) : std::string();
     if (error_.empty()) {
@@ -449,7 +440,7 @@ class HandMove : public Primitive {
  public:
   explicit HandMove(bool close) : close_(close) {}
   void start(const PrimitiveCall& call, PrimitiveContext& ctx) override {
-    const double speed = number(call, "speed", 0.5) * (close_ ? 1.0 : -1.0);
+    const double speed = call.number("speed", 0.5) * (close_ ? 1.0 : -1.0);
     joints_ = ctx.hand().joints();
     const std::vector<double> closing =
         ctx.robot() ? ctx.robot()->closing(ctx.preshape_in_use(), joints_.size()) : std::vector<double>(joints_.size(), 1.0);

@@ -32,6 +32,16 @@ TEST(BindCall, ThePositionalTargetOfArmMoveAndNamedArguments) {
   EXPECT_EQ(out.arg("offset")->vector()->elements[2].value, 0.08);
 }
 
+TEST(PrimitiveCall, NumbersAndSymbolsAreReadWithTheirFallbacks) {
+  PrimitiveCall call{"arm_move", {{"target", sym("main")}, {"duration", Value{Quantity{2.0}}}}};
+  EXPECT_EQ(call.symbol("target"), "main");
+  EXPECT_EQ(call.symbol("from", "center"), "center");  // not given
+  EXPECT_EQ(call.symbol("duration", "none"), "none");  // no symbol
+  EXPECT_DOUBLE_EQ(call.number("duration", 0.0), 2.0);
+  EXPECT_DOUBLE_EQ(call.number("enter", 0.01), 0.01);
+  EXPECT_DOUBLE_EQ(call.number("target", -1.0), -1.0);  // no number
+}
+
 TEST(BindCall, ALengthWhereALengthIsExpected) {
   const auto catalog = PrimitiveCatalog::standard();
   PrimitiveCall out;

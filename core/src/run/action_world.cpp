@@ -45,8 +45,7 @@ void ActionWorld::start_primitive(const PrimitiveCall& call) {
   // the thesis, an object moved meanwhile is missed, and the error handling takes a new picture.
   running_ = primitive(call.name);
   primitive_name_ = call.name;
-  const Value* target = call.arg("target");
-  primitive_target_ = target && target->symbol() ? target->symbol()->name : std::string();
+  primitive_target_ = call.symbol("target");
   ++primitive_number_;
   finish_primitive("interrupted");
   ExecutedPrimitive executed;

@@ -66,6 +66,10 @@ struct PrimitiveCall {
   std::vector<Argument> args;  ///< each named
 
   const Value* arg(std::string_view arg_name) const;
+  /// A number argument's value in SI units; `fallback` when it is not given (or is no number).
+  double number(std::string_view arg_name, double fallback) const;
+  /// A symbol argument's name (a role, a preshape, …); `fallback` when it is not given.
+  std::string symbol(std::string_view arg_name, std::string fallback = {}) const;
 };
 
 /// Why `value` does not fit `spec` (a sentence), or "" when it does. `roles` are the names a
