@@ -304,7 +304,6 @@ std::vector<LearnedPrimitive> find_arm_primitives(const Recording& r, const std:
     auto whole = [&](std::size_t last) {
       return Stroke{{strokes[i].segment.begin, strokes[last].segment.end}, strokes[i].from, strokes[last].to, 0.0};
     };
-    std::optional<LearnedPrimitive> press = j > i ? pressing(r, targets, whole(j), params.press_force) : std::nullopt;
     // Pressed both ways, as a saw is; a push and the hand's withdrawal from it is not.
     bool each_pressed = j > i;
     for (std::size_t k = i; k <= j && each_pressed; ++k)
@@ -313,10 +312,8 @@ std::vector<LearnedPrimitive> find_arm_primitives(const Recording& r, const std:
     const bool back_and_forth = strokes_back_and_forth >= kPeriodicStrokes ||
                                 (strokes_back_and_forth >= kPressedStrokes && each_pressed);
     if (back_and_forth || turned >= kCircling) {
-      if (!back_and_forth) {
-        j = round;
-        press = pressing(r, targets, whole(j), params.press_force);
-      }
+      if (!back_and_forth) j = round;
+      std::optional<LearnedPrimitive> press = pressing(r, targets, whole(j), params.press_force);
       const double guess = back_and_forth ? back_and_forth_omega(r, run(i, j))
                                           : turned / (r.t[strokes[j].segment.end] - r.t[strokes[i].segment.begin]);
       if (press) {

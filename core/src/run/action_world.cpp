@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "lam/core/frames.hpp"
 #include "trace_recorder.hpp"
 
 namespace lam::run {
@@ -58,7 +59,7 @@ void ActionWorld::start_primitive(const PrimitiveCall& call) {
     if (bound != context_.bindings().objects.end()) {
       executed.target_object = bound->second;
       if (const PerceivedObject* o = find(context_.latest(), bound->second))
-        executed.target_place = ObjectPlace{o->position, o->yaw.value_or(0.0)};
+        executed.target_place = ObjectPlace{o->position, own_heading(*o)};
     }
   }
   running_->start(call, context_);
@@ -88,7 +89,7 @@ ColumnEntry ActionWorld::snapshot(int column) const {
   e.t = backend_.time();
   e.ee = backend_.arm().pose();
   e.grasped = context_.grasped();
-  for (const PerceivedObject& o : context_.latest()) e.objects[o.name] = {o.position, o.yaw.value_or(0.0)};
+  for (const PerceivedObject& o : context_.latest()) e.objects[o.name] = {o.position, own_heading(o)};
   return e;
 }
 

@@ -15,8 +15,8 @@
 
 namespace lam {
 
-/// Where an object was seen: its centre (world frame, m) and its heading (rad; 0 for an object
-/// with none, a round or square one).
+/// Where an object was seen: its centre (world frame, m) and its own heading (rad, frames.hpp's
+/// own_heading: from its handle to its head, else along its major axis; 0 for neither).
 struct ObjectPlace {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   double yaw = 0.0;
