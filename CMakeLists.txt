@@ -35,6 +35,7 @@ set(LAM_SHARE_DIR ${CMAKE_INSTALL_FULL_DATADIR}/lam)
 
 add_subdirectory(core)
 add_subdirectory(adt)
+add_subdirectory(compile)
 add_subdirectory(demonstrator)
 add_subdirectory(dsl)
 add_subdirectory(learning)
@@ -45,10 +46,10 @@ add_subdirectory(tools)
 # Installation: lamrun, the libraries and headers with a CMake package (find_package(lam)), and
 # the .act library.
 include(CMakePackageConfigHelpers)
-install(TARGETS lam_core lam_adt lam_demonstrator lam_dsl lam_learning EXPORT lamTargets
+install(TARGETS lam_core lam_adt lam_compile lam_demonstrator lam_dsl lam_learning EXPORT lamTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY core/include/ adt/include/ demonstrator/include/ dsl/include/ learning/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY core/include/ adt/include/ compile/include/ demonstrator/include/ dsl/include/ learning/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT lamTargets NAMESPACE lam:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lam)
 configure_package_config_file(cmake/lamConfig.cmake.in ${PROJECT_BINARY_DIR}/lamConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lam)

@@ -54,6 +54,13 @@ lam_test_program(adt_tests
 )
 target_link_libraries(adt_tests PRIVATE lam::adt)
 
+lam_test_program(compile_tests
+  compile/compiled_action_test.cpp
+  compile/instruction_test.cpp
+  compile/ranking_test.cpp
+)
+target_link_libraries(compile_tests PRIVATE lam::compile)
+
 lam_test_program(learning_tests
   learning/arm_primitives_test.cpp
   learning/combination_test.cpp

@@ -1,0 +1,132 @@
+#include "lam/compile/compiled_action.hpp"
+
+#include <fmt/format.h>
+
+namespace lam::compile {
+
+std::string call_text(const PrimitiveCall& call) {
+  std::string out = call.name + "(";
+  for (std::size_t i = 0; i < call.args.size(); ++i)
+    out += fmt::format("{}{} = {}", i ? ", " : "", call.args[i].name, to_string(call.args[i].value));
+  return out + ")";
+}
+
+std::string substituted_call(const DesiredPrimitive& desired, const PrimitiveExample& example) {
+  std::string args = desired.target.empty() ? "" : "target = " + desired.target;
+  for (const auto& [name, value] : split_arguments(example.arguments)) {
+    if (name == "target") continue;
+    args += fmt::format("{}{}{}", args.empty() ? "" : ", ", name.empty() ? "" : name + " = ", value);
+  }
+  return fmt::format("{}({})", desired.name, args);
+}
+
+std::string source_text(const PrimitiveExample& example, const AdtDatabase& db) {
+  const DatabaseEntry& e = db.tables()[example.table];
+  return fmt::format("{} in {}", e.table.name, e.source.string());
+}
+
+CompiledAction compile_action(const ActionDef& tmpl, std::string id, std::map<Role, std::string> roles,
+                              const RoleClasses& classes, const AdtDatabase& db, const ClassLibrary& library,
+                              const PassedOver& passed_over) {
+  CompiledAction out;
+  out.id = std::move(id);
+  out.tmpl = &tmpl;
+  out.roles = std::move(roles);
+  const std::vector<std::vector<DesiredPrimitive>> desired = desired_primitives(tmpl);
+  for (std::size_t s = 0; s < desired.size(); ++s) {
+    std::vector<Replacement> step;
+    for (std::size_t i = 0; i < desired[s].size(); ++i) {
+      Replacement r;
+      r.desired = desired[s][i];
+      r.template_call = call_text(tmpl.steps[s][i]);
+      r.candidates = rank_candidates(r.desired, tmpl, classes, db, library);
+      const auto skip = passed_over.find({r.desired.column, r.desired.index});
+      const int n = skip == passed_over.end() ? 0 : skip->second;
+      // Past the last candidate, the template's own parameters are the last thing to try.
+      r.chosen = n < static_cast<int>(r.candidates.size()) ? n : -1;
+      r.call = r.chosen >= 0 ? substituted_call(r.desired, *r.candidates[static_cast<std::size_t>(r.chosen)].example)
+                             : r.template_call;
+      step.push_back(std::move(r));
+    }
+    out.steps.push_back(std::move(step));
+  }
+  return out;
+}
+
+std::string action_text(const CompiledAction& action, const AdtDatabase& db) {
+  const ActionDef& t = *action.tmpl;
+  std::string out = fmt::format("action {} \"{}\" {{\n", action.id, t.title.empty() ? t.id : t.title);
+  std::string category;
+  for (const std::string& c : t.category) category += (category.empty() ? "" : " / ") + c;
+  out += fmt::format("  category {}\n", category);
+  std::string roles;
+  for (const RoleDecl& d : t.roles) {
+    roles += (roles.empty() ? "" : ", ") + std::string(role_name(d.role));
+    if (d.same_as) roles += " = " + std::string(role_name(*d.same_as));
+  }
+  out += fmt::format("  roles {}\n", roles);
+  std::size_t width = 0;
+  for (const SecRow& row : t.sec.rows()) width = std::max(width, to_string(row.pair).size());
+  out += "  sec {\n";
+  for (const SecRow& row : t.sec.rows()) {
+    std::string cells;
+    for (Rel v : row.values) cells += fmt::format(" {}", to_char(v));
+    out += fmt::format("    {:<{}} :{}\n", to_string(row.pair), width, cells);
+  }
+  out += "  }\n  primitives {\n";
+  for (std::size_t s = 0; s < action.steps.size(); ++s) {
+    const std::vector<Replacement>& step = action.steps[s];
+    for (std::size_t i = 0; i < step.size(); ++i) {
+      const Replacement& r = step[i];
+      const std::string lead = i == 0 ? fmt::format("    {}: ", s + 1) : std::string(7 + std::to_string(s + 1).size() - 1, ' ');
+      std::string comment;
+      if (r.chosen >= 0) {
+        const Candidate& c = r.candidates[static_cast<std::size_t>(r.chosen)];
+        comment = fmt::format("# from {} (column {}, primitive {}), level {}: {}", source_text(*c.example, db),
+                              c.example->column, c.example->index, c.level,
+                              level_text(c.level, r.desired.target == "primary"     ? Role::primary
+                                                  : r.desired.target == "secondary" ? Role::secondary
+                                                                                    : Role::main));
+      } else {
+        comment = r.candidates.empty() ? "# the template's own: no candidate in the database"
+                                       : "# the template's own: every candidate was tried";
+      }
+      out += fmt::format("{}{}{}  {}\n", lead, r.call, i + 1 < step.size() ? "," : "", comment);
+    }
+  }
+  out += "  }\n";
+  if (!t.rules.empty()) {
+    out += "  rules {\n";
+    std::size_t w = 0;
+    for (const RowRules& r : t.rules) w = std::max(w, to_string(r.pair).size());
+    for (const RowRules& r : t.rules) {
+      std::string list;
+      for (int rule : r.rules) list += fmt::format("{}{}", list.empty() ? "" : ", ", rule);
+      out += fmt::format("    {:<{}} : {}\n", to_string(r.pair), w, list);
+    }
+    out += "  }\n";
+  }
+  const auto literals = [&](const char* block, const std::vector<Literal>& list) {
+    if (list.empty()) return;
+    out += fmt::format("  {} {{\n", block);
+    for (const Literal& l : list) out += fmt::format("    {}\n", to_string(l));
+    out += "  }\n";
+  };
+  literals("pre", t.pre);
+  literals("effect", t.effect);
+  for (const auto& [name, value] : t.params) out += fmt::format("  param {} = {}\n", name, to_string(value));
+  return out + "}\n";
+}
+
+std::string invocation_text(const CompiledAction& action) {
+  std::string args;
+  for (const RoleDecl& d : action.tmpl->roles) {
+    if (d.role == Role::manipulator || d.same_as) continue;
+    const auto it = action.roles.find(d.role);
+    if (it == action.roles.end()) continue;
+    args += fmt::format("{}{} = {}", args.empty() ? "" : ", ", role_name(d.role), it->second);
+  }
+  return fmt::format("{}({})", action.id, args);
+}
+
+}  // namespace lam::compile
