@@ -6,6 +6,7 @@ add_library(lam_compile
   src/compiled_action.cpp
   src/instruction.cpp
   src/ranking.cpp
+  src/scene_analysis.cpp
 )
 add_library(lam::compile ALIAS lam_compile)
 target_include_directories(lam_compile PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

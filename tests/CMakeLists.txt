@@ -85,6 +85,9 @@ add_test(NAME lamrun_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/lamrun_test.s
 add_test(NAME lamrun_learn COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/lamrun_learn_test.sh $<TARGET_FILE:lamrun>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+add_test(NAME lamrun_compile COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/lamrun_compile_test.sh $<TARGET_FILE:lamrun>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 add_test(NAME lamrun_demonstrate COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/lamrun_demonstrate_test.sh $<TARGET_FILE:lamrun>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 

@@ -84,8 +84,9 @@ void AdtDatabase::add(adt::ActionDataTable table, std::filesystem::path source) 
     std::map<std::pair<std::string, std::string>, int> seen;
     for (std::size_t i = 0; i < chunk.primitives.size(); ++i) {
       const adt::AdtPrimitive& p = chunk.primitives[i];
-      // A primitive that failed or was cut short by a recovery ran with nothing worth repeating.
-      if (p.ended == "failed" || p.ended == "interrupted") continue;
+      // A failed primitive ran with nothing worth repeating. (The chunks are the final pass's: one
+      // interrupted there ran until the action ended.)
+      if (p.ended == "failed") continue;
       PrimitiveExample e;
       e.table = t;
       e.column = chunk.column;

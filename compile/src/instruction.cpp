@@ -73,6 +73,12 @@ struct VerbPhrase {
 /// Words that take an object without being an action: "take the jar and place it into the box".
 const std::vector<std::vector<std::string>> kTakeVerbs = {{"take"}, {"grab"}, {"pick", "up"}, {"get"}};
 
+/// English verbs of the plain put-down, put_on_top, where no longer phrase of the ontology matches:
+/// "put it on the tray", "place it into the box" (a preposition may still complete the verb: "put
+/// the lid over the cup" is put_over).
+const std::vector<std::string> kPutVerbs = {"put", "place", "set"};
+const std::string kPutDown = "put_on_top";
+
 const std::set<std::string> kDeterminers = {"the", "a", "an"};
 
 class Parser {
@@ -222,6 +228,10 @@ class Parser {
     if (const VerbPhrase* p = longest_phrase(pos_)) {
       c.parsed.action = action_of(*p, pos_);
       verb_words = p->words;
+    } else if (std::find(kPutVerbs.begin(), kPutVerbs.end(), tokens_[pos_].word) != kPutVerbs.end() &&
+               ontology_.find(kPutDown)) {
+      c.parsed.action = kPutDown;
+      verb_words = {tokens_[pos_].word};
     } else {
       for (const auto& take : kTakeVerbs)
         if (matches(pos_, take)) {
@@ -373,7 +383,7 @@ class Parser {
 
   /// Whether the put-down `c` ("put it on the tray") completes `before`.
   bool completes(const Clause& before, const Clause& c) const {
-    if (c.parsed.action != "put_on_top") return false;
+    if (c.parsed.action != kPutDown) return false;
     if (before.take) return true;
     const ActionDef* a = ontology_.find(before.parsed.action);
     if (!a || !a->has_role(Role::secondary) || before.parsed.roles.count(Role::secondary)) return false;

@@ -129,7 +129,7 @@ TEST(Ranking, FailedActionsAndFailedPrimitivesGiveNoExamples) {
   failed.outcome = "failure";
   db.add(failed, "failed.xml");
   adt::ActionDataTable cut_short = executed(action("put_on_top"), classes("bottle", "table", "cup"));
-  cut_short.chunks[0].primitives[0].ended = "interrupted";
+  cut_short.chunks[0].primitives[0].ended = "failed";
   db.add(cut_short, "cut_short.xml");
   EXPECT_TRUE(db.examples("hand_preshape", "").empty());
   EXPECT_EQ(db.examples("arm_move", "main").size(), 2u);

@@ -1,12 +1,12 @@
 // lamrun adt check FILE... and lamrun adt list DIR...: action data tables (docs/adt.md).
 
-#include <algorithm>
 #include <iostream>
 
 #include <fmt/format.h>
 
 #include "commands.hpp"
 #include "lam/adt/adt_xml.hpp"
+#include "lam/compile/adt_database.hpp"
 
 namespace lam::tools {
 
@@ -28,21 +28,12 @@ int adt_check(const std::vector<std::filesystem::path>& files, bool quiet) {
 
 int adt_list(const std::vector<std::filesystem::path>& dirs) {
   std::vector<std::filesystem::path> files;
-  for (const std::filesystem::path& dir : dirs) {
-    std::error_code ec;
-    if (!std::filesystem::is_directory(dir, ec)) {
-      std::cerr << fmt::format("lamrun adt list: {} is not a folder\n", dir.string());
-      return 2;
-    }
-    for (auto it = std::filesystem::recursive_directory_iterator(dir, ec); !ec && it != std::filesystem::end(it);
-         it.increment(ec))
-      if (it->is_regular_file() && it->path().extension() == ".xml") files.push_back(it->path());
-    if (ec) {
-      std::cerr << fmt::format("lamrun adt list: {}: {}\n", dir.string(), ec.message());
-      return 2;
-    }
+  try {
+    files = compile::adt_files(dirs);
+  } catch (const std::runtime_error& e) {
+    std::cerr << "lamrun adt list: " << e.what() << "\n";
+    return 2;
   }
-  std::sort(files.begin(), files.end());
   int bad = 0;
   std::cout << fmt::format("{:<16} {:<60} {:<8} {}\n", "action", "objects", "outcome", "source");
   for (const std::filesystem::path& file : files) {

@@ -102,6 +102,18 @@ int adt_check(const std::vector<std::filesystem::path>& files, bool quiet);
 /// objects, outcome, source. Broken files are named on stderr and make the exit 2.
 int adt_list(const std::vector<std::filesystem::path>& dirs);
 
+/// lamrun compile "INSTRUCTION" --scene FILE.act[:SCENE] --adt-db DIR... (docs/compilation.md).
+struct CompileOptions {
+  std::string instruction;
+  std::string scene;                            ///< FILE.act or FILE.act:SCENE
+  std::vector<std::filesystem::path> databases; ///< --adt-db, folders of ADTs
+  std::filesystem::path output;                 ///< -o; default OUT/compiled.act
+  bool run = false;                             ///< --run: execute the compiled task
+  int attempts = 5;                             ///< --attempts: runs, each failure moving a column to its next candidates
+  bool store = true;                            ///< store the executed ADTs in the first database (--no-store: not)
+};
+int compile(const CompileOptions& options, const CommonOptions& common, const RunOptions& run_options);
+
 /// lamrun learn REC... --name ID (docs/learning.md).
 struct LearnOptions {
   std::vector<std::filesystem::path> recordings;  ///< CSV files, or run directories holding trace.csv

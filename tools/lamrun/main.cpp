@@ -21,7 +21,9 @@ int main(int argc, char** argv) {
                "  lamrun demonstrate FILE.act     a simulated human operator performs a task, recorded to learn from\n"
                "  lamrun learn REC... --name ID   learn an action from recordings (demonstrations or runs)\n"
                "  lamrun adt check FILE...        validate action data tables (a run writes one an action in adt/)\n"
-               "  lamrun adt list DIR...          the action data tables of a database\n\n"
+               "  lamrun adt list DIR...          the action data tables of a database\n"
+               "  lamrun compile \"INSTRUCTION\" --scene FILE.act --adt-db DIR   a new instruction compiled from\n"
+               "                                  the ontology and a database of ADTs (--run: and executed)\n\n"
                "Exit codes: 0 success, 1 an action failed or a checked file has errors,\n"
                "2 the input or the set-up is wrong.",
                "lamrun"};
@@ -194,6 +196,39 @@ int main(int argc, char** argv) {
       ->required()
       ->type_name("DIR");
 
+  CompileOptions compile_options;
+  auto* compile_cmd = app.add_subcommand(
+      "compile",
+      "compile an English instruction (\"Shake the bottle and put it on the tray\") into a task: the action's template "
+      "from the ontology, each primitive's parameters from the most similar executed action of a database of action "
+      "data tables (thesis 3.3.2; docs/compilation.md). Exit 0 compiled (with --run: and succeeded), 1 it ran and "
+      "failed, 2 the instruction, the scene or the database cannot be compiled");
+  compile_cmd->add_option("instruction", compile_options.instruction, "the instruction, quoted")
+      ->required()
+      ->type_name("\"INSTRUCTION\"");
+  compile_cmd->add_option("--scene", compile_options.scene,
+                          "the scene it is for: a .act file, and the scene's name when the file has several")
+      ->required()
+      ->type_name("FILE.act[:SCENE]");
+  compile_cmd->add_option("--adt-db", compile_options.databases,
+                          "a folder of ADTs, searched with its subfolders (run directories, a database; repeatable)")
+      ->type_name("DIR")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  compile_cmd->add_option("-o,--output", compile_options.output, "the compiled .act file (default OUT/compiled.act)")
+      ->type_name("FILE");
+  compile_cmd->add_flag("--run", compile_options.run,
+                        "execute the compiled task; where a column fails, run again with that column's next candidates");
+  compile_cmd->add_option("--attempts", compile_options.attempts, "with --run, how many runs at most")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
+  compile_cmd->add_flag("!--no-store", compile_options.store,
+                        "with --run, do not copy the executed ADTs into the first --adt-db folder (DIR/compiled/)");
+  add_library(*compile_cmd);
+  add_quiet(*compile_cmd);
+  add_run(*compile_cmd);
+
   for (CLI::App* sub : {demonstrate_cmd, learn_cmd, check_cmd, list_cmd, show_cmd, fsm_cmd, plugins_cmd, view_cmd, bench_cmd}) add_library(*sub);
   for (CLI::App* sub : {check_cmd, view_cmd, bench_cmd}) add_quiet(*sub);
   add_robot(*check_cmd, "check every task against this robot, whatever its scene names");
@@ -224,6 +259,10 @@ int main(int argc, char** argv) {
     if (*plot_cmd) return plot_pngs(plot_dir);
     if (*adt_check_cmd) return adt_check(adt_files, common.quiet);
     if (*adt_list_cmd) return adt_list(adt_dirs);
+    if (*compile_cmd) {
+      run_options.seed_given = compile_cmd->count("--seed") > 0;
+      return compile(compile_options, common, run_options);
+    }
     if (*learn_cmd) {
       learn_options.quiet = common.quiet;
       if (learn_options.output.empty()) learn_options.output = learn_options.name + ".act";
