@@ -16,3 +16,7 @@ add_executable(sim_bench sim_bench.cpp mjcf_scene.cpp)
 target_include_directories(sim_bench SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
 target_link_libraries(sim_bench PRIVATE lam_ode lam::dsl lam::core benchmark::benchmark ${MUJOCO_LIBRARY} lam_warnings)
 target_compile_definitions(sim_bench PRIVATE LAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(compile_bench compile_bench.cpp)
+target_link_libraries(compile_bench PRIVATE lam::compile lam::adt lam::dsl lam::core benchmark::benchmark fmt::fmt lam_warnings)
+target_compile_definitions(compile_bench PRIVATE LAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -95,6 +95,9 @@ void AdtDatabase::add(adt::ActionDataTable table, std::filesystem::path source) 
       e.target = target_of(p.arguments);
       e.ordinal = ++seen[{e.name, e.target}];
       e.arguments = p.arguments;
+      for (const auto& [name, value] : split_arguments(p.arguments))
+        if (name != "target")
+          if (auto role = role_from_name(value)) e.roles_named.push_back(*role);
       e.context = context;
       index_[{e.name, e.target}].push_back(std::move(e));
     }

@@ -33,13 +33,14 @@ CompiledAction compile_action(const ActionDef& tmpl, std::string id, std::map<Ro
   out.tmpl = &tmpl;
   out.roles = std::move(roles);
   const std::vector<std::vector<DesiredPrimitive>> desired = desired_primitives(tmpl);
+  CandidateRanker ranker(tmpl, classes, db, library);
   for (std::size_t s = 0; s < desired.size(); ++s) {
     std::vector<Replacement> step;
     for (std::size_t i = 0; i < desired[s].size(); ++i) {
       Replacement r;
       r.desired = desired[s][i];
       r.template_call = call_text(tmpl.steps[s][i]);
-      r.candidates = rank_candidates(r.desired, tmpl, classes, db, library);
+      r.candidates = ranker.rank(r.desired);
       const auto skip = passed_over.find({r.desired.column, r.desired.index});
       const int n = skip == passed_over.end() ? 0 : skip->second;
       // Past the last candidate, the template's own parameters are the last thing to try.

@@ -321,8 +321,8 @@ class Parser {
     return out;
   }
 
-  /// The scene objects a noun names: an object's own name, else the objects of that class,
-  /// else of that category (an ancestor class).
+  /// The scene objects a noun names: an object's own name, else the objects of that class, else
+  /// of that category (an ancestor class), else those whose class's name ends in the noun.
   std::vector<std::string> objects_named(const std::string& name) const {
     for (const SceneObject& o : scene_.objects)
       if (joined(words_of(o.name), "_") == name) return {o.name};
@@ -331,7 +331,16 @@ class Parser {
       if (joined(words_of(o.cls), "_") == name) of_class.push_back(o.name);
       else if (classes_.find(name) && classes_.is_a(o.cls, name)) of_kind.push_back(o.name);
     }
-    return !of_class.empty() ? of_class : of_kind;
+    if (!of_class.empty()) return of_class;
+    if (!of_kind.empty()) return of_kind;
+    // The head noun of a class's name: "the box" for a cardboard_box, "the lid" for a mug_lid.
+    std::vector<std::string> of_head;
+    const std::vector<std::string> noun = words_of(name);
+    for (const SceneObject& o : scene_.objects) {
+      const std::vector<std::string> cls = words_of(o.cls);
+      if (cls.size() > noun.size() && std::equal(noun.rbegin(), noun.rend(), cls.rbegin())) of_head.push_back(o.name);
+    }
+    return of_head;
   }
 
   void name_role(Clause& c, Role role, const std::vector<std::size_t>& words, const std::vector<Clause>& before) {

@@ -91,10 +91,8 @@ bool manipulator_changes_covered(const std::vector<SecChange>& desired, const st
 
 /// Whether every role an example's arguments name (besides its target) is one of the template's.
 bool roles_known(const PrimitiveExample& e, const ActionDef& action) {
-  for (const auto& [name, value] : split_arguments(e.arguments)) {
-    if (name == "target") continue;
-    if (auto role = role_from_name(value); role && !action.has_role(*role)) return false;
-  }
+  for (Role role : e.roles_named)
+    if (!action.has_role(role)) return false;
   return true;
 }
 
@@ -190,26 +188,41 @@ bool same_action(const std::string& adt_action, const std::string& action) {
          adt_action.find_first_not_of("0123456789_", prefix.size()) == std::string::npos;
 }
 
-std::vector<Candidate> rank_candidates(const DesiredPrimitive& desired, const ActionDef& action,
-                                       const RoleClasses& classes, const AdtDatabase& db,
-                                       const ClassLibrary& library) {
+CandidateRanker::CandidateRanker(const ActionDef& action, RoleClasses classes, const AdtDatabase& db,
+                                 const ClassLibrary& library)
+    : action_(action), classes_(std::move(classes)), db_(db), library_(library), tables_(db.tables().size()) {}
+
+int CandidateRanker::similarity(const std::string& desired, const std::string& other) {
+  const auto key = std::make_pair(desired, other);
+  if (const auto it = pairs_.find(key); it != pairs_.end()) return it->second;
+  return pairs_[key] = class_similarity(desired, other, library_);
+}
+
+const std::array<int, 4>& CandidateRanker::similarities(std::size_t table) {
+  std::optional<std::array<int, 4>>& cached = tables_[table];
+  if (!cached) {
+    const adt::ActionDataTable& t = db_.tables()[table].table;
+    const std::array<Role, 4> roles = {Role::main, Role::primary, Role::secondary, Role::tool};
+    std::array<int, 4> sim{};
+    for (std::size_t i = 0; i < roles.size(); ++i) {
+      const auto it = classes_.find(roles[i]);
+      sim[i] = similarity(it == classes_.end() ? std::string() : it->second, role_class(t, roles[i]));
+    }
+    cached = sim;
+  }
+  return *cached;
+}
+
+std::vector<Candidate> CandidateRanker::rank(const DesiredPrimitive& desired) {
   const Role focus = focus_of(desired.target);
-  const auto desired_class = [&](Role r) {
-    const auto it = classes.find(r);
-    return it == classes.end() ? std::string() : it->second;
-  };
   std::vector<Candidate> out;
-  for (const PrimitiveExample& e : db.examples(desired.name, desired.target)) {
+  for (const PrimitiveExample& e : db_.examples(desired.name, desired.target)) {
     if (e.ordinal != desired.ordinal) continue;
     if (!manipulator_changes_covered(desired.context, e.context)) continue;
-    if (!roles_known(e, action)) continue;
-    const adt::ActionDataTable& t = db.tables()[e.table].table;
-    const bool act = same_action(t.name, action.id);
-    std::array<int, 3> sim{};
-    const std::array<Role, 3> roles = {Role::main, Role::primary, Role::secondary};
-    for (std::size_t i = 0; i < 3; ++i)
-      sim[i] = class_similarity(desired_class(roles[i]), role_class(t, roles[i]), library);
-    Candidate c{&e, 31, sim[0] + sim[1] + sim[2] + class_similarity(desired_class(Role::tool), role_class(t, Role::tool), library)};
+    if (!roles_known(e, action_)) continue;
+    const bool act = same_action(db_.tables()[e.table].table.name, action_.id);
+    const std::array<int, 4>& sim = similarities(e.table);
+    Candidate c{&e, 31, sim[0] + sim[1] + sim[2] + sim[3]};
     for (int tier = 0; tier < 3; ++tier) {
       const int need = 3 - tier;
       const int level = thesis_level(act, sim[0] >= need, sim[1] >= need, sim[2] >= need, focus);
@@ -225,6 +238,12 @@ std::vector<Candidate> rank_candidates(const DesiredPrimitive& desired, const Ac
     return a.closeness > b.closeness;
   });
   return out;
+}
+
+std::vector<Candidate> rank_candidates(const DesiredPrimitive& desired, const ActionDef& action,
+                                       const RoleClasses& classes, const AdtDatabase& db,
+                                       const ClassLibrary& library) {
+  return CandidateRanker(action, classes, db, library).rank(desired);
 }
 
 }  // namespace lam::compile

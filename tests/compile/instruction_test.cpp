@@ -22,6 +22,7 @@ scene desk {
   object cup1 : yellow_cup at (0.35, 0.05)
   object cup2 : blue_cup at (0.3, -0.15)
   object spoon1 : black_spoon at (0.25, 0.25)
+  object bowl1 : white_bowl at (0.2, 0.5)
 })",
                             "desk.act", options);
   }();
@@ -73,6 +74,7 @@ TEST(Instruction, ObjectsByNameClassOrCategoryWithOrWithoutArticle) {
   EXPECT_EQ(parse("flip bottle1").actions[0].roles.at(Role::main), "bottle1");          // name, alias
   EXPECT_EQ(parse("Drop the yellow cup into the box").actions[0].roles.at(Role::main), "cup1");
   EXPECT_EQ(parse("insert the spoon into the blue cup").actions[0].roles.at(Role::secondary), "cup2");
+  EXPECT_EQ(parse("drop the bottle into the bowl").actions[0].roles.at(Role::secondary), "bowl1");  // white_bowl's head noun
 }
 
 TEST(Instruction, AndChainsActionsAndItIsThePreviousMain) {

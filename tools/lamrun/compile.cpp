@@ -64,7 +64,7 @@ void print_parse(const Instruction& instruction, const std::vector<std::map<Role
       std::cout << fmt::format("  {:<10} {:<34} {}\n", role_name(d.role),
                                it == bound[k].end() ? "-" : object_label(it->second, facts),
                                phrase != p.phrases.end()  ? fmt::format("\"{}\"", phrase->second)
-                               : it != bound[k].end()     ? "(what main rests on)"
+                               : it != bound[k].end()     ? "(from what the objects rest on)"
                                                           : "");
     }
   }

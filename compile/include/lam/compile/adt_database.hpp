@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "lam/adt/action_data_table.hpp"
+#include "lam/core/role.hpp"
 
 namespace lam::compile {
 
@@ -35,6 +36,7 @@ struct PrimitiveExample {
   std::string target;     ///< the role it aimed at; empty for none
   std::string arguments;  ///< what it ran with, as the ADT writes them
   std::vector<SecChange> context;  ///< its chunk's SEC changes
+  std::vector<Role> roles_named;   ///< the roles its arguments name besides the target (over = main)
 };
 
 struct DatabaseEntry {

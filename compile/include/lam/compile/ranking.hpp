@@ -5,7 +5,9 @@
 // ranked by the thesis's ten similarity levels, extended below them by the similarity of the
 // objects' classes, categories and shapes.
 
+#include <array>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,6 +57,27 @@ struct Candidate {
 
 /// The desired objects' classes by role (main, primary, secondary, tool).
 using RoleClasses = std::map<Role, std::string>;
+
+/// Ranks the candidates of one compilation: the classes of the desired objects are compared with
+/// each ADT's once, whatever the number of primitives asking.
+class CandidateRanker {
+ public:
+  CandidateRanker(const ActionDef& action, RoleClasses classes, const AdtDatabase& db, const ClassLibrary& library);
+  /// As rank_candidates.
+  std::vector<Candidate> rank(const DesiredPrimitive& desired);
+
+ private:
+  /// Per ADT, its main's, primary's, secondary's and tool's similarity to the desired ones.
+  const std::array<int, 4>& similarities(std::size_t table);
+  int similarity(const std::string& desired, const std::string& other);
+
+  const ActionDef& action_;
+  RoleClasses classes_;
+  const AdtDatabase& db_;
+  const ClassLibrary& library_;
+  std::vector<std::optional<std::array<int, 4>>> tables_;
+  std::map<std::pair<std::string, std::string>, int> pairs_;
+};
 
 /// The candidates for `desired` of action `action` (whose roles `roles` are), best first. An
 /// example qualifies with the same name and target, the desired ordinal, an SEC context sharing
