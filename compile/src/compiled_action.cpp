@@ -119,6 +119,30 @@ std::string action_text(const CompiledAction& action, const AdtDatabase& db) {
   return out + "}\n";
 }
 
+std::vector<std::size_t> steps_to_retry(const ActionDef& action, int column, const std::string& reason) {
+  const std::size_t steps = action.steps.size();
+  std::vector<std::size_t> out;
+  if (steps == 0 || column < 1) return out;
+  const std::size_t failed = std::min<std::size_t>(static_cast<std::size_t>(column), steps) - 1;
+  out.push_back(failed);
+  const auto quote = reason.find("relation '");
+  if (quote == std::string::npos) return out;
+  const auto close = reason.find('\'', quote + 10);
+  if (close == std::string::npos || reason.compare(close, 12, "' changed to") != 0) return out;
+  const std::string pair = reason.substr(quote + 10, close - quote - 10);
+  for (const SecRow& row : action.sec.rows()) {
+    if (to_string(row.pair) != pair || row.values.size() <= failed) continue;
+    // The last change of that row up to the failed column: the step before it made it.
+    for (std::size_t c = failed; c > 0; --c) {
+      const Rel now = row.values[c], before = row.values[c - 1];
+      if (now == before || now == Rel::Any || before == Rel::Any) continue;
+      if (c - 1 != failed) out.push_back(c - 1);
+      break;
+    }
+  }
+  return out;
+}
+
 std::string invocation_text(const CompiledAction& action) {
   std::string args;
   for (const RoleDecl& d : action.tmpl->roles) {

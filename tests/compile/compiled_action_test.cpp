@@ -103,6 +103,22 @@ TEST(CompiledAction, ACandidateNamingARoleTheTemplateLacksIsNone) {
   EXPECT_TRUE(c.steps[1][0].candidates.empty());
 }
 
+TEST(CompiledAction, AFailureRetriesItsColumnAndTheOneThatMadeALostRelation) {
+  const ActionDef& push = action("push_apart");
+  EXPECT_EQ(steps_to_retry(push, 1, "the primitives of column 1 ended before the relations reached column 2"),
+            (std::vector<std::size_t>{0}));
+  // The hand let go during the push (column 2): the grasp of step 1 made that relation.
+  EXPECT_EQ(steps_to_retry(push, 2, "action push_apart: relation 'manipulator, main' changed to N in column 2: column 2 "
+                                    "expects T and column 3 expects T"),
+            (std::vector<std::size_t>{1, 0}));
+  // The end state did not hold: the last step's release.
+  const ActionDef& insert = action("insert");
+  EXPECT_EQ(steps_to_retry(insert, 5, "the end state did not hold: within 0.5 s of reaching column 5, relation 'main, "
+                                      "secondary' became N (column 5 expects T)"),
+            (std::vector<std::size_t>{3}));
+  EXPECT_TRUE(steps_to_retry(insert, 0, "").empty());
+}
+
 TEST(CompiledAction, ArgumentsSplitAtTopLevelCommas) {
   EXPECT_EQ(split_arguments("target = main, offset = (0, 0, 0.1) m, name = \"a, b\""),
             (std::vector<std::pair<std::string, std::string>>{

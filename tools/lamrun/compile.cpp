@@ -123,15 +123,23 @@ std::string free_name(const std::string& base, Taken taken) {
     if (const std::string name = fmt::format("{}_{}", base, n); !taken(name)) return name;
 }
 
-/// The failed action (1-based) and the column it failed in, from a run's report; {0, 0} if none.
-std::pair<int, int> failed_column(const std::filesystem::path& report) {
+/// Where a run failed: the action (1-based), the column it failed in, and its reason.
+struct Failure {
+  int action = 0;
+  int column = 0;
+  std::string reason;
+};
+
+Failure failure_of(const std::filesystem::path& report) {
   std::ifstream in(report);
-  if (!in) return {0, 0};
+  if (!in) return {};
   const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-  if (j.is_discarded() || !j.contains("actions")) return {0, 0};
+  if (j.is_discarded() || !j.contains("actions")) return {};
   for (const auto& a : j["actions"])
-    if (a.value("outcome", "") == "failure") return {a.value("index", 0), std::max(1, a.value("column_reached", 1))};
-  return {0, 0};
+    if (a.value("outcome", "") == "failure")
+      return {a.value("index", 0), std::max(1, a.value("column_reached", 1)),
+              a["reason"].is_string() ? a["reason"].get<std::string>() : std::string()};
+  return {};
 }
 
 /// Copies a run's ADTs into the database folder `db`, their recording pointing back at the run.
@@ -343,12 +351,13 @@ int compile(const CompileOptions& options, const CommonOptions& common, const Ru
       return 0;
     }
     // Thesis 3.5: "if the first one fails in execution, we can try the others".
-    const auto [action, column] = failed_column(std::filesystem::path(attempt_options.out) / "report.json");
+    const Failure failure = failure_of(std::filesystem::path(attempt_options.out) / "report.json");
+    const int action = failure.action, column = failure.column;
     bool moved = false;
     if (action >= 1 && action <= static_cast<int>(compiled.size())) {
       const CompiledAction& c = compiled[static_cast<std::size_t>(action - 1)];
-      if (column >= 1 && column <= static_cast<int>(c.steps.size()))
-        for (const Replacement& r : c.steps[static_cast<std::size_t>(column - 1)]) {
+      for (std::size_t step : steps_to_retry(*c.tmpl, failure.column, failure.reason))
+        for (const Replacement& r : c.steps[step]) {
           if (r.chosen < 0) continue;  // the template's own: nothing further to try
           passed[static_cast<std::size_t>(action - 1)][{r.desired.column, r.desired.index}] = r.chosen + 1;
           moved = true;
@@ -362,7 +371,8 @@ int compile(const CompileOptions& options, const CommonOptions& common, const Ru
       return 1;
     }
     if (!common.quiet)
-      std::cout << fmt::format("\nAttempt {} failed in column {} of {}: its primitives take their next candidates\n",
+      std::cout << fmt::format("\nAttempt {} failed in column {} of {}: the primitives that led there take their next "
+                               "candidates\n",
                                attempt, column, compiled[static_cast<std::size_t>(action - 1)].id);
   }
   return 1;
