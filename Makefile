@@ -29,11 +29,12 @@ run: build
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)
 
-# libFuzzer targets for the .act parser and the recording reader (clang); see docs/dsl.md, docs/learning.md.
+# libFuzzer targets for the .act parser, the recording reader, the ADT reader and the instruction
+# grammar (clang); see docs/dsl.md, docs/learning.md, docs/adt.md, docs/compilation.md.
 fuzz: deps
 	@cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DLAM_FUZZ=ON > /dev/null
-	@cmake --build build-fuzz -j $(JOBS) --target act_fuzzer recording_fuzzer adt_fuzzer
+	@cmake --build build-fuzz -j $(JOBS) --target act_fuzzer recording_fuzzer adt_fuzzer instruction_fuzzer
 
 clean:
 	rm -rf $(BUILD_DIR) build-fuzz

@@ -3,6 +3,7 @@
 # compiled action written as .act.
 add_library(lam_compile
   src/adt_database.cpp
+  src/adt_index.cpp
   src/compiled_action.cpp
   src/instruction.cpp
   src/ranking.cpp

@@ -10,3 +10,8 @@ target_link_options(recording_fuzzer PRIVATE -fsanitize=fuzzer)
 add_executable(adt_fuzzer adt_fuzzer.cpp)
 target_link_libraries(adt_fuzzer PRIVATE lam::adt lam::core)
 target_link_options(adt_fuzzer PRIVATE -fsanitize=fuzzer)
+
+add_executable(instruction_fuzzer instruction_fuzzer.cpp)
+target_link_libraries(instruction_fuzzer PRIVATE lam::compile lam::dsl lam::core)
+target_compile_definitions(instruction_fuzzer PRIVATE LAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_options(instruction_fuzzer PRIVATE -fsanitize=fuzzer)

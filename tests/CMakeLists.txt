@@ -55,6 +55,7 @@ lam_test_program(adt_tests
 target_link_libraries(adt_tests PRIVATE lam::adt)
 
 lam_test_program(compile_tests
+  compile/adt_index_test.cpp
   compile/compiled_action_test.cpp
   compile/instruction_test.cpp
   compile/ranking_test.cpp

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "lam/adt/adt_xml.hpp"
+#include "lam/compile/adt_index.hpp"
 
 namespace lam::compile {
 namespace {
@@ -132,12 +133,30 @@ std::vector<std::filesystem::path> adt_files(const std::vector<std::filesystem::
 
 AdtDatabase read_database(const std::vector<std::filesystem::path>& dirs, std::vector<std::string>& errors) {
   AdtDatabase db;
-  for (const std::filesystem::path& file : adt_files(dirs)) {
-    try {
-      db.add(adt::read_adt(file), file);
-    } catch (const adt::AdtError& e) {
-      errors.push_back(e.what());
+  for (const std::filesystem::path& dir : dirs) {
+    const FolderIndex old = read_index(dir);
+    FolderIndex index;
+    bool changed = false;
+    for (const std::filesystem::path& file : adt_files({dir})) {
+      std::error_code ec;
+      const std::uintmax_t size = std::filesystem::file_size(file, ec);
+      const std::int64_t mtime = ec ? 0 : std::filesystem::last_write_time(file, ec).time_since_epoch().count();
+      const std::string key = std::filesystem::relative(file, dir, ec).generic_string();
+      if (const auto it = old.find(key); it != old.end() && it->second.size == size && it->second.mtime == mtime) {
+        index.insert(*it);
+        db.add(it->second.table, file);
+        continue;
+      }
+      changed = true;
+      try {
+        adt::ActionDataTable t = adt::read_adt(file);
+        index[key] = {size, mtime, t};
+        db.add(std::move(t), file);
+      } catch (const adt::AdtError& e) {
+        errors.push_back(e.what());
+      }
     }
+    if (changed || index.size() != old.size()) write_index(dir, index);
   }
   return db;
 }

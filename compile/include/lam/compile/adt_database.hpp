@@ -64,8 +64,10 @@ class AdtDatabase {
 /// no folder or cannot be read.
 std::vector<std::filesystem::path> adt_files(const std::vector<std::filesystem::path>& dirs);
 
-/// Reads the ADTs of the folders. A broken file is an error in `errors` ("FILE:LINE: <el>: why")
-/// and is left out.
+/// Reads the ADTs of the folders, through each folder's index (adt_index.hpp): a file whose size
+/// and time the index has is not parsed again; the index is brought up to date. A broken file is
+/// an error in `errors` ("FILE:LINE: <el>: why") and is left out. A table read from the index has
+/// only what compilation reads (action, outcome, objects, SEC, chunks' primitives).
 AdtDatabase read_database(const std::vector<std::filesystem::path>& dirs, std::vector<std::string>& errors);
 
 /// The role a primitive's arguments aim at: the value of `target = …`, or "".
