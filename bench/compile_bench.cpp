@@ -1,6 +1,6 @@
 // How fast an instruction compiles against a large ADT database (docs/compilation.md, thesis
 // 3.3.2): parse, bind, list and rank the candidates of every primitive, write the action; and how
-// long reading a database from disk takes.
+// long reading a database from disk takes, file by file and through its folder's index.
 //   build/bench/compile_bench --benchmark_min_time=1
 
 #include <filesystem>
@@ -12,6 +12,7 @@
 
 #include "lam/adt/adt_xml.hpp"
 #include "lam/compile/adt_database.hpp"
+#include "lam/compile/adt_index.hpp"
 #include "lam/compile/compiled_action.hpp"
 #include "lam/compile/instruction.hpp"
 #include "lam/compile/scene_analysis.hpp"
@@ -107,13 +108,20 @@ void BM_CompileInstruction(benchmark::State& state) {
 }
 BENCHMARK(BM_CompileInstruction)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 
-void BM_ReadDatabase(benchmark::State& state) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "lam_compile_bench_db";
+/// N ADTs written to a fresh folder.
+std::filesystem::path database_folder(std::size_t n) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / fmt::format("lam_compile_bench_db_{}", n);
   std::filesystem::remove_all(dir);
   std::size_t i = 0;
-  for (const adt::ActionDataTable& t : tables(static_cast<std::size_t>(state.range(0))))
-    adt::write_adt(dir / fmt::format("{:05}.xml", i++), t);
+  for (const adt::ActionDataTable& t : tables(n)) adt::write_adt(dir / fmt::format("{:05}.xml", i++), t);
+  return dir;
+}
+
+/// Every file parsed: the folder's index removed before each read.
+void BM_ReadDatabase(benchmark::State& state) {
+  const std::filesystem::path dir = database_folder(static_cast<std::size_t>(state.range(0)));
   for (auto _ : state) {
+    std::filesystem::remove(dir / kIndexFile);
     std::vector<std::string> errors;
     AdtDatabase db = read_database({dir}, errors);
     benchmark::DoNotOptimize(db);
@@ -123,6 +131,21 @@ void BM_ReadDatabase(benchmark::State& state) {
   state.counters["adts"] = static_cast<double>(state.range(0));
 }
 BENCHMARK(BM_ReadDatabase)->Arg(1000)->Unit(benchmark::kMillisecond);
+
+/// Through the folder's index, every file unchanged: what a second compilation pays.
+void BM_ReadIndexedDatabase(benchmark::State& state) {
+  const std::filesystem::path dir = database_folder(static_cast<std::size_t>(state.range(0)));
+  std::vector<std::string> errors;
+  read_database({dir}, errors);  // builds the index
+  for (auto _ : state) {
+    AdtDatabase db = read_database({dir}, errors);
+    benchmark::DoNotOptimize(db);
+    if (!errors.empty()) state.SkipWithError(errors.front().c_str());
+  }
+  std::filesystem::remove_all(dir);
+  state.counters["adts"] = static_cast<double>(state.range(0));
+}
+BENCHMARK(BM_ReadIndexedDatabase)->Arg(10000)->Iterations(5)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -93,12 +93,12 @@ void AdtDatabase::add(adt::ActionDataTable table, std::filesystem::path source) 
       e.column = chunk.column;
       e.index = static_cast<int>(i) + 1;
       e.name = p.name;
-      e.target = target_of(p.arguments);
+      for (const auto& [name, value] : split_arguments(p.arguments)) {
+        if (name == "target") e.target = value;
+        else if (auto role = role_from_name(value)) e.roles_named.push_back(*role);
+      }
       e.ordinal = ++seen[{e.name, e.target}];
       e.arguments = p.arguments;
-      for (const auto& [name, value] : split_arguments(p.arguments))
-        if (name != "target")
-          if (auto role = role_from_name(value)) e.roles_named.push_back(*role);
       e.context = context;
       index_[{e.name, e.target}].push_back(std::move(e));
     }
@@ -134,17 +134,17 @@ std::vector<std::filesystem::path> adt_files(const std::vector<std::filesystem::
 AdtDatabase read_database(const std::vector<std::filesystem::path>& dirs, std::vector<std::string>& errors) {
   AdtDatabase db;
   for (const std::filesystem::path& dir : dirs) {
-    const FolderIndex old = read_index(dir);
+    FolderIndex old = read_index(dir);
     FolderIndex index;
     bool changed = false;
     for (const std::filesystem::path& file : adt_files({dir})) {
       std::error_code ec;
       const std::uintmax_t size = std::filesystem::file_size(file, ec);
       const std::int64_t mtime = ec ? 0 : std::filesystem::last_write_time(file, ec).time_since_epoch().count();
-      const std::string key = std::filesystem::relative(file, dir, ec).generic_string();
+      const std::string key = file.lexically_relative(dir).generic_string();
       if (const auto it = old.find(key); it != old.end() && it->second.size == size && it->second.mtime == mtime) {
-        index.insert(*it);
         db.add(it->second.table, file);
+        index.insert(old.extract(it));
         continue;
       }
       changed = true;
