@@ -1,5 +1,7 @@
 #include "lam/compile/compiled_action.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 namespace lam::compile {
@@ -41,12 +43,24 @@ CompiledAction compile_action(const ActionDef& tmpl, std::string id, std::map<Ro
       r.desired = desired[s][i];
       r.template_call = call_text(tmpl.steps[s][i]);
       r.candidates = ranker.rank(r.desired);
+      // The distinct parameter sets, best first; the template's own last, unless a candidate ran with it.
+      std::vector<int> sets;
+      std::vector<std::string> calls;
+      for (std::size_t k = 0; k < r.candidates.size(); ++k) {
+        std::string call = substituted_call(r.desired, *r.candidates[k].example);
+        if (std::find(calls.begin(), calls.end(), call) != calls.end()) continue;
+        calls.push_back(std::move(call));
+        sets.push_back(static_cast<int>(k));
+      }
+      if (std::find(calls.begin(), calls.end(), r.template_call) == calls.end()) {
+        calls.push_back(r.template_call);
+        sets.push_back(-1);
+      }
+      r.alternatives = static_cast<int>(sets.size());
       const auto skip = passed_over.find({r.desired.column, r.desired.index});
-      const int n = skip == passed_over.end() ? 0 : skip->second;
-      // Past the last candidate, the template's own parameters are the last thing to try.
-      r.chosen = n < static_cast<int>(r.candidates.size()) ? n : -1;
-      r.call = r.chosen >= 0 ? substituted_call(r.desired, *r.candidates[static_cast<std::size_t>(r.chosen)].example)
-                             : r.template_call;
+      r.alternative = std::min(skip == passed_over.end() ? 0 : skip->second, r.alternatives - 1);
+      r.chosen = sets[static_cast<std::size_t>(r.alternative)];
+      r.call = calls[static_cast<std::size_t>(r.alternative)];
       step.push_back(std::move(r));
     }
     out.steps.push_back(std::move(step));
@@ -90,7 +104,7 @@ std::string action_text(const CompiledAction& action, const AdtDatabase& db) {
                                                                                     : Role::main));
       } else {
         comment = r.candidates.empty() ? "# the template's own: no candidate in the database"
-                                       : "# the template's own: every candidate was tried";
+                                       : "# the template's own: every candidate's parameters were tried";
       }
       out += fmt::format("{}{}{}  {}\n", lead, r.call, i + 1 < step.size() ? "," : "", comment);
     }

@@ -90,7 +90,29 @@ TEST(CompiledAction, PassingOverCandidatesReachesTheNextAndFinallyTheTemplates) 
   const CompiledAction all_tried = compile_action(shake, "s", {}, classes, db, library().classes, {{{1, 2}, 2}});
   EXPECT_EQ(all_tried.steps[0][1].chosen, -1);
   EXPECT_EQ(all_tried.steps[0][1].call, "arm_move(target = main, offset = (0, 0, 0.1 m))");
-  EXPECT_NE(action_text(all_tried, db).find("# the template's own: every candidate was tried"), std::string::npos);
+  EXPECT_EQ(all_tried.steps[0][1].alternatives, 3);
+  EXPECT_NE(action_text(all_tried, db).find("# the template's own: every candidate's parameters were tried"),
+            std::string::npos);
+}
+
+TEST(CompiledAction, TheNextParametersAreTheNextDistinctOnes) {
+  // Three executions, two with the template's very parameters: after the first fails, the
+  // second distinct set is the template's, and there is no third.
+  AdtDatabase db;
+  adt::ActionDataTable other = executed(action("put_on_top"), {{Role::main, "glass_bottle"}});
+  other.chunks[0].primitives[1].arguments = "target = main, offset = (0, 0, 0.3) m";
+  db.add(executed(action("shake"), {{Role::main, "glass_bottle"}}), "same1.xml");
+  db.add(executed(action("shake"), {{Role::main, "glass_bottle"}}), "same2.xml");
+  db.add(other, "other.xml");
+  const ActionDef& shake = action("shake");
+  const RoleClasses classes{{Role::main, "glass_bottle"}};
+  const Replacement first = compile_action(shake, "s", {}, classes, db, library().classes).steps[0][1];
+  EXPECT_EQ(first.candidates.size(), 3u);
+  EXPECT_EQ(first.alternatives, 2);  // shake's own parameters (twice, and the template's), put_on_top's
+  EXPECT_EQ(first.call, "arm_move(target = main, offset = (0, 0, 0.1 m))");
+  const Replacement second = compile_action(shake, "s", {}, classes, db, library().classes, {{{1, 2}, 1}}).steps[0][1];
+  EXPECT_EQ(second.call, "arm_move(target = main, offset = (0, 0, 0.3) m)");
+  EXPECT_EQ(second.chosen, 2);
 }
 
 TEST(CompiledAction, ACandidateNamingARoleTheTemplateLacksIsNone) {

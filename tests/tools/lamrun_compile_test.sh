@@ -20,7 +20,7 @@ scene desk { robot lwr_sdh; noise = 1 mm; seed = 3
 ACT
 c=(compile --scene "$tmp/desk.act" --adt-db "$tmp/db")
 expect compile_parse    0 "^  secondary +plate1 \(green_plate\) +\"the plate\"" -- "$lamrun" "${c[@]}" "Shake the bottle and put it on the plate" -o "$tmp/shake.act"
-expect compile_primary  0 "^  primary +table \(kitchen_table\) +\(what main rests on\)" -- "$lamrun" "${c[@]}" "Shake the bottle and put it on the plate" -o "$tmp/shake.act"
+expect compile_primary  0 "^  primary +table \(kitchen_table\) +\(from what the objects rest on\)" -- "$lamrun" "${c[@]}" "Shake the bottle and put it on the plate" -o "$tmp/shake.act"
 expect compile_table    0 "^  1 +2 +arm_move\(main\) +shake +1 +2 +3 +.*01_shake.xml" -- "$lamrun" "${c[@]}" "Shake the bottle and put it on the plate" -o "$tmp/shake.act"
 expect compile_comment  0 "# from shake in .*01_shake.xml \(column 3, primitive 1\), level 3: action \+ main \+ primary" -- cat "$tmp/shake.act"
 expect compile_loads    0 "^ok:" -- "$lamrun" check "$tmp/shake.act"
@@ -53,7 +53,7 @@ open(sys.argv[2], 'w').write(s)
 PY
 expect compile_run_fallback 0 "compiled: success on attempt 2 of 5" -- "$lamrun" compile --scene "$tmp/desk.act" --adt-db "$tmp/db2" --out "$tmp/fallback" --run "Shake the bottle and put it on the plate"
 expect compile_first_failed 0 "\"column_reached\": 1" -- cat "$tmp/fallback/attempt-1/report.json"
-expect compile_second_from  0 "hand_preshape\(\),  # from shake in .*good.xml" -- cat "$tmp/fallback/attempt-2/compiled.act"
+expect compile_second_from  0 "arm_move\(target = main\),  # from shake in .*good.xml \(column 1, primitive 3\)" -- cat "$tmp/fallback/attempt-2/compiled.act"
 expect compile_stored   0 "ok: shake_compiled\(main = bottle1, primary = table, secondary = plate1\), 4 chunks, success" -- "$lamrun" adt check "$tmp"/db2/compiled/fallback-attempt-2/01_shake_compiled.xml
 expect compile_one_attempt 1 "failed on attempt 1 of 1 \(--attempts\)" -- "$lamrun" compile --scene "$tmp/desk.act" --adt-db "$tmp/db2" --out "$tmp/once" --run --attempts 1 --no-store -q "Shake the bottle and put it on the plate"
 

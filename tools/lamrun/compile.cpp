@@ -104,7 +104,7 @@ void print_replacements(const CompiledAction& c, const AdtDatabase& db) {
       if (r.chosen < 0) {
         std::cout << fmt::format("  {:<6} {:<3} {:<24} {}\n", r.desired.column, r.desired.index,
                                  primitive_label(r.desired),
-                                 r.candidates.empty() ? "(template: no candidate)" : "(template: every candidate tried)");
+                                 r.candidates.empty() ? "(template: no candidate)" : "(template: the candidates' parameters tried)");
         continue;
       }
       const Candidate& k = r.candidates[static_cast<std::size_t>(r.chosen)];
@@ -358,8 +358,8 @@ int compile(const CompileOptions& options, const CommonOptions& common, const Ru
       const CompiledAction& c = compiled[static_cast<std::size_t>(action - 1)];
       for (std::size_t step : steps_to_retry(*c.tmpl, failure.column, failure.reason))
         for (const Replacement& r : c.steps[step]) {
-          if (r.chosen < 0) continue;  // the template's own: nothing further to try
-          passed[static_cast<std::size_t>(action - 1)][{r.desired.column, r.desired.index}] = r.chosen + 1;
+          if (r.alternative + 1 >= r.alternatives) continue;  // every parameter set tried
+          passed[static_cast<std::size_t>(action - 1)][{r.desired.column, r.desired.index}] = r.alternative + 1;
           moved = true;
         }
     }
@@ -367,7 +367,7 @@ int compile(const CompileOptions& options, const CommonOptions& common, const Ru
       store();
       std::cerr << fmt::format("lamrun compile: failed on attempt {}{}\n", attempt,
                                moved ? fmt::format(" of {} (--attempts)", attempts)
-                                     : fmt::format(": column {} of action {} has no further candidate", column, action));
+                                     : fmt::format(": column {} of action {} has no other parameters to try", column, action));
       return 1;
     }
     if (!common.quiet)

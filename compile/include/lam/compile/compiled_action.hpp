@@ -19,6 +19,11 @@ struct Replacement {
   std::vector<Candidate> candidates;  ///< best first
   int chosen = -1;                    ///< index into candidates; -1: the template's own parameters
   std::string call;                   ///< as the compiled action writes it
+  /// The distinct parameter sets to try, best first: each candidate whose call differs from every
+  /// better one's, then the template's own if it differs from them all. `alternative` is the one
+  /// in use (0-based): a failure moves on to the next set, not to a copy of the same parameters.
+  int alternatives = 0;
+  int alternative = 0;
 };
 
 struct CompiledAction {
@@ -28,7 +33,8 @@ struct CompiledAction {
   std::vector<std::vector<Replacement>> steps;
 };
 
-/// Which candidates to pass over, per (column, index) of a primitive: after a failure, the next.
+/// How many of a primitive's distinct parameter sets to pass over, per (column, index): after a
+/// failure, the next.
 using PassedOver = std::map<std::pair<int, int>, int>;
 
 /// Compiles `tmpl` for objects `roles` of classes `classes` from `db`.
