@@ -1,6 +1,7 @@
 #include "lam/compile/compiled_action.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 
 #include <fmt/format.h>
 
@@ -139,6 +140,16 @@ std::vector<std::size_t> steps_to_retry(const ActionDef& action, int column, con
   if (steps == 0 || column < 1) return out;
   const std::size_t failed = std::min<std::size_t>(static_cast<std::size_t>(column), steps) - 1;
   out.push_back(failed);
+  // "not through its SEC (row 'R', column c: …)": column c came out wrong; the step into it led there.
+  if (const auto row = reason.find("not through its SEC (row '"); row != std::string::npos) {
+    const auto at = reason.find("', column ", row);
+    if (at != std::string::npos) {
+      const int c = std::atoi(reason.c_str() + at + 10);
+      if (c >= 2 && static_cast<std::size_t>(c - 2) < steps && static_cast<std::size_t>(c - 2) != failed)
+        out.push_back(static_cast<std::size_t>(c - 2));
+    }
+    return out;
+  }
   const auto quote = reason.find("relation '");
   if (quote == std::string::npos) return out;
   const auto close = reason.find('\'', quote + 10);

@@ -139,6 +139,10 @@ TEST(CompiledAction, AFailureRetriesItsColumnAndTheOneThatMadeALostRelation) {
                                       "secondary' became N (column 5 expects T)"),
             (std::vector<std::size_t>{3}));
   EXPECT_TRUE(steps_to_retry(insert, 0, "").empty());
+  // The end reached by another way: the hand left main in column 3 before the objects parted.
+  EXPECT_EQ(steps_to_retry(push, 4, "action push_apart: the relations reached its last column, but not through its SEC "
+                                    "(row 'manipulator, main', column 3: expected T, observed N)"),
+            (std::vector<std::size_t>{2, 1}));
 }
 
 TEST(CompiledAction, ArgumentsSplitAtTopLevelCommas) {

@@ -46,7 +46,9 @@ CompiledAction compile_action(const ActionDef& tmpl, std::string id, std::map<Ro
 /// `column` (1-based) for `reason` (report.json's): that column's step (the last step's when the
 /// end state did not hold), and where the failure is a relation lost that an earlier step made
 /// ("relation 'manipulator, main' changed to N in column 2"), that step's too — a grasp that
-/// does not hold through a push is the grasp's fault.
+/// does not hold through a push is the grasp's fault; where the relations reached the end by
+/// another way than the SEC ("not through its SEC (row 'R', column 3: …)"), the step into the
+/// column that came out wrong.
 std::vector<std::size_t> steps_to_retry(const ActionDef& action, int column, const std::string& reason);
 
 /// A call as `.act` writes it: `arm_move(target = main, offset = (0, 0, 0.1) m)`.
