@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <string_view>
+#include <unordered_set>
 
 #include <fmt/format.h>
 
@@ -47,7 +49,9 @@ CompiledAction compile_action(const ActionDef& tmpl, std::string id, std::map<Ro
       // The distinct parameter sets, best first; the template's own last, unless a candidate ran with it.
       std::vector<int> sets;
       std::vector<std::string> calls;
+      std::unordered_set<std::string_view> seen;  // the examples' arguments, as recorded
       for (std::size_t k = 0; k < r.candidates.size(); ++k) {
+        if (!seen.insert(r.candidates[k].example->arguments).second) continue;
         std::string call = substituted_call(r.desired, *r.candidates[k].example);
         if (std::find(calls.begin(), calls.end(), call) != calls.end()) continue;
         calls.push_back(std::move(call));
