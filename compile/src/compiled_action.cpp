@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "lam/core/sec_text.hpp"
+
 namespace lam::compile {
 
 std::string call_text(const PrimitiveCall& call) {
@@ -85,14 +87,7 @@ std::string action_text(const CompiledAction& action, const AdtDatabase& db) {
     if (d.same_as) roles += " = " + std::string(role_name(*d.same_as));
   }
   out += fmt::format("  roles {}\n", roles);
-  std::size_t width = 0;
-  for (const SecRow& row : t.sec.rows()) width = std::max(width, to_string(row.pair).size());
-  out += "  sec {\n";
-  for (const SecRow& row : t.sec.rows()) {
-    std::string cells;
-    for (Rel v : row.values) cells += fmt::format(" {}", to_char(v));
-    out += fmt::format("    {:<{}} :{}\n", to_string(row.pair), width, cells);
-  }
+  out += "  sec {\n" + sec_rows_text(t.sec, "    ");
   out += "  }\n  primitives {\n";
   for (std::size_t s = 0; s < action.steps.size(); ++s) {
     const std::vector<Replacement>& step = action.steps[s];

@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "lam/core/sec_text.hpp"
+
 namespace lam::learning {
 
 namespace {
@@ -100,14 +102,7 @@ std::string write_action(const std::string& id, const CombinedAction& a, const s
     if (principal != role) roles += fmt::format(", {} = {}", role_name(role), role_name(principal));
   }
   out += fmt::format("  roles {}\n", roles);
-  out += "  sec {\n";
-  std::size_t width = 0;
-  for (const SecRow& row : a.sec.rows()) width = std::max(width, to_string(row.pair).size());
-  for (const SecRow& row : a.sec.rows()) {
-    std::string letters;
-    for (Rel v : row.values) letters += fmt::format(" {}", to_char(v));
-    out += fmt::format("    {:<{}} :{}\n", to_string(row.pair), width, letters);
-  }
+  out += "  sec {\n" + sec_rows_text(a.sec, "    ");
   out += "  }\n  primitives {\n";
   for (std::size_t c = 0; c < a.columns.size(); ++c) {
     if (a.columns[c].empty()) continue;
@@ -117,6 +112,8 @@ std::string write_action(const std::string& id, const CombinedAction& a, const s
   }
   out += "  }\n";
   if (!a.rules.empty()) {
+    std::size_t width = 0;  // the SEC's, so that the two blocks line up
+    for (const SecRow& row : a.sec.rows()) width = std::max(width, to_string(row.pair).size());
     out += "  rules {                  # from the sensors at each change (thesis Table 2.3)\n";
     for (const RowRules& r : a.rules) {
       std::string list;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "lam/core/sec_text.hpp"
+
 #include "fixtures.hpp"
 
 namespace lam {
@@ -53,6 +55,18 @@ TEST(SecMatrix, MatchingHonoursDontCares) {
 TEST(Rel, LettersRoundTrip) {
   for (Rel r : {Rel::N, Rel::T, Rel::A, Rel::Any}) EXPECT_EQ(rel_from_char(to_char(r)), r);
   EXPECT_FALSE(rel_from_char('X'));
+}
+
+}  // namespace
+}  // namespace lam
+
+namespace lam {
+namespace {
+
+TEST(SecRowsText, PairsPaddedToOneWidthCellsAsLetters) {
+  const SecMatrix sec({{{Role::manipulator, Role::main}, {Rel::N, Rel::T, Rel::N}},
+                       {{Role::main, Role::primary}, {Rel::T, Rel::Any, Rel::A}}});
+  EXPECT_EQ(sec_rows_text(sec, "  "), "  manipulator, main : N T N\n  main, primary     : T * A\n");
 }
 
 }  // namespace
