@@ -27,7 +27,6 @@ add_library(lam_core
   src/scene.cpp
   src/scene_checks.cpp
   src/sec.cpp
-  src/sec_text.cpp
   src/sec_extraction.cpp
   src/task_runner.cpp
   src/run/action_context.cpp

@@ -1,4 +1,5 @@
 #include "lam/core/sec.hpp"
+#include "lam/core/sec_text.hpp"
 
 #include <algorithm>
 
@@ -56,10 +57,17 @@ bool sec_matches(const SecMatrix& defined, const SecMatrix& observed) {
   return true;
 }
 
-std::string to_string(const SecMatrix& sec) {
+namespace {
+
+/// The rows a line each; `pad`: the pairs padded to the longest one's width.
+std::string rows_text(const SecMatrix& sec, std::string_view indent, bool pad) {
+  std::size_t width = 0;
+  if (pad)
+    for (const SecRow& row : sec.rows()) width = std::max(width, to_string(row.pair).size());
   std::string out;
   for (const SecRow& row : sec.rows()) {
-    out += to_string(row.pair) + " :";
+    const std::string pair = to_string(row.pair);
+    out += std::string(indent) + pair + std::string(width > pair.size() ? width - pair.size() : 0, ' ') + " :";
     for (Rel v : row.values) {
       out += ' ';
       out += to_char(v);
@@ -68,5 +76,11 @@ std::string to_string(const SecMatrix& sec) {
   }
   return out;
 }
+
+}  // namespace
+
+std::string to_string(const SecMatrix& sec) { return rows_text(sec, "", false); }
+
+std::string sec_rows_text(const SecMatrix& sec, std::string_view indent) { return rows_text(sec, indent, true); }
 
 }  // namespace lam
