@@ -228,6 +228,10 @@ int main(int argc, char** argv) {
   add_library(*compile_cmd);
   add_quiet(*compile_cmd);
   add_run(*compile_cmd);
+  // Its output is tables, not JSON lines; and --out is the compilation's folder.
+  compile_cmd->remove_option(compile_cmd->get_option("--json"));
+  compile_cmd->get_option("--out")->description(
+      "where the compiled task and, with --run, each attempt's run (attempt-N/) go (default lam-out/compile-TIMESTAMP)");
 
   for (CLI::App* sub : {demonstrate_cmd, learn_cmd, check_cmd, list_cmd, show_cmd, fsm_cmd, plugins_cmd, view_cmd, bench_cmd}) add_library(*sub);
   for (CLI::App* sub : {check_cmd, view_cmd, bench_cmd}) add_quiet(*sub);
