@@ -51,7 +51,7 @@ s = open(sys.argv[1]).read().replace('<class>plate_white</class>', '<class>green
 s = s.replace('<arguments>target = main</arguments>', '<arguments>target = main, offset = (0, 0, 0.3 m)</arguments>', 1)
 open(sys.argv[2], 'w').write(s)
 PY
-expect compile_run_fallback 0 "compiled: success on attempt 2 of 5" -- "$lamrun" compile --scene "$tmp/desk.act" --adt-db "$tmp/db2" --out "$tmp/fallback" --run "Shake the bottle and put it on the plate"
+expect compile_run_fallback 0 "compiled: success on attempt 2 of 5" -- "$lamrun" compile --scene "$tmp/desk.act" --adt-db "$tmp/db2" --out "$tmp/fallback/" --run "Shake the bottle and put it on the plate"
 expect compile_first_failed 0 "\"column_reached\": 1" -- cat "$tmp/fallback/attempt-1/report.json"
 expect compile_second_from  0 "arm_move\(target = main\),  # from shake in .*good.xml \(column 1, primitive 3\)" -- cat "$tmp/fallback/attempt-2/compiled.act"
 expect compile_stored   0 "ok: shake_compiled\(main = bottle1, primary = table, secondary = plate1\), 4 chunks, success" -- "$lamrun" adt check "$tmp"/db2/compiled/fallback-attempt-2/01_shake_compiled.xml

@@ -262,6 +262,8 @@ int compile(const CompileOptions& options, const CommonOptions& common, const Ru
                                             ? std::filesystem::path(run_options.out)
                                             : std::filesystem::path("lam-out") / ("compile-" + timestamp());
   const std::filesystem::path output = !options.output.empty() ? options.output : out_dir / "compiled.act";
+  // The folder's own name, naming the stored ADTs (a trailing slash in --out or not).
+  const std::string out_name = (std::filesystem::absolute(out_dir) / "").lexically_normal().parent_path().filename().string();
   const std::string task_name = free_name("compiled", [&](const std::string& n) { return program.find_task(n) != nullptr; });
   std::vector<std::string> ids;
   for (const ParsedAction& p : instruction.actions)
@@ -336,7 +338,7 @@ int compile(const CompileOptions& options, const CommonOptions& common, const Ru
       if (!options.store || options.databases.empty()) return;
       try {
         const int n = store_adts(attempt_options.out, options.databases.front(),
-                                 fmt::format("{}-attempt-{}", out_dir.filename().string(), attempt));
+                                 fmt::format("{}-attempt-{}", out_name, attempt));
         if (!common.quiet)
           std::cout << fmt::format("Stored {} ADT{} in {}\n", n, n == 1 ? "" : "s",
                                    (options.databases.front() / "compiled").string());
