@@ -181,6 +181,20 @@ std::string level_text(int level, Role focus) {
   return out;
 }
 
+std::vector<OntologyCandidate> ontology_candidates(const DesiredPrimitive& desired, const Ontology& ontology) {
+  std::vector<OntologyCandidate> out;
+  for (const ActionDef& a : ontology.actions()) {
+    for (const auto& step : desired_primitives(a)) {
+      for (const DesiredPrimitive& p : step) {
+        if (p.name != desired.name || p.target != desired.target || p.ordinal != desired.ordinal) continue;
+        if (!manipulator_changes_covered(desired.context, p.context)) continue;
+        out.push_back({a.id, p.column, p.index});
+      }
+    }
+  }
+  return out;
+}
+
 bool same_action(const std::string& adt_action, const std::string& action) {
   if (adt_action == action) return true;
   const std::string prefix = action + "_compiled";

@@ -2,6 +2,8 @@
 
 #include "lam/compile/ranking.hpp"
 
+#include <set>
+
 #include <gtest/gtest.h>
 
 #include "compile_fixtures.hpp"
@@ -49,6 +51,20 @@ TEST(Ranking, TheFiveCandidatesOfTable3_6InTheThesissOrder) {
   EXPECT_EQ(level_text(6, Role::main), "main + primary");
   EXPECT_EQ(level_text(7, Role::main), "main");
   EXPECT_EQ(level_text(9, Role::main), "action + primary");
+}
+
+TEST(Ranking, TheOntologysCandidatesForShakesApproachAreTable3_5s) {
+  // Table 3.5's actions for Shake's arm_move(main) of column 1: put on top, shake, screw, unscrew,
+  // insert, drop, put over, lay (and align with grasp, which lam's library does not have).
+  const ActionDef& shake = action("shake");
+  std::set<std::string> actions;
+  for (const OntologyCandidate& c : ontology_candidates(primitive(shake, 1, 2), library().ontology)) {
+    actions.insert(c.action);
+    EXPECT_EQ(c.column, 1) << c.action;  // the grasp's column: the hand's relation to main N → T
+  }
+  for (const char* a : {"put_on_top", "shake", "screw", "unscrew", "insert", "drop", "put_over", "lay"})
+    EXPECT_TRUE(actions.count(a)) << a;
+  EXPECT_FALSE(actions.count("stir"));  // a tool action: its column 1 grasps the tool, not main
 }
 
 TEST(Ranking, ThesisLevelsInOrderAndWithPrimaryOrSecondaryFirst) {

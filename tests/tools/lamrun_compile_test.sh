@@ -22,6 +22,7 @@ c=(compile --scene "$tmp/desk.act" --adt-db "$tmp/db")
 expect compile_parse    0 "^  secondary +plate1 \(green_plate\) +\"the plate\"" -- "$lamrun" "${c[@]}" "Shake the bottle and put it on the plate" -o "$tmp/shake.act"
 expect compile_primary  0 "^  primary +table \(kitchen_table\) +\(from what the objects rest on\)" -- "$lamrun" "${c[@]}" "Shake the bottle and put it on the plate" -o "$tmp/shake.act"
 expect compile_table    0 "^  1 +2 +arm_move\(main\) +shake +1 +2 +3 +.*01_shake.xml" -- "$lamrun" "${c[@]}" "Shake the bottle and put it on the plate" -o "$tmp/shake.act"
+expect compile_ontology 0 "^      ontology: .*put_on_top 1\.1, shake\* 1\.1" -- "$lamrun" "${c[@]}" "Shake the bottle and put it on the plate" -o "$tmp/shake.act"
 expect compile_comment  0 "# from shake in .*01_shake.xml \(column 3, primitive 1\), level 3: action \+ main \+ primary" -- cat "$tmp/shake.act"
 expect compile_loads    0 "^ok:" -- "$lamrun" check "$tmp/shake.act"
 expect compile_default  0 "Wrote $tmp/out/compiled.act" -- "$lamrun" "${c[@]}" "Shake the bottle and put it on the plate" --out "$tmp/out"

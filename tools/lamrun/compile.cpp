@@ -3,6 +3,7 @@
 // --run, executed, falling back to the next candidates where a column fails (thesis 3.3.2, 3.5;
 // docs/compilation.md).
 
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 
@@ -70,13 +71,23 @@ void print_parse(const Instruction& instruction, const std::vector<std::map<Role
   }
 }
 
-void print_candidates(const CompiledAction& c, const AdtDatabase& db) {
-  std::cout << fmt::format("\nCandidates for {} (thesis Table 3.5; level: Table 3.6's order, docs/compilation.md):\n",
+void print_candidates(const CompiledAction& c, const AdtDatabase& db, const Ontology& ontology) {
+  std::cout << fmt::format("\nCandidates for {} (thesis Table 3.5: the ontology's, * where the database has one; "
+                           "level: Table 3.6's order, docs/compilation.md):\n",
                            c.tmpl->id);
   for (const auto& step : c.steps) {
     for (const Replacement& r : step) {
+      std::string from_ontology;
+      for (const OntologyCandidate& o : ontology_candidates(r.desired, ontology)) {
+        const bool executed = std::any_of(r.candidates.begin(), r.candidates.end(), [&](const Candidate& k) {
+          return k.example->column == o.column && same_action(db.tables()[k.example->table].table.name, o.action);
+        });
+        from_ontology += fmt::format("{}{}{} {}.{}", from_ontology.empty() ? "" : ", ", o.action, executed ? "*" : "",
+                                     o.column, o.index);
+      }
       std::cout << fmt::format("  {}.{} {:<24} {} candidate{}\n", r.desired.column, r.desired.index,
                                primitive_label(r.desired), r.candidates.size(), r.candidates.size() == 1 ? "" : "s");
+      if (!from_ontology.empty()) std::cout << "      ontology: " << from_ontology << "\n";
       const std::size_t shown = std::min<std::size_t>(r.candidates.size(), 3);
       for (std::size_t i = 0; i < shown; ++i) {
         const Candidate& k = r.candidates[i];
@@ -285,7 +296,7 @@ int compile(const CompileOptions& options, const CommonOptions& common, const Ru
     }
     if (!common.quiet) {
       for (const CompiledAction& c : compiled) {
-        if (attempt == 1) print_candidates(c, db);
+        if (attempt == 1) print_candidates(c, db, program.ontology);
         print_replacements(c, db);
       }
     }

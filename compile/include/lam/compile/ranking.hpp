@@ -14,6 +14,7 @@
 #include "lam/compile/adt_database.hpp"
 #include "lam/core/action.hpp"
 #include "lam/core/object_class.hpp"
+#include "lam/core/ontology.hpp"
 
 namespace lam::compile {
 
@@ -86,6 +87,17 @@ class CandidateRanker {
 std::vector<Candidate> rank_candidates(const DesiredPrimitive& desired, const ActionDef& action,
                                        const RoleClasses& classes, const AdtDatabase& db,
                                        const ClassLibrary& library);
+
+/// A primitive of an ontology action that could lend its parameters to a desired one: thesis
+/// Table 3.5's rows, before the database is asked.
+struct OntologyCandidate {
+  std::string action;
+  int column = 0, index = 0;  ///< 1-based
+};
+
+/// Every action's primitives with the type, argument, ordinal and SEC context of `desired` (the
+/// rules rank_candidates applies to executed ones), in the ontology's order.
+std::vector<OntologyCandidate> ontology_candidates(const DesiredPrimitive& desired, const Ontology& ontology);
 
 /// Whether the ADT's action is `action`: the same id, or a compilation of it (`ID_compiled…`).
 bool same_action(const std::string& adt_action, const std::string& action);
