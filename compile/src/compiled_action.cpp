@@ -99,9 +99,7 @@ std::string action_text(const CompiledAction& action, const AdtDatabase& db) {
         const Candidate& c = r.candidates[static_cast<std::size_t>(r.chosen)];
         comment = fmt::format("# from {} (column {}, primitive {}), level {}: {}", source_text(*c.example, db),
                               c.example->column, c.example->index, c.level,
-                              level_text(c.level, r.desired.target == "primary"     ? Role::primary
-                                                  : r.desired.target == "secondary" ? Role::secondary
-                                                                                    : Role::main));
+                              level_text(c.level, focus_of(r.desired.target)));
       } else {
         comment = r.candidates.empty() ? "# the template's own: no candidate in the database"
                                        : "# the template's own: every candidate's parameters were tried";

@@ -68,13 +68,6 @@ constexpr std::array<LevelNeeds, 10> kLevels = {{
     {true, false, false, false}, // 10 same action
 }};
 
-/// The role a primitive's ranking prefers the same object for.
-Role focus_of(const std::string& target) {
-  if (target == "primary") return Role::primary;
-  if (target == "secondary") return Role::secondary;
-  return Role::main;
-}
-
 bool manipulator_changes_covered(const std::vector<SecChange>& desired, const std::vector<SecChange>& candidate) {
   bool any_manipulator = false;
   for (const SecChange& c : desired) {
@@ -102,6 +95,12 @@ std::string role_class(const adt::ActionDataTable& t, Role role) {
 }
 
 }  // namespace
+
+Role focus_of(const std::string& target) {
+  if (target == "primary") return Role::primary;
+  if (target == "secondary") return Role::secondary;
+  return Role::main;
+}
 
 std::vector<adt::SecLine> sec_lines(const ActionDef& action) {
   std::vector<adt::SecLine> out;

@@ -8,7 +8,6 @@
 #include <iostream>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "lam/adt/adt_xml.hpp"
@@ -35,10 +34,6 @@ SceneChoice split_scene(const std::string& arg) {
   if (colon != std::string::npos && colon > 0 && arg.find(".act", 0) != std::string::npos && colon > arg.rfind(".act"))
     return {arg.substr(0, colon), arg.substr(colon + 1)};
   return {arg, {}};
-}
-
-Role focus_of(const std::string& target) {
-  return target == "primary" ? Role::primary : target == "secondary" ? Role::secondary : Role::main;
 }
 
 std::string primitive_label(const DesiredPrimitive& d) {
@@ -141,15 +136,9 @@ struct Failure {
   std::string reason;
 };
 
-Failure failure_of(const std::filesystem::path& report) {
-  std::ifstream in(report);
-  if (!in) return {};
-  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-  if (j.is_discarded() || !j.contains("actions")) return {};
-  for (const auto& a : j["actions"])
-    if (a.value("outcome", "") == "failure")
-      return {a.value("index", 0), std::max(1, a.value("column_reached", 1)),
-              a["reason"].is_string() ? a["reason"].get<std::string>() : std::string()};
+Failure failure_of(const TaskResult& result) {
+  for (const ActionResult& a : result.actions)
+    if (a.outcome == "failure") return {a.index, std::max(1, a.column_reached), a.reason};
   return {};
 }
 
@@ -340,7 +329,10 @@ int compile(const CompileOptions& options, const CommonOptions& common, const Ru
     RunOptions attempt_options = run_options;
     attempt_options.out = (out_dir / fmt::format("attempt-{}", attempt)).string();
     if (!common.quiet) std::cout << fmt::format("\nAttempt {}: lamrun {} {}\n", attempt, output.string(), task_name);
-    const int code = run(output, task_name, common, attempt_options);
+    Failure failure;
+    RunHooks hooks;
+    hooks.on_end = [&](const Trace&, const TaskResult& result, const std::filesystem::path&) { failure = failure_of(result); };
+    const int code = run(output, task_name, common, attempt_options, hooks);
     if (code != 0 && code != 1) return code;
     // Each attempt keeps the task it ran beside its outputs.
     std::filesystem::copy_file(output, std::filesystem::path(attempt_options.out) / "compiled.act",
@@ -364,7 +356,6 @@ int compile(const CompileOptions& options, const CommonOptions& common, const Ru
       return 0;
     }
     // Thesis 3.5: "if the first one fails in execution, we can try the others".
-    const Failure failure = failure_of(std::filesystem::path(attempt_options.out) / "report.json");
     const int action = failure.action, column = failure.column;
     bool moved = false;
     if (action >= 1 && action <= static_cast<int>(compiled.size())) {

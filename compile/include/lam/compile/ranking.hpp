@@ -45,6 +45,10 @@ int class_similarity(const std::string& a, const std::string& b, const ClassLibr
 /// object, main and that role trading places in it.
 int thesis_level(bool same_action, bool same_main, bool same_primary, bool same_secondary, Role focus);
 
+/// The role a primitive's ranking prefers the same object for: primary or secondary when it aims
+/// at one (`target`), else main.
+Role focus_of(const std::string& target);
+
 /// What a level asks, in words: "action + main + primary" (levels over 10: "category: main", …).
 std::string level_text(int level, Role focus);
 
