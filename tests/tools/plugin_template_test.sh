@@ -27,4 +27,7 @@ grep -q "nod.act:10:12: error: 'duration' must be a time, not a length" <<<"$out
 share=$tmp/prefix/share/lam/actions
 [[ -f $share/std.act ]] || { echo "FAIL: std.act was not installed"; exit 1; }
 "$lamrun" show put_on_top > /dev/null
+# A run from the installed library alone: the robots' models came with their .act files.
+LAM_ACT_PATH=$share:$tmp/prefix/share/lam/robots "$lamrun" "$source_dir/examples/library/shake.act" \
+  --out "$tmp/run" -q || { echo "FAIL: a run with the installed robots"; exit 1; }
 echo "1 passed, 0 failed"
