@@ -477,11 +477,28 @@ class HandMove : public Primitive {
     const bool end = leads && at_limit(joints_[lead_], q[lead_], qdot_[lead_]);
     return end || t_ > 5.0 ? finish(ctx) : PrimitiveStatus::running();
   }
-  void stop(PrimitiveContext& ctx) override { ctx.hand().stop_fingers(); }
+  /// Ended from outside: a grasp stops where it is; a release the relations have overtaken (the
+  /// hand no longer touches what it let go, and the next column's motion begins) still opens as
+  /// far as it would have, so that what it let go falls free instead of against the fingers —
+  /// except inside a vessel, where they open no wider than they are.
+  void stop(PrimitiveContext& ctx) override {
+    if (close_ || room_ || lead_ < 0 || qdot_[lead_] == 0.0) return ctx.hand().stop_fingers();
+    std::vector<double> q = ctx.hand().positions();
+    if (static_cast<std::size_t>(lead_) >= q.size() || static_cast<std::size_t>(lead_) >= start_.size())
+      return ctx.hand().stop_fingers();
+    const double left = release_travel(joints_[lead_].kind) - std::abs(q[lead_] - start_[lead_]);
+    if (left <= 0.0) return ctx.hand().stop_fingers();
+    const double scale = left / std::abs(qdot_[lead_]);
+    for (std::size_t j = 0; j < q.size() && j < qdot_.size() && j < joints_.size(); ++j) {
+      const double lo = std::min(joints_[j].lower, joints_[j].upper), hi = std::max(joints_[j].lower, joints_[j].upper);
+      q[j] = std::clamp(q[j] + qdot_[j] * scale, lo, hi);
+    }
+    ctx.hand().command_positions(q, std::abs(qdot_[lead_]));
+  }
 
  private:
   PrimitiveStatus finish(PrimitiveContext& ctx) {
-    stop(ctx);
+    ctx.hand().stop_fingers();
     return PrimitiveStatus::done();
   }
   bool close_;
