@@ -352,12 +352,14 @@ struct StirRun {
   double deepest = -1.0;  ///< how far under the cup's rim the spoon's lowest point got (m)
 };
 /// A world of std.act and a scene with these items, and its task `t` of these lines.
-std::unique_ptr<World> world_with_task(const std::string& scene_items, const std::string& task_lines) {
+/// `declarations` (classes, say) go before the scene.
+std::unique_ptr<World> world_with_task(const std::string& scene_items, const std::string& task_lines,
+                                       const std::string& declarations = "") {
   auto w = std::make_unique<World>();
   dsl::LoadOptions options;
   options.act_path = {std::string(LAM_SOURCE_DIR) + "/actions", std::string(LAM_SOURCE_DIR) + "/robots"};
-  w->program = dsl::load_source("import \"std.act\"\nscene s {\n  robot lwr_sdh\n" + scene_items + "\n}\ntask t in s {\n" +
-                                    task_lines + "\n}\n",
+  w->program = dsl::load_source("import \"std.act\"\n" + declarations + "\nscene s {\n  robot lwr_sdh\n" + scene_items +
+                                    "\n}\ntask t in s {\n" + task_lines + "\n}\n",
                                 "task.act", options);
   std::string text;
   for (const auto& d : w->program.diagnostics) text += dsl::format(d);
@@ -628,6 +630,51 @@ TEST(OdePushing, ABoxPressedFromAboveIsDraggedToItsGoalAcrossTheWorkspace) {
     settings.engine.max_retries = 0;
     const TaskResult r = run_task(*w, settings);
     EXPECT_TRUE(r.success) << "box at (" << bx << ", " << by << "), goal (" << gx << ", " << gy << "): " << r.reason;
+  }
+}
+
+// Drop (thesis Tables 3.5–3.6): a ball nearly as wide as the open power grasp (5.2 cm radius) let
+// go over the bucket falls into it clear of the fingers. Before, the engine ended hand_release as
+// soon as the pads let go, the fingers stopped barely open, and the ball, still between them,
+// touched them again as the arm rose: an extra column ("the definition has 5 columns, the
+// observation 6"). A release the relations overtake now opens as far as it would have.
+TEST(OdeDropping, ABallAsWideAsTheHandFallsClearOfTheFingersAcrossTheWorkspace) {
+  std::mt19937 rng(37);
+  std::uniform_real_distribution<double> x(0.42, 0.60), y(-0.25, -0.1), bucket_x(0.42, 0.56), bucket_y(0.18, 0.28);
+  for (int trial = 0; trial < 3; ++trial) {
+    const double bx = x(rng), by = y(rng), cx = bucket_x(rng), cy = bucket_y(rng);
+    auto w = world_with_task(fmt::format("object board1 : gray_board at ({:.3f}, {:.3f})\nobject ball1 : big_ball at ({:.3f}, "
+                                         "{:.3f})\nobject bucket1 : orange_bucket at ({:.3f}, {:.3f})",
+                                         bx, by, bx, by, cx, cy),
+                             "drop(main = ball1, primary = board1, secondary = bucket1)",
+                             "class big_ball : round_fruit { shape = sphere(radius = 5.2 cm); mass = 412 g }");
+    RunSettings settings;
+    settings.engine.max_retries = 0;
+    const TaskResult r = run_task(*w, settings);
+    EXPECT_TRUE(r.success) << "ball at (" << bx << ", " << by << "), bucket at (" << cx << ", " << cy << "): " << r.reason;
+  }
+}
+
+// Shake (thesis Figure 3.23) of tall vessels unlike the library's, set down on a rimless plate.
+// Column 2's lift ends as main leaves the table; before, the ±4 cm sine shook a 15 cm bottle into
+// the table from there, and the straight, low move to the plate met its edge, so a cup set down
+// half on it fell onto the table ("the end state did not hold"). The shake now rises from where
+// the lift left it, and the hand carries main over the plate before setting it down.
+TEST(OdeShaking, TallVesselsAreShakenAndSetDownOnThePlateAcrossTheWorkspace) {
+  std::mt19937 rng(41);
+  std::uniform_real_distribution<double> x(0.45, 0.60), y(-0.2, 0.0), yaw(-90, 90), plate_x(0.36, 0.45), plate_y(0.15, 0.29);
+  for (const char* what : {"tall_cup", "tall_bottle"}) {
+    for (int trial = 0; trial < 2; ++trial) {
+      const double mx = x(rng), my = y(rng), px = plate_x(rng), py = plate_y(rng);
+      auto w = world_with_task(fmt::format("object m1 : {} at ({:.3f}, {:.3f}) yaw {:.0f} deg\nobject plate1 : plate_white at "
+                                           "({:.3f}, {:.3f})",
+                                           what, mx, my, yaw(rng), px, py),
+                               "shake(main = m1, primary = table, secondary = plate1)",
+                               "class tall_cup : cup { shape = vessel(radius = 4 cm, height = 11 cm, wall = 3 mm); mass = 168 g }\n"
+                               "class tall_bottle : bottle { shape = vessel(radius = 3.8 cm, height = 15 cm, wall = 3 mm); mass = 606 g }");
+      const TaskResult r = run_task(*w);
+      EXPECT_TRUE(r.success) << what << " at (" << mx << ", " << my << "), plate at (" << px << ", " << py << "): " << r.reason;
+    }
   }
 }
 
