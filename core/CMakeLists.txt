@@ -22,6 +22,7 @@ add_library(lam_core
   src/rel.cpp
   src/robot.cpp
   src/role.cpp
+  src/role_binding.cpp
   src/role_inference.cpp
   src/rules.cpp
   src/scene.cpp
@@ -34,7 +35,6 @@ add_library(lam_core
   src/run/fault_scheduler.cpp
   src/run/recovery_motion.cpp
   src/run/relation_monitor.cpp
-  src/run/role_binder.cpp
   src/run/trace_recorder.cpp
   src/trace.cpp
   src/units.cpp

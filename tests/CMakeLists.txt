@@ -20,6 +20,7 @@ lam_test_program(core_tests
   core/motion/force_control_test.cpp
   core/motion/periodic_test.cpp
   core/planning_test.cpp
+  core/role_binding_test.cpp
   core/plugin_registry_test.cpp
   core/primitive_test.cpp
   core/role_inference_test.cpp

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "lam/core/role_binding.hpp"
+
 namespace lam::compile {
 namespace {
 
@@ -31,20 +33,10 @@ std::vector<std::map<Role, std::string>> bind_instruction(const Instruction& ins
     if (a.has_role(Role::primary) && !roles.count(Role::primary) && lifts_main && roles.count(Role::main)) {
       if (std::string under = rest_of(roles.at(Role::main)); !under.empty()) roles[Role::primary] = under;
     }
-    // Declared the same object, either way round; supports from what their objects rest on.
-    for (int pass = 0; pass < 2; ++pass) {
-      for (const RoleDecl& d : a.roles) {
-        if (!d.same_as) continue;
-        if (roles.count(d.role) && !roles.count(*d.same_as)) roles[*d.same_as] = roles.at(d.role);
-        if (!roles.count(d.role) && roles.count(*d.same_as)) roles[d.role] = roles.at(*d.same_as);
-      }
-      for (const RoleDecl& d : a.roles) {
-        if (!is_support(d.role) || roles.count(d.role)) continue;
-        const auto supported = roles.find(*supported_by(d.role));
-        if (supported == roles.end()) continue;
-        if (std::string under = rest_of(supported->second); !under.empty()) roles[d.role] = under;
-      }
-    }
+    roles = complete_roles(a, std::move(roles), [&](const std::string& object) -> std::optional<std::string> {
+      std::string under = rest_of(object);
+      return under.empty() ? std::nullopt : std::optional<std::string>(under);
+    });
     for (const RoleDecl& d : a.roles) {
       if (d.role == Role::manipulator || is_support(d.role) || roles.count(d.role)) continue;
       throw BindingError(fmt::format("{} ({}) needs a {}: name it with {}{}", a.id, parsed.verb, role_name(d.role),

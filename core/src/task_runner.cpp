@@ -4,10 +4,10 @@
 
 #include <fmt/format.h>
 
+#include "lam/core/role_binding.hpp"
 #include "lam/core/sec_extraction.hpp"
 #include "run/action_world.hpp"
 #include "run/fault_scheduler.hpp"
-#include "run/role_binder.hpp"
 
 namespace lam {
 
@@ -56,7 +56,8 @@ TaskResult run_task(const RunInputs& in, Backend& backend, const PrimitiveFactor
     const ActionDef* action = in.ontology->find(inv.action);
     if (!action) throw std::invalid_argument(fmt::format("task {}: no action '{}'", in.task->name, inv.action));
     ActionResult& r = result.actions[i];
-    const std::map<Role, std::string> objects = run::bind_roles(*action, inv, backend.perception());
+    const std::map<Role, std::string> objects = complete_roles(
+        *action, inv.roles, [&](const std::string& object) { return backend.perception().support_of(object); });
     for (const auto& [role, object] : objects) r.bindings[std::string(role_name(role))] = object;
     r.columns = static_cast<int>(action->sec.columns());
     r.t_start = backend.time();
