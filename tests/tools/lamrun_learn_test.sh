@@ -53,6 +53,10 @@ task t in desk { learned_put(main = cucumber1, primary = table, secondary = boar
 ACT
   expect "learned_runs_${robot}_$draw" 0 '"sec_match": true' -- bash -c "'$lamrun' '$tmp/fresh$draw.act' --out '$tmp/fresh$draw' -q && cat '$tmp/fresh$draw/report.json'"
 done
+# Executed, the learned action is experience in an ADT database: the compiler takes a put's
+# parameters from it (docs/adt.md).
+expect learned_in_database 0 "^ +1 +learned_put +1\.1 +level +5 .*fresh1/adt/01_learned_put\.xml" \
+  -- "$lamrun" compile "Put the cucumber on the board" --scene "$tmp/fresh1.act" --adt-db "$tmp/fresh1" -o "$tmp/compiled.act"
 
 # Bad input: exit 2 and a sentence naming the file and what is wrong.
 # A relation that changes by itself after the last column (the board parting from the table for
