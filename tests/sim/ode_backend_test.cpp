@@ -381,6 +381,13 @@ TaskResult run_task(World& w, const RunSettings& settings = {}) {
                   settings);
 }
 
+/// Runs the world's task as the thesis measured its actions: no recoveries.
+TaskResult run_task_once(World& w) {
+  RunSettings settings;
+  settings.engine.max_retries = 0;
+  return run_task(w, settings);
+}
+
 StirRun stir(const std::string& spoon, const std::string& cup) {
   auto w = world_with_task(fmt::format("object spoon1 : {} at (0.40, -0.25) yaw 180 deg\nobject cup1 : {} at (0.55, 0.1)",
                                        spoon, cup),
@@ -626,9 +633,7 @@ TEST(OdePushing, ABoxPressedFromAboveIsDraggedToItsGoalAcrossTheWorkspace) {
     const double gx = std::clamp(bx + d * std::cos(a), 0.4, 0.62), gy = std::clamp(by + d * std::sin(a), -0.25, 0.25);
     auto w = world_with_task(fmt::format("object box1 : box at ({:.3f}, {:.3f}) yaw {:.0f} deg", bx, by, yaw(rng)),
                              fmt::format("push_by_holding(main = box1, goal = ({:.3f}, {:.3f}))", gx, gy));
-    RunSettings settings;
-    settings.engine.max_retries = 0;
-    const TaskResult r = run_task(*w, settings);
+    const TaskResult r = run_task_once(*w);
     EXPECT_TRUE(r.success) << "box at (" << bx << ", " << by << "), goal (" << gx << ", " << gy << "): " << r.reason;
   }
 }
@@ -648,9 +653,7 @@ TEST(OdeDropping, ABallAsWideAsTheHandFallsClearOfTheFingersAcrossTheWorkspace) 
                                          bx, by, bx, by, cx, cy),
                              "drop(main = ball1, primary = board1, secondary = bucket1)",
                              "class big_ball : round_fruit { shape = sphere(radius = 5.2 cm); mass = 412 g }");
-    RunSettings settings;
-    settings.engine.max_retries = 0;
-    const TaskResult r = run_task(*w, settings);
+    const TaskResult r = run_task_once(*w);
     EXPECT_TRUE(r.success) << "ball at (" << bx << ", " << by << "), bucket at (" << cx << ", " << cy << "): " << r.reason;
   }
 }
@@ -690,9 +693,7 @@ TEST(OdeStriking, APunchMeetsTheBoxWithTheKnucklesAcrossTheWorkspace) {
     const double bx = x(rng), by = y(rng);
     auto w = world_with_task(fmt::format("object m1 : {} at ({:.3f}, {:.3f}) yaw {:.0f} deg", what, bx, by, yaw(rng)),
                              "punch(main = m1)");
-    RunSettings settings;
-    settings.engine.max_retries = 0;
-    const TaskResult r = run_task(*w, settings);
+    const TaskResult r = run_task_once(*w);
     EXPECT_TRUE(r.success) << what << " at (" << bx << ", " << by << "): " << r.reason;
   }
 }
