@@ -1,0 +1,233 @@
+// The library's actions run by the engine in the ODE simulation (docs/simulation.md), each at
+// poses drawn across the workspace where the action allows: stir and unload, taking out of and
+// putting into vessels, pushing by holding, dropping, shaking and punching. Each test names the
+// failure it pinned.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+#include <fmt/format.h>
+
+#include "lam/core/task_runner.hpp"
+#include "ode_world.hpp"
+#include "standard_primitives.hpp"
+#include "standard_sensors.hpp"
+
+namespace lam {
+namespace {
+
+using sim_test::World;
+using sim_test::world_with_task;
+
+/// Runs the world's task with the library's primitives and the standard sensors.
+TaskResult run_task(World& w, const RunSettings& settings = {}) {
+  const dsl::Program& p = w.program.program;
+  const RobotDecl& robot = p.robots.at("lwr_sdh");
+  SensorSet sensors{sensors::make("grasped"), sensors::make("contact_z")};
+  sensors.grasped->configure(robot);
+  sensors.contact_z->configure(robot);
+  return run_task({&p.tasks.front(), &p.ontology, &p.classes, &p.scenes.at("s"), &robot}, w.backend,
+                  [](const std::string& name) { return std::shared_ptr<Primitive>(primitives::make(name)); }, sensors,
+                  settings);
+}
+
+/// Runs the world's task as the thesis measured its actions: no recoveries.
+TaskResult run_task_once(World& w) {
+  RunSettings settings;
+  settings.engine.max_retries = 0;
+  return run_task(w, settings);
+}
+
+// Stirring (thesis Table B.10): the library's stir, run by the engine in the simulation. A
+// spoon's head goes through a cup's opening that is wider than it and stirs; one wider than the
+// opening is held back on the rim, and the action fails for that reason.
+struct StirRun {
+  TaskResult result;
+  double deepest = -1.0;  ///< how far under the cup's rim the spoon's lowest point got (m)
+};
+
+StirRun stir(const std::string& spoon, const std::string& cup) {
+  auto w = world_with_task(fmt::format("object spoon1 : {} at (0.40, -0.25) yaw 180 deg\nobject cup1 : {} at (0.55, 0.1)",
+                                       spoon, cup),
+                           "stir(tool = spoon1, main = cup1)");
+  StirRun out;
+  RunSettings settings;
+  // Watch the spoon's lowest point against the cup's rim in the column that goes in and stirs (at
+  // each primitive and once a simulated second: the circle takes 12.6 s at one depth).
+  settings.on_progress = [&](const Progress& at) {
+    if (at.column != 3) return;
+    double rim = 0.0, bottom = 1e9;
+    for (const PerceivedObject& o : w->backend.perception().perceive()) {
+      if (o.name == "cup1") rim = o.top;
+      if (o.name == "spoon1" && o.bottom) bottom = *o.bottom;
+    }
+    out.deepest = std::max(out.deepest, rim - bottom);
+  };
+  out.result = run_task(*w, settings);
+  return out;
+}
+
+bool held_back(const TaskResult& r) {
+  for (const ActionResult& a : r.actions)
+    for (const Recovery& c : a.recoveries)
+      if (c.cause.find("was held back: spoon1 got") != std::string::npos) return true;
+  return false;
+}
+
+TEST(OdeStirring, ASpoonStirsInACupWiderThanItsHead) {
+  const StirRun r = stir("orange_spoon", "yellow_cup");  // 5.8 cm head, 8.2 cm opening
+  EXPECT_TRUE(r.result.success) << r.result.reason;
+  EXPECT_GT(r.deepest, 0.03);
+}
+
+TEST(OdeStirring, ASpoonWiderThanTheOpeningIsHeldBackOnTheRim) {
+  for (const auto& [spoon, cup] : {std::pair{"orange_spoon", "blue_cup"}, std::pair{"black_spoon", "yellow_cup"}}) {
+    const StirRun r = stir(spoon, cup);
+    EXPECT_FALSE(r.result.success) << spoon << " in " << cup;
+    EXPECT_TRUE(held_back(r.result)) << spoon << " in " << cup << ": " << r.result.reason;
+    EXPECT_LT(r.deepest, 0.01) << spoon << " in " << cup;
+  }
+}
+
+// Unloading (issue 5): the library's unload takes the paddle board by its handle, lifts it, and
+// tips it beside the bowl: the cucumber on it rolls off into the bowl.
+TEST(OdeUnloading, ATippedBoardLetsWhatLiesOnItRollIntoTheBowl) {
+  auto w = world_with_task("object board1 : cutting_board at (0.62, 0.0)\nobject cucumber1 : cucumber at (0.62, 0.0)\n"
+                           "object bowl1 : salad_bowl at (0.50, 0.35)",
+                           "unload(main = board1, load = cucumber1, secondary = bowl1)");
+  EXPECT_EQ(w->backend.support_of("cucumber1"), "board1");
+  const TaskResult r = run_task(*w);
+  EXPECT_TRUE(r.success) << r.reason;
+  EXPECT_EQ(w->backend.support_of("cucumber1"), "bowl1");
+}
+
+// Before, take_down out of the bucket failed at its first column ("relation 'main, secondary'
+// is T"), then at the grasp: the open power preshape (12.7 cm from the grasp axis) came down on
+// the bucket's rim (8.5 cm inside). The hand now narrows into the vessel and takes what is in it,
+// at poses drawn across the workspace.
+TEST(OdeContainment, TakeDownOutOfTheBucketSucceedsAcrossTheWorkspace) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> x(0.42, 0.60), y(-0.22, 0.22);
+  for (const char* what : {"blue_cup", "orange"}) {
+    for (int trial = 0; trial < 2; ++trial) {
+      const double bx = x(rng), by = y(rng);
+      const double gx = bx > 0.5 ? bx - 0.1 : bx + 0.1, gy = by > 0 ? by - 0.2 : by + 0.2;
+      auto w = world_with_task(fmt::format("object bucket1 : orange_bucket at ({:.3f}, {:.3f})\nobject m1 : {} at ({:.3f}, {:.3f})",
+                                           bx, by, what, bx, by),
+                               fmt::format("take_down(main = m1, primary = bucket1, secondary = table, goal = ({:.3f}, {:.3f}))", gx, gy));
+      const TaskResult r = run_task(*w);
+      EXPECT_TRUE(r.success) << what << " at (" << bx << ", " << by << "): " << r.reason;
+    }
+  }
+}
+
+// The hand that sets a cup down in the bucket lets go no wider than the opening: before, it
+// opened against the wall and tipped the bucket off the table ("relation 'primary, secondary'
+// became N" as it settled).
+TEST(OdeContainment, PutOnTopIntoTheBucketLetsGoInsideItAcrossTheWorkspace) {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> x(0.42, 0.60), y(-0.22, 0.22);
+  for (int trial = 0; trial < 3; ++trial) {
+    const double bx = x(rng), by = y(rng);
+    const double cx = bx > 0.5 ? bx - 0.16 : bx + 0.16, cy = by > 0 ? by - 0.12 : by + 0.12;
+    auto w = world_with_task(fmt::format("object bucket1 : orange_bucket at ({:.3f}, {:.3f})\nobject cup1 : blue_cup at ({:.3f}, {:.3f})",
+                                         bx, by, cx, cy),
+                             "put_on_top(main = cup1, primary = table, secondary = bucket1)");
+    const TaskResult r = run_task(*w);
+    EXPECT_TRUE(r.success) << "bucket at (" << bx << ", " << by << "), cup at (" << cx << ", " << cy << "): " << r.reason;
+  }
+}
+
+// Push by holding drags the 400 g box, pressed from above, to its goal (thesis Table 2.6 no. 3;
+// arm_move(goal) fails unless it ends within 2 cm). With the solver's 30 sweeps a step the box
+// crept out from under the pads and ended 8 cm short; while the hand presses it the solver now
+// sweeps until friction holds. Without recoveries, at poses and goals drawn across the workspace.
+TEST(OdePushing, ABoxPressedFromAboveIsDraggedToItsGoalAcrossTheWorkspace) {
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> x(0.42, 0.60), y(-0.2, 0.2), yaw(-20, 20), turn(-M_PI, M_PI), far(0.12, 0.2);
+  for (int trial = 0; trial < 3; ++trial) {
+    const double bx = x(rng), by = y(rng), a = turn(rng), d = far(rng);
+    const double gx = std::clamp(bx + d * std::cos(a), 0.4, 0.62), gy = std::clamp(by + d * std::sin(a), -0.25, 0.25);
+    auto w = world_with_task(fmt::format("object box1 : box at ({:.3f}, {:.3f}) yaw {:.0f} deg", bx, by, yaw(rng)),
+                             fmt::format("push_by_holding(main = box1, goal = ({:.3f}, {:.3f}))", gx, gy));
+    const TaskResult r = run_task_once(*w);
+    EXPECT_TRUE(r.success) << "box at (" << bx << ", " << by << "), goal (" << gx << ", " << gy << "): " << r.reason;
+  }
+}
+
+// Drop (thesis Tables 3.5–3.6): a ball nearly as wide as the open power grasp (5.2 cm radius) let
+// go over the bucket falls into it clear of the fingers. Before, the engine ended hand_release as
+// soon as the pads let go, the fingers stopped barely open, and the ball, still between them,
+// touched them again as the arm rose: an extra column ("the definition has 5 columns, the
+// observation 6"). A release the relations overtake now opens as far as it would have.
+TEST(OdeDropping, ABallAsWideAsTheHandFallsClearOfTheFingersAcrossTheWorkspace) {
+  std::mt19937 rng(37);
+  std::uniform_real_distribution<double> x(0.42, 0.60), y(-0.25, -0.1), bucket_x(0.42, 0.56), bucket_y(0.18, 0.28);
+  for (int trial = 0; trial < 3; ++trial) {
+    const double bx = x(rng), by = y(rng), cx = bucket_x(rng), cy = bucket_y(rng);
+    auto w = world_with_task(fmt::format("object board1 : gray_board at ({:.3f}, {:.3f})\nobject ball1 : big_ball at ({:.3f}, "
+                                         "{:.3f})\nobject bucket1 : orange_bucket at ({:.3f}, {:.3f})",
+                                         bx, by, bx, by, cx, cy),
+                             "drop(main = ball1, primary = board1, secondary = bucket1)",
+                             "class big_ball : round_fruit { shape = sphere(radius = 5.2 cm); mass = 412 g }");
+    const TaskResult r = run_task_once(*w);
+    EXPECT_TRUE(r.success) << "ball at (" << bx << ", " << by << "), bucket at (" << cx << ", " << cy << "): " << r.reason;
+  }
+}
+
+// Shake (thesis Figure 3.23) of tall vessels unlike the library's, set down on a rimless plate.
+// Column 2's lift ends as main leaves the table; before, the ±4 cm sine shook a 15 cm bottle into
+// the table from there, and the straight, low move to the plate met its edge, so a cup set down
+// half on it fell onto the table ("the end state did not hold"). The shake now rises from where
+// the lift left it, and the hand carries main over the plate before setting it down.
+TEST(OdeShaking, TallVesselsAreShakenAndSetDownOnThePlateAcrossTheWorkspace) {
+  std::mt19937 rng(41);
+  std::uniform_real_distribution<double> x(0.45, 0.60), y(-0.2, 0.0), yaw(-90, 90), plate_x(0.36, 0.45), plate_y(0.15, 0.29);
+  for (const char* what : {"tall_cup", "tall_bottle"}) {
+    for (int trial = 0; trial < 2; ++trial) {
+      const double mx = x(rng), my = y(rng), px = plate_x(rng), py = plate_y(rng);
+      auto w = world_with_task(fmt::format("object m1 : {} at ({:.3f}, {:.3f}) yaw {:.0f} deg\nobject plate1 : plate_white at "
+                                           "({:.3f}, {:.3f})",
+                                           what, mx, my, yaw(rng), px, py),
+                               "shake(main = m1, primary = table, secondary = plate1)",
+                               "class tall_cup : cup { shape = vessel(radius = 4 cm, height = 11 cm, wall = 3 mm); mass = 168 g }\n"
+                               "class tall_bottle : bottle { shape = vessel(radius = 3.8 cm, height = 15 cm, wall = 3 mm); mass = 606 g }");
+      const TaskResult r = run_task(*w);
+      EXPECT_TRUE(r.success) << what << " at (" << mx << ", " << my << "), plate at (" << px << ", " << py << "): " << r.reason;
+    }
+  }
+}
+
+// Punch (thesis Table A.1) with the fist: before, the move aimed the grasp centre, 12 cm out from
+// the palm and empty in a fist, 1 cm into the box, so the knuckles, 2.6 cm out from the palm,
+// stopped above it and the hand never touched it ("relation 'manipulator, main' is N"). A hand
+// shaped to strike now leads with its fingers (HandDriver::finger_reach). Without recoveries,
+// across the workspace.
+TEST(OdeStriking, APunchMeetsTheBoxWithTheKnucklesAcrossTheWorkspace) {
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> x(0.42, 0.60), y(-0.2, 0.2), yaw(-20, 20);
+  for (const char* what : {"box", "small_cube"}) {
+    const double bx = x(rng), by = y(rng);
+    auto w = world_with_task(fmt::format("object m1 : {} at ({:.3f}, {:.3f}) yaw {:.0f} deg", what, bx, by, yaw(rng)),
+                             "punch(main = m1)");
+    const TaskResult r = run_task_once(*w);
+    EXPECT_TRUE(r.success) << what << " at (" << bx << ", " << by << "): " << r.reason;
+  }
+}
+
+// Where the fingers cannot fit, narrowed as far as they go (the SDH-2's roots alone stand 3.8 cm
+// from the axis; a yellow cup leaves 3.6 cm around an apple), the action fails at once and says so.
+TEST(OdeContainment, AHandThatDoesNotFitIntoTheCupSaysSo) {
+  auto w = world_with_task("object cup1 : yellow_cup at (0.5, 0.1)\nobject apple1 : green_apple at (0.5, 0.1)",
+                           "take_down(main = apple1, primary = cup1, secondary = table, goal = (0.45, -0.15))");
+  const TaskResult r = run_task(*w);
+  EXPECT_FALSE(r.success);
+  EXPECT_THAT(r.reason, ::testing::HasSubstr("hand_preshape(power): the fingers do not fit into cup1 to take apple1"));
+  EXPECT_THAT(r.reason, ::testing::HasSubstr("not retried"));
+}
+
+}  // namespace
+}  // namespace lam
