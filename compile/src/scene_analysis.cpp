@@ -25,18 +25,15 @@ std::vector<std::map<Role, std::string>> bind_instruction(const Instruction& ins
   for (const ParsedAction& parsed : instruction.actions) {
     const ActionDef& a = *ontology.find(parsed.action);
     std::map<Role, std::string> roles = parsed.roles;
-    const auto rest_of = [&](const std::string& object) -> std::string {
+    const RestsOn rests_on = [&](const std::string& object) -> std::optional<std::string> {
       const auto it = facts.rests_on.find(object);
-      return it == facts.rests_on.end() ? std::string() : it->second;
+      return it == facts.rests_on.end() ? std::nullopt : std::optional<std::string>(it->second);
     };
     const bool lifts_main = a.category.empty() || a.category.front() != "with_main_support";
     if (a.has_role(Role::primary) && !roles.count(Role::primary) && lifts_main && roles.count(Role::main)) {
-      if (std::string under = rest_of(roles.at(Role::main)); !under.empty()) roles[Role::primary] = under;
+      if (std::optional<std::string> under = rests_on(roles.at(Role::main))) roles[Role::primary] = *under;
     }
-    roles = complete_roles(a, std::move(roles), [&](const std::string& object) -> std::optional<std::string> {
-      std::string under = rest_of(object);
-      return under.empty() ? std::nullopt : std::optional<std::string>(under);
-    });
+    roles = complete_roles(a, std::move(roles), rests_on);
     for (const RoleDecl& d : a.roles) {
       if (d.role == Role::manipulator || is_support(d.role) || roles.count(d.role)) continue;
       throw BindingError(fmt::format("{} ({}) needs a {}: name it with {}{}", a.id, parsed.verb, role_name(d.role),
