@@ -482,10 +482,9 @@ class HandMove : public Primitive {
   /// far as it would have, so that what it let go falls free instead of against the fingers —
   /// except inside a vessel, where they open no wider than they are.
   void stop(PrimitiveContext& ctx) override {
-    if (close_ || room_ || lead_ < 0 || qdot_[lead_] == 0.0) return ctx.hand().stop_fingers();
     std::vector<double> q = ctx.hand().positions();
-    if (static_cast<std::size_t>(lead_) >= q.size() || static_cast<std::size_t>(lead_) >= start_.size())
-      return ctx.hand().stop_fingers();
+    const bool leads = lead_ >= 0 && static_cast<std::size_t>(lead_) < q.size() && static_cast<std::size_t>(lead_) < start_.size();
+    if (close_ || room_ || !leads || qdot_[lead_] == 0.0) return ctx.hand().stop_fingers();
     const double left = release_travel(joints_[lead_].kind) - std::abs(q[lead_] - start_[lead_]);
     if (left <= 0.0) return ctx.hand().stop_fingers();
     const double scale = left / std::abs(qdot_[lead_]);

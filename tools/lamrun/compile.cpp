@@ -75,7 +75,7 @@ void print_candidates(const CompiledAction& c, const AdtDatabase& db, const Onto
       std::string from_ontology;
       for (const OntologyCandidate& o : ontology_candidates(r.desired, ontology)) {
         const bool executed = std::any_of(r.candidates.begin(), r.candidates.end(), [&](const Candidate& k) {
-          return k.example->column == o.column && same_action(db.tables()[k.example->table].table.name, o.action);
+          return k.example->column == o.column && k.example->index == o.index && same_action(db.tables()[k.example->table].table.name, o.action);
         });
         from_ontology += fmt::format("{}{}{} {}.{}", from_ontology.empty() ? "" : ", ", o.action, executed ? "*" : "",
                                      o.column, o.index);
