@@ -96,6 +96,11 @@ printf 'action w {\n  category with_main_support / main_only\n  roles manipulato
 expect check_plugin_primitive 0 "^ok:" -- "$lamrun" check --plugin-path "$test_plugins" "$tmp/wave.act"
 expect check_no_plugin  1 "no plugin provides the primitive 'test_broken'" -- "$lamrun" check "$tmp/wave.act"
 
+# Every campaign the project ships loads.
+for campaign in examples/campaigns/*.act; do
+  expect "campaign_$(basename "$campaign" .act)" 0 "^ok:.* [1-9][0-9]* campaigns$" -- "$lamrun" check "$campaign"
+done
+
 # Every benchmark example of thesis Table 2.6 runs to Success on the kinematic backend.
 for example in examples/benchmarks/*.act; do
   name=$(basename "$example" .act)
