@@ -57,6 +57,13 @@ class DmpMotion {
     duration_ = duration;
     goal_ = to;
   }
+  /// A turn in place by the whole of `turn`.
+  void start_turn(const motion::Pose& from, const Eigen::AngleAxisd& turn, double duration, ArmDriver& arm) {
+    dmp_.emplace(from, turn, duration);
+    dmp_->join(from.position, arm.velocity());
+    duration_ = duration;
+    goal_ = {from.position, Eigen::Quaterniond(turn) * from.orientation};
+  }
   PrimitiveStatus tick(ArmDriver& arm, double dt) {
     arm.command_pose(dmp_->step(dt));
     const bool settled = dmp_->time() >= duration_ && (dmp_->reached(1e-3) || dmp_->time() >= duration_ + 1.0);
@@ -270,11 +277,10 @@ class ArmRotate : public Primitive {
       axis = Eigen::AngleAxisd(axes_heading(now(ctx, along)), Eigen::Vector3d::UnitZ()) * axis;
     }
     const double angle = call.number("angle", 0.0);
-    motion::Pose goal = ctx.arm().pose();
-    goal.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(angle, axis)) * goal.orientation;
     double duration = call.number("duration", 0.0);
     if (duration <= 0.0) duration = std::max(0.8, std::abs(angle) / (M_PI / 3));  // 60°/s
-    motion_.start(ctx.arm().pose(), goal, duration, false, ctx.arm());
+    // The whole angle, the way it says: a lid is turned 200° anticlockwise, not 160° back.
+    motion_.start_turn(ctx.arm().pose(), Eigen::AngleAxisd(angle, axis), duration, ctx.arm());
     guard_.start(call);
   }
   PrimitiveStatus tick(PrimitiveContext& ctx, double dt) override {

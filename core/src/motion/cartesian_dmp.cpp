@@ -26,6 +26,15 @@ CartesianDmp::CartesianDmp(const Pose& start, const Pose& goal, double duration,
   angle_ = Dmp(0.0, delta.angle(), duration, {}, 1.0, params);
 }
 
+CartesianDmp::CartesianDmp(const Pose& start, const Eigen::AngleAxisd& turn, double duration, DmpParams params)
+    : axes_{Dmp(start.position.x(), start.position.x(), duration, {}, 1.0, params),
+            Dmp(start.position.y(), start.position.y(), duration, {}, 1.0, params),
+            Dmp(start.position.z(), start.position.z(), duration, {}, 1.0, params)},
+      angle_(0.0, turn.angle(), duration, {}, 1.0, params),
+      axis_(turn.axis().normalized()),
+      start_orientation_(start.orientation),
+      goal_(start.position) {}
+
 void CartesianDmp::join(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity) {
   for (int i = 0; i < 3; ++i) axes_[i].join(position[i], velocity[i]);
 }

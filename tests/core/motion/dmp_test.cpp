@@ -112,5 +112,21 @@ TEST(Dmp, OrientationTurnsAboutOneFixedAxisFromZeroToTheFullAngle) {
   EXPECT_LT(dmp.pose().orientation.angularDistance(q1), 2e-3);
 }
 
+// A turn given as an angle goes the whole way, past a half turn too: three quarters of a turn
+// about z passes through a half turn, though the pose it ends in is a quarter turn back.
+TEST(Dmp, ATurnOfThreeQuartersGoesTheWholeWayRound) {
+  const Pose start{Eigen::Vector3d(0.5, 0.0, 0.3), Eigen::Quaterniond::Identity()};
+  CartesianDmp dmp(start, Eigen::AngleAxisd(1.5 * M_PI, Eigen::Vector3d::UnitZ()), 2.0);
+  double widest = 0.0;
+  for (int k = 0; k < 4000; ++k) {
+    const Pose p = dmp.step(0.001);
+    widest = std::max(widest, p.orientation.angularDistance(start.orientation));
+    EXPECT_LT((p.position - start.position).norm(), 1e-9);
+  }
+  EXPECT_NEAR(widest, M_PI, 1e-2);  // it passed the half turn
+  const Eigen::Quaterniond end(Eigen::AngleAxisd(-0.5 * M_PI, Eigen::Vector3d::UnitZ()));
+  EXPECT_LT(dmp.pose().orientation.angularDistance(end), 2e-3);
+}
+
 }  // namespace
 }  // namespace lam::motion

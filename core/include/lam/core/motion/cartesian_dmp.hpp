@@ -23,6 +23,10 @@ class CartesianDmp {
                const std::array<std::vector<double>, 3>& weights = {}, double learned_distance = 0.0,
                DmpParams params = {});
 
+  /// A turn in place from `start` by `turn`, the whole of its angle (past a half turn, too: the
+  /// shortest way to the pose it ends in may be the other way round).
+  CartesianDmp(const Pose& start, const Eigen::AngleAxisd& turn, double duration, DmpParams params = {});
+
   /// Joining: continue from the current position and velocity of the movement before.
   void join(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity);
 
