@@ -81,6 +81,7 @@ void World::step_once() {
     else dJointAddHingeTorque(j, tau[k]);
   }
   drive_hand();
+  drive_threads();
   contacts.clear();
   dSpaceCollide(space, this, &near_callback);
   // An object the hand presses and drags creeps out from under the pads unless the solver sweeps
@@ -90,6 +91,8 @@ void World::step_once() {
   dWorldQuickStep(world, kStep);
   if (pressing) dWorldSetQuickStepNumIterations(world, kSolverSweeps);
   sense();
+  break_bonds();
+  turn_threads();
   cut();
   update_attachment();
   dJointGroupEmpty(contact_group);

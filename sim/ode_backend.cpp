@@ -59,6 +59,8 @@ void OdeBackend::load(const WorldSpec& spec) {
     if (count > 1.0) w.add_liquid(*o, *spec.classes, p, static_cast<int>(count));
     else w.add_object(*o, *spec.classes, p, rest);
   }
+  w.join_parts();
+  w.screw_lids_on();
   w.arm_driver = make_arm(w);
   w.hand_driver = make_hand(w);
   w.vision = make_vision(w);

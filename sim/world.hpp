@@ -8,6 +8,8 @@
 //   contacts.cpp       collisions and what they are felt as: pads, the wrist sensor, touching, support
 //   grasp.cpp          the grasp attachment that holds what two fingers press from opposite sides
 //   cutting.cpp        a held blade sawing through a cuttable object
+//   bonds.cpp          parts joined to their whole until the load on the joint breaks it
+//   threads.cpp        lids screwed onto vessels: a slide that follows the turn
 //   drivers.cpp        the arm and hand drivers the engine commands
 //   vision.cpp         what the simulated camera reports
 //   faults.cpp         the fault operations of a task (ode_backend.cpp's apply_fault)
@@ -245,6 +247,47 @@ struct World {
   void split(int index);
   std::map<std::string, int> pieces;  ///< pieces cut off each object so far
   const ClassLibrary* classes = nullptr;
+
+  // ---- bonds.cpp (break_off, pick_apart)
+  /// A part (a class with `break_force`) and one object it touched when the scene started, held
+  /// together by a fixed joint until the force or the torque about the face where they meet,
+  /// low-pass filtered, passes the part's thresholds.
+  struct Bond {
+    int part = -1, whole = -1;
+    dJointID joint = nullptr;  ///< nullptr once broken
+    dJointFeedback feedback{};
+    Eigen::Vector3d face = Eigen::Vector3d::Zero();  ///< where the part meets the whole, part frame
+    double break_force = 0.0, break_torque = 0.0;     ///< N, N m
+    double force = 0.0, torque = 0.0;                 ///< the load now, filtered
+  };
+  std::deque<Bond> bonds;  ///< only ever appended to: the joints hold pointers to their feedback
+  /// Joins every part to what it touches (not the table); throws std::invalid_argument naming a
+  /// part that touches nothing.
+  void join_parts();
+  /// Breaks the joints whose load passed their thresholds this step.
+  void break_bonds();
+
+  // ---- threads.cpp (screw, unscrew)
+  /// A lid (a class with `thread_pitch` and `thread_turns`) and, while screwed on, the vessel it
+  /// is screwed onto: a piston joint along the vessel's axis whose slide the turn drives.
+  struct Thread {
+    int lid = -1, vessel = -1;
+    dJointID joint = nullptr;  ///< nullptr: not on a thread
+    double pitch = 0.0, turns = 0.0;  ///< m a turn; turns from seated to free
+    double turned = 0.0;       ///< rad turned out from seated
+    double seat = 0.0;         ///< the piston's position when seated
+  };
+  std::vector<Thread> threads;
+  /// Lids resting centred on a vessel's rim when the scene starts are screwed on tight; throws
+  /// std::invalid_argument naming a lid whose thread is half declared.
+  void screw_lids_on();
+  /// Sets the threads' motors for this step: the slide follows the turn, the turn has friction.
+  void drive_threads();
+  /// After the step: how far each lid has turned; frees a lid turned out, catches a free one
+  /// turned the tightening way on a rim.
+  void turn_threads();
+  bool catches_thread(const Thread& t, int vessel) const;
+  void engage_thread(Thread& t, int vessel, double turned);
 
   // ---- drivers.cpp, vision.cpp
   std::unique_ptr<ArmDriver> arm_driver;

@@ -126,7 +126,7 @@ lam_test_program(robot_tests robots/urdf_test.cpp)
 target_include_directories(robot_tests PRIVATE ${urdfdom_INCLUDE_DIRS} ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(robot_tests PRIVATE ${urdfdom_LIBRARIES} ${orocos_kdl_LIBRARIES})
 
-lam_test_program(sim_tests sim/ode_backend_test.cpp sim/ode_actions_test.cpp sim/panda_test.cpp)
+lam_test_program(sim_tests sim/ode_backend_test.cpp sim/ode_actions_test.cpp sim/ode_mechanisms_test.cpp sim/panda_test.cpp)
 target_link_libraries(sim_tests PRIVATE lam_ode lam_primitives lam_sensors)
 target_compile_definitions(sim_tests PRIVATE LAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -53,6 +53,16 @@ std::span<const ParamSpec> object_property_specs() {
     p.push_back(spec("color", K::text, D::none, "colour for plots, e.g. \"red\" or \"#c0392b\""));
     p.push_back(spec("cut_resistance", K::quantity, D::stiffness,
                      "the blade force needed per metre of thickness under the blade; absent: not cuttable"));
+    p.push_back(spec("break_force", K::quantity, D::force,
+                     "a part: joined to what it touches when the scene starts (not the table) until the force "
+                     "on the joint passes this (break_off, pick_apart); absent: a free object"));
+    p.push_back(spec("break_torque", K::quantity, D::torque,
+                     "a part: the torque about the face it is joined at that breaks it; absent: break_force "
+                     "times the distance from the part's centre to that face"));
+    p.push_back(spec("thread_pitch", K::quantity, D::length,
+                     "a lid: how far one turn screws it on (with thread_turns); a lid centred on a vessel's rim "
+                     "when the scene starts is screwed on"));
+    p.push_back(spec("thread_turns", K::quantity, D::none, "a lid: the turns from screwed on tight to free"));
     p.push_back(spec("capacity", K::quantity, D::mass, "the load a container or board can carry"));
     p.push_back(spec("frame", K::call, D::none,
                      "a frame of the object that primitives may aim at: NAME(at = (x, y, z)), in its own "

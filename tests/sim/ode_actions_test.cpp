@@ -229,5 +229,53 @@ TEST(OdeContainment, AHandThatDoesNotFitIntoTheCupSaysSo) {
   EXPECT_THAT(r.reason, ::testing::HasSubstr("not retried"));
 }
 
+// Screw and unscrew on a thread (thread_pitch, thread_turns; docs/simulation.md, "Threads"): the
+// lid comes off the jar only once it is turned out, and a lid screwed on holds the jar when it is
+// lifted, across the workspace.
+TEST(OdeThreads, ALidIsUnscrewedFromAJarAndScrewedOnAgainAcrossTheWorkspace) {
+  std::mt19937 rng(51);
+  std::uniform_real_distribution<double> x(0.45, 0.60), y(-0.2, 0.2), lid_x(0.38, 0.45), lid_y(-0.3, -0.2);
+  for (int trial = 0; trial < 2; ++trial) {
+    const double jx = x(rng), jy = y(rng), lx = lid_x(rng), ly = lid_y(rng);
+    auto off = world_with_task(fmt::format("object jar1 : jar at ({0:.3f}, {1:.3f})\nobject lid1 : jar_lid at ({0:.3f}, {1:.3f})", jx, jy),
+                               "unscrew(main = lid1, primary = jar1, secondary = table)");
+    const TaskResult unscrewed = run_task(*off);
+    EXPECT_TRUE(unscrewed.success) << "unscrew, jar at (" << jx << ", " << jy << "): " << unscrewed.reason;
+    EXPECT_EQ(off->backend.support_of("jar1"), "table");
+    auto on = world_with_task(fmt::format("object lid1 : jar_lid at ({:.3f}, {:.3f})\nobject jar1 : jar at ({:.3f}, {:.3f})", lx, ly, jx, jy),
+                              "screw(main = lid1, primary = table, secondary = jar1)");
+    const TaskResult screwed = run_task(*on);
+    EXPECT_TRUE(screwed.success) << "screw, jar at (" << jx << ", " << jy << "): " << screwed.reason;
+    const double jar_at = on->backend.object_pose("jar1")->position.z();
+    sim_test::grasp_and_lift(*on, "lid1", "precision", 0.10, 0.2);
+    EXPECT_GT(on->backend.object_pose("jar1")->position.z() - jar_at, 0.08) << "screwed on, the jar comes with its lid";
+  }
+}
+
+// Break off (docs/simulation.md, "Breaking off"): a part glued on a box is twisted off and laid on
+// the plate across the workspace; one too strong for the bend and the pull stays on its box, and
+// the action fails for that reason.
+TEST(OdeBonds, APartIsBrokenOffAndLaidOnThePlateAcrossTheWorkspace) {
+  std::mt19937 rng(61);
+  std::uniform_real_distribution<double> x(0.45, 0.60), y(-0.05, 0.2), yaw(-30, 30);
+  for (int trial = 0; trial < 3; ++trial) {
+    const double bx = x(rng), by = y(rng);
+    const bool strong = trial == 2;
+    auto w = world_with_task(fmt::format("object box1 : box at ({0:.3f}, {1:.3f}) yaw {2:.0f} deg\n"
+                                         "object part1 : glued_cube at ({0:.3f}, {1:.3f}) yaw {2:.0f} deg {3}\n"
+                                         "object plate1 : plate_white at (0.42, -0.25)",
+                                         bx, by, yaw(rng), strong ? "{ break_force = 60 N; break_torque = 5 Nm }" : ""),
+                             "break_off(main = part1, primary = box1, secondary = plate1)");
+    const TaskResult r = run_task(*w);
+    if (strong) {
+      EXPECT_FALSE(r.success) << "a part that holds at 60 N";
+      EXPECT_NE(w->backend.support_of("part1"), "plate1");
+    } else {
+      EXPECT_TRUE(r.success) << "box at (" << bx << ", " << by << "): " << r.reason;
+      EXPECT_EQ(w->backend.support_of("part1"), "plate1");
+    }
+  }
+}
+
 }  // namespace
 }  // namespace lam

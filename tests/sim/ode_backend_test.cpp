@@ -21,6 +21,9 @@
 namespace lam {
 namespace {
 
+using sim_test::GraspResult;
+using sim_test::grasp_and_lift;
+using sim_test::move_to;
 using sim_test::World;
 using sim_test::run;
 using sim_test::world;
@@ -36,19 +39,6 @@ TEST(OdeArm, HoldsItsPoseUnderGravityForTenSeconds) {
   const motion::Pose now = w->backend.arm().pose();
   EXPECT_LT((now.position - start.position).norm(), 0.005);
   EXPECT_LT(angle_between(now.orientation, start.orientation), 2 * kDeg);
-}
-
-/// Moves the set point from the current pose to `goal` along a minimum-jerk path, then waits.
-void move_to(sim::OdeBackend& b, const motion::Pose& goal, double duration, double settle) {
-  const motion::Pose from = b.arm().pose();
-  const int n = static_cast<int>(duration / sim::OdeBackend::kStep);
-  for (int k = 1; k <= n; ++k) {
-    const double s = static_cast<double>(k) / n;
-    const double u = s * s * s * (10 - 15 * s + 6 * s * s);
-    b.arm().command_pose({from.position + u * (goal.position - from.position), from.orientation.slerp(u, goal.orientation)});
-    b.step(sim::OdeBackend::kStep);
-  }
-  run(b, settle);
 }
 
 TEST(OdeArm, ReachesTwentyRandomGoalsWithinFiveMillimetresAndTwoDegrees) {
@@ -89,57 +79,6 @@ TEST(OdeArm, ARobotPlacedByTheSceneStartsAndMovesInTheWorld) {
     move_to(w->backend, goal, 2.0, 1.5);
     EXPECT_LT((w->backend.arm().pose().position - goal.position).norm(), 0.005) << "goal " << goal.position.transpose();
   }
-}
-
-/// Preshapes the hand, brings the grasp centre onto the object from above, closes the hand by
-/// velocity until it holds (or 5 s pass), and lifts by `lift`.
-struct GraspResult {
-  bool grasped = false;
-  double lifted = 0.0;  ///< how far the object rose
-  double slipped = 0.0; ///< how far it moved in the hand while held
-  bool held_at_end = false;
-  std::vector<double> tactile;
-};
-GraspResult grasp_and_lift(World& w, const std::string& object, const std::string& preshape, double lift, double hold) {
-  sim::OdeBackend& b = w.backend;
-  const std::vector<double> q = w.program.program.robots.at("lwr_sdh").preshape(preshape);
-  b.hand().command_positions(q, 1.0);
-  run(b, 1.5);
-  const motion::Pose start = *b.object_pose(object);
-  // Where the hand takes it: its middle, or the middle of its handle (a spoon's, a board's).
-  Eigen::Vector3d take = start.position;
-  for (const PerceivedObject& o : b.perception().perceive())
-    if (o.name == object && o.handle) take = *o.handle;
-  motion::Pose above = b.arm().pose();
-  above.position = take + Eigen::Vector3d(0, 0, 0.10);
-  move_to(b, above, 2.0, 0.5);
-  motion::Pose at = above;
-  at.position = take;
-  // As arm_move does: a preshape with a height keeps the grasp centre that far above the bottom.
-  if (const auto height = w.program.program.robots.at("lwr_sdh").preshape_height(preshape)) {
-    double bottom = start.position.z();
-    for (const PerceivedObject& o : b.perception().perceive())
-      if (o.name == object) bottom = o.position.z() - (o.top - o.position.z());
-    at.position.z() = std::max(at.position.z(), bottom + *height);
-  }
-  move_to(b, at, 2.0, 0.5);
-  std::vector<double> close = w.program.program.robots.at("lwr_sdh").closing(preshape, 7);
-  for (double& v : close) v *= 0.5;
-  b.hand().command_velocities(close, HandDriver::Motion::closing);
-  for (int k = 0; k < 5000 && b.attached().empty(); ++k) b.step(sim::OdeBackend::kStep);
-  b.hand().stop_fingers();
-  GraspResult r;
-  r.grasped = b.attached() == object;
-  r.tactile = b.hand().tactile();
-  motion::Pose up = at;
-  up.position.z() += lift;
-  move_to(b, up, 2.0, 0.5);
-  r.lifted = b.object_pose(object)->position.z() - start.position.z();
-  const Eigen::Vector3d in_hand = b.object_pose(object)->position - b.arm().pose().position;
-  run(b, hold);
-  r.slipped = (b.object_pose(object)->position - b.arm().pose().position - in_hand).norm();
-  r.held_at_end = b.attached() == object;
-  return r;
 }
 
 TEST(OdeHand, GraspsAnAppleAndLiftsIt) {
