@@ -277,5 +277,27 @@ TEST(OdeBonds, APartIsBrokenOffAndLaidOnThePlateAcrossTheWorkspace) {
   }
 }
 
+// Pick apart (docs/simulation.md, "Breaking off"): the slow pull breaks a cube lightly glued on a
+// box (2 N, less than the box weighs) and sets it on the table; glued at 60 N and 5 N m, the box
+// comes along and the action fails.
+TEST(OdeBonds, APartLightlyGluedIsPickedApartAcrossTheWorkspace) {
+  std::mt19937 rng(71);
+  std::uniform_real_distribution<double> x(0.45, 0.60), y(-0.15, 0.2), yaw(-30, 30);
+  for (const double glue : {2.0, 2.0, 60.0}) {
+    const double bx = x(rng), by = y(rng);
+    auto w = world_with_task(fmt::format("object box1 : box at ({0:.3f}, {1:.3f}) yaw {2:.0f} deg\n"
+                                         "object part1 : glued_cube at ({0:.3f}, {1:.3f}) yaw {2:.0f} deg {{ break_force = {3} N; break_torque = {4} Nm }}",
+                                         bx, by, yaw(rng), glue, glue / 12),
+                             "pick_apart(main = part1, primary = box1, secondary = table)");
+    const TaskResult r = run_task(*w);
+    if (glue > 3.92) {
+      EXPECT_FALSE(r.success) << "glued at " << glue << " N, box at (" << bx << ", " << by << ")";
+    } else {
+      EXPECT_TRUE(r.success) << "box at (" << bx << ", " << by << "): " << r.reason;
+      EXPECT_EQ(w->backend.support_of("part1"), "table");
+    }
+  }
+}
+
 }  // namespace
 }  // namespace lam
