@@ -22,7 +22,8 @@ constexpr double kThreadTrack = 0.02;     // s in which the slide catches up wit
 constexpr double kCatchOffset = 0.004;    // m a free lid's axis may be off the vessel's for the thread to catch
 constexpr double kCatchTilt = 0.17;       // rad (10°) between the two axes
 constexpr double kCatchGap = 0.005;       // m between the lid's bottom and the rim
-constexpr double kBite = 0.35;            // rad (20°) from the thread's start before it holds fully
+constexpr double kStart = 0.17;           // rad (10°): the thread's start, where a lid only sits on it
+constexpr double kBite = 0.35;            // rad (20°) beyond the start before it holds fully
 constexpr double kLiftOff = 0.002;        // m a lid not yet bitten rises off the thread's start to come free
 
 Eigen::Vector3d axis_of(dBodyID b) { return body_pose(b).linear().col(2); }
@@ -90,9 +91,9 @@ void World::drive_threads() {
     const double p = t.seat + t.pitch * t.turned / (2 * M_PI);
     const double rate = turn_rate(objects[t.lid].body, objects[t.vessel].body);
     const double below = p - dJointGetPistonPosition(t.joint);  // pressed down the thread
-    // The slide follows the turn. Pressed down, the thread bears it in full; pulled up, at its
-    // start it barely holds (a lid set on a jar lifts off again), and fully 20° in.
-    const double bitten = std::clamp((2 * M_PI * t.turns - t.turned) / kBite, 0.02, 1.0);
+    // The slide follows the turn. Pressed down, the thread bears it in full; pulled up, within its
+    // first 10° it barely holds (a lid set on a jar lifts off again), and fully 20° further in.
+    const double bitten = std::clamp((2 * M_PI * t.turns - t.turned - kStart) / kBite, 0.02, 1.0);
     dJointSetPistonParam(t.joint, dParamVel, t.pitch / (2 * M_PI) * rate + below / kThreadTrack);
     dJointSetPistonParam(t.joint, dParamFMax, below > 0.0 ? kThreadForce : kThreadForce * bitten);
     dJointSetPistonParam(t.joint, dParamVel2, 0.0);
@@ -115,7 +116,7 @@ void World::turn_threads() {
       const double top = 2 * M_PI * t.turns;
       t.turned = std::clamp(t.turned + turn_rate(lid.body, objects[t.vessel].body) * kStep, 0.0, top);
       const double risen = dJointGetPistonPosition(t.joint) - (t.seat + t.pitch * t.turned / (2 * M_PI));
-      if (top - t.turned < kBite && risen > kLiftOff) {
+      if (top - t.turned < kStart && risen > kLiftOff) {
         dJointDestroy(t.joint);
         t.joint = nullptr;
         t.vessel = -1;

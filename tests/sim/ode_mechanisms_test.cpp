@@ -83,11 +83,11 @@ Turned turn_and_lift(double angle) {
   return {height(b, "jar") - jar_at, height(b, "lid") - lid_at};
 }
 
-// Half a turn anticlockwise frees the jar's lid: a quarter turn does not, and lifting the lid then
-// lifts the jar; turned the other way (tighter) it stays screwed on.
+// A quarter turn anticlockwise frees the jar's lid (its thread_turns): 50° does not, and lifting
+// the lid then lifts the jar; turned the other way (tighter) it stays screwed on.
 TEST(OdeThreads, ALidComesOffAfterItsTurnsAndNotBefore) {
-  const Turned quarter = turn_and_lift(90 * kDeg);
-  EXPECT_GT(quarter.jar_rose, 0.08) << "a quarter turn: still screwed on, the jar comes along";
+  const Turned part = turn_and_lift(50 * kDeg);
+  EXPECT_GT(part.jar_rose, 0.08) << "turned 50°: still screwed on, the jar comes along";
   const Turned tighter = turn_and_lift(-90 * kDeg);
   EXPECT_GT(tighter.jar_rose, 0.08) << "turned tighter: still on";
   const Turned out = turn_and_lift(200 * kDeg);
