@@ -195,6 +195,25 @@ void BM_SaladSceneWithDressing_MuJoCo(benchmark::State& state) {
 }
 BENCHMARK(BM_SaladSceneWithDressing_MuJoCo)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
+// The same with a jar screwed shut (a lid on a thread) and a cube glued on a box (a part on its
+// joint), and for comparison with the lid and the cube lying beside them on the table: what the
+// two mechanisms add to a step (docs/simulation.md, "Breaking off", "Threads").
+void BM_SaladSceneWithLidAndPart(benchmark::State& state) {
+  auto w = world(std::string(kSaladObjects) +
+                 "object jar1 : jar at (0.30, 0.45)\nobject lid1 : jar_lid at (0.30, 0.45)\n"
+                 "object box1 : box at (0.75, 0.30)\nobject part1 : glued_cube at (0.75, 0.30)");
+  simulate(state, *w);
+}
+BENCHMARK(BM_SaladSceneWithLidAndPart)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+void BM_SaladSceneWithLidAndPartApart(benchmark::State& state) {
+  auto w = world(std::string(kSaladObjects) +
+                 "object jar1 : jar at (0.30, 0.45)\nobject lid1 : jar_lid at (0.20, 0.45)\n"
+                 "object box1 : box at (0.75, 0.30)\nobject part1 : small_cube at (0.75, 0.45)");
+  simulate(state, *w);
+}
+BENCHMARK(BM_SaladSceneWithLidAndPartApart)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
 /// The console's report, then ODE's steps/s over MuJoCo's for each scene run in both.
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
