@@ -92,8 +92,8 @@ void World::drive_threads() {
     const double rate = turn_rate(objects[t.lid].body, objects[t.vessel].body);
     const double below = p - dJointGetPistonPosition(t.joint);  // pressed down the thread
     // The slide follows the turn. Pressed down, the thread bears it in full; pulled up, within its
-    // first 10° it barely holds (a lid set on a jar lifts off again), and fully 20° further in.
-    const double bitten = std::clamp((2 * M_PI * t.turns - t.turned - kStart) / kBite, 0.02, 1.0);
+    // first 10° it does not hold (a lid set on a jar lifts off again), and fully 20° further in.
+    const double bitten = std::clamp((2 * M_PI * t.turns - t.turned - kStart) / kBite, 0.0, 1.0);
     dJointSetPistonParam(t.joint, dParamVel, t.pitch / (2 * M_PI) * rate + below / kThreadTrack);
     dJointSetPistonParam(t.joint, dParamFMax, below > 0.0 ? kThreadForce : kThreadForce * bitten);
     dJointSetPistonParam(t.joint, dParamVel2, 0.0);

@@ -250,6 +250,16 @@ TEST(OdeThreads, ALidIsUnscrewedFromAJarAndScrewedOnAgainAcrossTheWorkspace) {
     sim_test::grasp_and_lift(*on, "lid1", "precision", 0.10, 0.2);
     EXPECT_GT(on->backend.object_pose("jar1")->position.z() - jar_at, 0.08) << "screwed on, the jar comes with its lid";
   }
+  // The same thread on a bottle's cap and a mug's lid (7.4 and 8.4 cm across).
+  for (const auto& [vessel, lid] : {std::pair{"capped_bottle", "bottle_cap"}, std::pair{"travel_mug", "mug_lid"}}) {
+    const double vx = x(rng), vy = y(rng);
+    auto off = world_with_task(fmt::format("object v1 : {0} at ({2:.3f}, {3:.3f})\nobject lid1 : {1} at ({2:.3f}, {3:.3f})",
+                                           vessel, lid, vx, vy),
+                               "unscrew(main = lid1, primary = v1, secondary = table)");
+    const TaskResult unscrewed = run_task(*off);
+    EXPECT_TRUE(unscrewed.success) << lid << " off " << vessel << " at (" << vx << ", " << vy << "): " << unscrewed.reason;
+    EXPECT_EQ(off->backend.support_of("v1"), "table");
+  }
 }
 
 // Break off (docs/simulation.md, "Breaking off"): a part glued on a box is twisted off and laid on
