@@ -24,13 +24,13 @@ void World::join_parts() {
     Object& part = objects[i];
     const Value* force = object_property(part.spec, *classes, "break_force");
     if (!force || !force->quantity()) continue;
-    if (!part.body || part.liquid >= 0 || !part.particles.empty())
+    if (!part.solid())
       throw std::invalid_argument(fmt::format("object {}: break_force needs a solid object, not a liquid", part.name));
     const Value* torque = object_property(part.spec, *classes, "break_torque");
     std::size_t joined = 0;
     for (std::size_t j = 0; j < objects.size(); ++j) {
       const Object& whole = objects[j];
-      if (j == i || !whole.body || whole.removed || whole.liquid >= 0 || !whole.particles.empty()) continue;
+      if (j == i || !whole.solid() || whole.removed) continue;
       if (distance(static_cast<int>(i), static_cast<int>(j)) > kJoinGap) continue;
       ++joined;
       // Two parts against each other are joined once, with the first one's thresholds.
@@ -73,9 +73,9 @@ void World::break_bonds() {
   for (Bond& b : bonds) {
     if (!b.joint) continue;
     const Object& part = objects[b.part];
-    // The load on the part, and its torque about the face it is joined at.
     bool broke = part.removed || objects[b.whole].removed;  // cut, or taken away by a fault
     if (!broke) {
+      // The load on the part, and its torque about the face it is joined at.
       const Eigen::Isometry3d pose = body_pose(part.body);
       const Eigen::Vector3d f = vec(b.feedback.f1);
       const Eigen::Vector3d lever = pose.translation() - pose * b.face;

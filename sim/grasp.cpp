@@ -46,7 +46,7 @@ void World::update_attachment() {
     dir += on_pad;
   }
   for (const auto& [object, f] : per_object) {
-    if (!objects[object].body || objects[object].liquid >= 0) continue;  // a grip holds solids only
+    if (!objects[object].solid()) continue;  // a grip holds solids only
     // Opposing across the palm: the pushes' components square to the palm axis point apart.
     const Eigen::Vector3d palm_axis = tcp.orientation * Eigen::Vector3d::UnitZ();
     auto across = [&](const Eigen::Vector3d& v) { return Eigen::Vector3d(v - v.dot(palm_axis) * palm_axis).normalized(); };

@@ -59,6 +59,15 @@ void World::engage_thread(Thread& t, int vessel, double turned) {
   t.seat = dJointGetPistonPosition(t.joint) - t.pitch * turned / (2 * M_PI);
 }
 
+bool World::sit_on_thread(Thread& t, double turned) {
+  for (std::size_t v = 0; v < objects.size(); ++v) {
+    if (static_cast<int>(v) == t.lid || !catches_thread(t, static_cast<int>(v))) continue;
+    engage_thread(t, static_cast<int>(v), turned);
+    return true;
+  }
+  return false;
+}
+
 void World::screw_lids_on() {
   for (std::size_t i = 0; i < objects.size(); ++i) {
     const Object& lid = objects[i];
@@ -67,7 +76,7 @@ void World::screw_lids_on() {
     if (!pitch && !turns) continue;
     if (!pitch || !pitch->quantity() || !turns || !turns->quantity())
       throw std::invalid_argument(fmt::format("object {}: a thread needs both thread_pitch and thread_turns", lid.name));
-    if (!lid.body || lid.liquid >= 0 || !lid.particles.empty())
+    if (!lid.solid())
       throw std::invalid_argument(fmt::format("object {}: a thread needs a solid object, not a liquid", lid.name));
     if (pitch->quantity()->value <= 0.0 || turns->quantity()->value <= 0.0)
       throw std::invalid_argument(fmt::format("object {}: thread_pitch and thread_turns must be above 0", lid.name));
@@ -76,24 +85,18 @@ void World::screw_lids_on() {
     t.pitch = pitch->quantity()->value;
     t.turns = turns->quantity()->value;
     threads.push_back(t);
-    // A lid that starts on a vessel's rim, centred, is screwed on tight.
-    for (std::size_t v = 0; v < objects.size(); ++v)
-      if (v != i && catches_thread(threads.back(), static_cast<int>(v))) {
-        engage_thread(threads.back(), static_cast<int>(v), 0.0);
-        break;
-      }
+    sit_on_thread(threads.back(), 0.0);  // a lid that starts centred on a vessel's rim is screwed on tight
   }
 }
 
 void World::drive_threads() {
   for (Thread& t : threads) {
     if (!t.joint) continue;
-    const double p = t.seat + t.pitch * t.turned / (2 * M_PI);
     const double rate = turn_rate(objects[t.lid].body, objects[t.vessel].body);
-    const double below = p - dJointGetPistonPosition(t.joint);  // pressed down the thread
+    const double below = t.height() - dJointGetPistonPosition(t.joint);  // pressed down the thread
     // The slide follows the turn. Pressed down, the thread bears it in full; pulled up, within its
     // first 10° it does not hold (a lid set on a jar lifts off again), and fully 20° further in.
-    const double bitten = std::clamp((2 * M_PI * t.turns - t.turned - kStart) / kBite, 0.0, 1.0);
+    const double bitten = std::clamp((t.free_at() - t.turned - kStart) / kBite, 0.0, 1.0);
     dJointSetPistonParam(t.joint, dParamVel, t.pitch / (2 * M_PI) * rate + below / kThreadTrack);
     dJointSetPistonParam(t.joint, dParamFMax, below > 0.0 ? kThreadForce : kThreadForce * bitten);
     dJointSetPistonParam(t.joint, dParamVel2, 0.0);
@@ -113,22 +116,16 @@ void World::turn_threads() {
       // Turning the loosening way (anticlockwise about the vessel's axis, a right-hand thread)
       // raises it; seated, it goes no further in; turned out to the thread's start, it sits there
       // turning until it is lifted off.
-      const double top = 2 * M_PI * t.turns;
-      t.turned = std::clamp(t.turned + turn_rate(lid.body, objects[t.vessel].body) * kStep, 0.0, top);
-      const double risen = dJointGetPistonPosition(t.joint) - (t.seat + t.pitch * t.turned / (2 * M_PI));
-      if (top - t.turned < kStart && risen > kLiftOff) {
+      t.turned = std::clamp(t.turned + turn_rate(lid.body, objects[t.vessel].body) * kStep, 0.0, t.free_at());
+      const double risen = dJointGetPistonPosition(t.joint) - t.height();
+      if (t.free_at() - t.turned < kStart && risen > kLiftOff) {
         dJointDestroy(t.joint);
         t.joint = nullptr;
         t.vessel = -1;
       }
       continue;
     }
-    // A free lid set on a rim sits on the start of the vessel's thread.
-    for (std::size_t v = 0; v < objects.size(); ++v) {
-      if (static_cast<int>(v) == t.lid || !catches_thread(t, static_cast<int>(v))) continue;
-      engage_thread(t, static_cast<int>(v), 2 * M_PI * t.turns);
-      break;
-    }
+    sit_on_thread(t, t.free_at());  // a free lid set on a rim sits on the start of the vessel's thread
   }
 }
 

@@ -15,6 +15,7 @@
 //   faults.cpp         the fault operations of a task (ode_backend.cpp's apply_fault)
 //   view.cpp           the bodies and shapes a replay draws (ode_backend.cpp's view_poses, view_body)
 
+#include <cmath>
 #include <deque>
 #include <map>
 #include <memory>
@@ -97,6 +98,8 @@ struct World {
     std::optional<Eigen::Vector3d> handle;  ///< a handle's middle, body frame
     std::vector<int> particles;  ///< for a liquid: its particles
     int liquid = -1;             ///< for a particle: its liquid
+    /// A body of its own that is not a liquid's particle: what grips, joints and threads hold.
+    bool solid() const { return body && liquid < 0; }
   };
   struct Group {  ///< links joined by fixed joints: one ODE body
     dBodyID body = nullptr;
@@ -276,6 +279,10 @@ struct World {
     double pitch = 0.0, turns = 0.0;  ///< m a turn; turns from seated to free
     double turned = 0.0;       ///< rad turned out from seated
     double seat = 0.0;         ///< the piston's position when seated
+    /// How far it turns from seated to free, rad.
+    double free_at() const { return 2 * M_PI * turns; }
+    /// The piston's position the thread puts it at, turned as it is.
+    double height() const { return seat + pitch * turned / (2 * M_PI); }
   };
   std::vector<Thread> threads;
   /// Lids resting centred on a vessel's rim when the scene starts are screwed on tight; throws
@@ -283,10 +290,13 @@ struct World {
   void screw_lids_on();
   /// Sets the threads' motors for this step: the slide follows the turn, the turn has friction.
   void drive_threads();
-  /// After the step: how far each lid has turned; frees a lid turned out, catches a free one
-  /// turned the tightening way on a rim.
+  /// After the step: how far each lid has turned; frees a lid turned out and lifted, and sets a
+  /// free one that sits centred on a rim on that vessel's thread's start.
   void turn_threads();
   bool catches_thread(const Thread& t, int vessel) const;
+  /// Puts the lid on the thread of the vessel it sits centred on, turned out by `turned`;
+  /// whether there was one.
+  bool sit_on_thread(Thread& t, double turned);
   void engage_thread(Thread& t, int vessel, double turned);
 
   // ---- drivers.cpp, vision.cpp
