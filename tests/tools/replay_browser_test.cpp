@@ -267,7 +267,13 @@ TEST_F(ReplayInBrowser, LiveViewStreamsTheRunToThePage) {
   ASSERT_TRUE(ended && !url.empty()) << "the live server did not run the task";
   const std::vector<Row> rows = trace(out);
   const double t = rows.at(rows.size() / 2).t + 0.005;  // between two samples
-  const nlohmann::json s = state(dom(url, t));
+  // Headless Chromium dumps the page when its virtual time runs out, not when the stream does;
+  // on a loaded machine that was once 11 samples before the end. Such a dump is taken again.
+  nlohmann::json s = state(dom(url, t));
+  for (int tries = 1; tries < 3 && s.is_object() && s["done"] != true; ++tries) {
+    std::cerr << "the page was dumped at " << s["samples"] << " of " << rows.size() << " samples; once more\n";
+    s = state(dom(url, t));
+  }
   shell("kill -INT " + pid);
   ::pclose(server);
   ASSERT_TRUE(s.is_object()) << "the live page published no state";

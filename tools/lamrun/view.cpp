@@ -113,14 +113,19 @@ class LiveStream {
     changed_.notify_all();
   }
   /// Writes the events from `next` on; false when the stream has ended and all were written.
+  /// What is pending goes out in one write, outside the lock: a page that opens late gets the
+  /// backlog at once, and a slow page never holds up the run's push().
   bool write_from(std::size_t& next, httplib::DataSink& sink) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    changed_.wait_for(lock, std::chrono::milliseconds(200), [&] { return next < events_.size() || g_view_stop; });
-    while (next < events_.size()) {
-      const std::string& e = events_[next++];
-      if (!sink.write(e.data(), e.size())) return false;
+    std::string pending;
+    bool more = true;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      changed_.wait_for(lock, std::chrono::milliseconds(200), [&] { return next < events_.size() || g_view_stop; });
+      for (; next < events_.size(); ++next) pending += events_[next];
+      more = !(ended_ || g_view_stop);
     }
-    return !(ended_ || g_view_stop);
+    if (!pending.empty() && !sink.write(pending.data(), pending.size())) return false;
+    return more;
   }
   void set_page(std::string page) {
     {
