@@ -57,7 +57,9 @@ ResolvedGoal resolve_goal(const GoalRequest& r) {
   } else if (onto) {
     point.z() = top + held_above;
   }
-  if (r.over) point = {r.over->position.x(), r.over->position.y(), top};
+  // Over another object at the target's top: what the hand holds still goes there by the point
+  // asked for (its bottom onto a `top`).
+  if (r.over) point = {r.over->position.x(), r.over->position.y(), top + held_above};
   Eigen::Vector3d offset = r.offset;
   if (frame && r.own_axes) offset = frame->direction(offset);
   // away_from / toward: the offset's x axis along the line between the two objects.

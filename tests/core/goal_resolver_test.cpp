@@ -137,6 +137,13 @@ TEST(GoalResolver, OverAndAwayFromPlaceTheGoalByTwoObjects) {
   r.over = box_at("apple1", {0.4, 0.2, 0.04}, 0.04);  // x, y from it, z from box1's top
   r.offset = {0.0, 0.0, 0.15};
   EXPECT_TRUE(resolve_goal(r).pose.position.isApprox(Eigen::Vector3d(0.4, 0.2, 0.25), kEps));
+  // Over another object onto the target's top, what the hand holds goes there by its bottom, as
+  // without `over`: a cup held 3 cm below the hand, its centre 4 cm over its bottom.
+  PerceivedObject cup = box_at("cup1", r.hand.position - Eigen::Vector3d(0, 0, 0.03), 0.04);
+  r.in_hand = PrimitiveContext::Held{Role::main, cup, r.hand.orientation};
+  r.from = "top";
+  r.offset = {0.0, 0.0, -0.01};
+  EXPECT_TRUE(resolve_goal(r).pose.position.isApprox(Eigen::Vector3d(0.4, 0.2, 0.10 - 0.01 + 0.04 + 0.03), kEps));
   GoalRequest push = at_object(box_at("apple1", {0.5, 0.1, 0.04}, 0.04));
   push.away_from = box_at("box1", {0.5, 0.0, 0.05}, 0.05);  // x from box1 to the apple: +y
   push.offset = {0.1, 0.0, 0.0};
