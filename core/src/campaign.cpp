@@ -107,6 +107,9 @@ Trial draw_trial(const Campaign& campaign, std::size_t case_index, int trial, co
         const double a = yaw[t] + (axis == 1 ? M_PI / 2 : 0.0);
         at[k] = {at[t].first + d * std::cos(a), at[t].second + d * std::sin(a)};
         yaw[k] = yaw[t];
+        // It stands in the region too: the region is where the case's objects are.
+        ok = at[k].first >= campaign.x_min && at[k].first <= campaign.x_max && at[k].second >= campaign.y_min &&
+             at[k].second <= campaign.y_max;
       } else {  // on or in its target: the loader rests it on (or in) what is below
         at[k] = at[static_cast<std::size_t>(o.target)];
         yaw[k] = uyaw(rng);

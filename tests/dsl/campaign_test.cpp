@@ -95,14 +95,17 @@ TEST(Campaign, DrawnPosesKeepApartStayInReachAndFollowTheirPlacements) {
         EXPECT_LE(*objects[i].yaw, c.yaw_max + 1e-12);
         const CaseObject& o = cs.objects[i];
         const Eigen::Vector3d hi = shape_half_extents(*classes.property(o.cls, "shape"));
-        if (o.placement == CaseObject::Placement::table) {
-          EXPECT_GE(p[0], c.x_min);
-          EXPECT_LE(p[0], c.x_max);
-          EXPECT_GE(p[1], c.y_min);
-          EXPECT_LE(p[1], c.y_max);
-        } else if (o.placement == CaseObject::Placement::on || o.placement == CaseObject::Placement::in) {
+        if (o.placement == CaseObject::Placement::table || o.placement == CaseObject::Placement::beside) {
+          // In the region, what stands beside another too (a banana end to end with a cucumber
+          // drawn near the region's edge would lie 20 cm from the robot's base).
+          EXPECT_GE(p[0], c.x_min) << objects[i].name;
+          EXPECT_LE(p[0], c.x_max) << objects[i].name;
+          EXPECT_GE(p[1], c.y_min) << objects[i].name;
+          EXPECT_LE(p[1], c.y_max) << objects[i].name;
+        }
+        if (o.placement == CaseObject::Placement::on || o.placement == CaseObject::Placement::in) {
           EXPECT_EQ(p, objects[o.target].at) << "stacked on its target";
-        } else {
+        } else if (o.placement == CaseObject::Placement::beside) {
           // Beside: face to face with its target along one of the target's axes.
           const Eigen::Vector3d ht = shape_half_extents(*classes.property(cs.objects[o.target].cls, "shape"));
           const double d = std::hypot(p[0] - objects[o.target].at[0], p[1] - objects[o.target].at[1]);
