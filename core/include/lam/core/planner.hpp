@@ -1,0 +1,75 @@
+#pragma once
+// A planner over touching relations (thesis 4.2): states are the pairs of objects that touch,
+// operators the actions' first and last SEC columns (planning.hpp), and a breadth-first search
+// with duplicate detection finds the shortest plans from a state to a goal.
+
+#include <functional>
+#include <optional>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "lam/core/planning.hpp"
+
+namespace lam {
+
+struct ActionDef;
+
+/// The objects that touch, as unordered pairs; every other pair does not touch.
+class RelationalState {
+ public:
+  void set(const std::string& a, const std::string& b, bool touching);
+  bool touching(const std::string& a, const std::string& b) const;
+  bool holds(const Literal& literal) const { return touching(literal.a, literal.b) == literal.touching; }
+  const std::set<std::pair<std::string, std::string>>& pairs() const { return pairs_; }
+  bool operator<(const RelationalState& other) const { return pairs_ < other.pairs_; }
+  bool operator==(const RelationalState& other) const { return pairs_ == other.pairs_; }
+
+ private:
+  std::set<std::pair<std::string, std::string>> pairs_;
+};
+
+/// An action as the planner uses it: its parameters are the roles bound to objects of their
+/// own (the manipulator is the hand, a role declared the same as another is that one), its
+/// literals are over those roles and `manipulator`.
+struct PlannerAction {
+  std::string id;
+  std::vector<std::string> parameters;
+  std::vector<Literal> preconditions;
+  std::vector<Literal> effects;
+};
+
+/// The action's operator (make_operator) with its roles made the planner's parameters.
+PlannerAction planner_action(const ActionDef& action);
+
+/// One step of a plan: the action and the object bound to each of its parameters.
+struct PlanStep {
+  std::string action;
+  std::vector<std::pair<std::string, std::string>> bindings;  ///< parameter role, object
+};
+
+/// "take_down(main = apple_red, primary = box, secondary = table)".
+std::string to_string(const PlanStep& step);
+
+struct PlanningProblem {
+  std::vector<PlannerAction> actions;
+  std::vector<std::string> objects;  ///< what parameters may be bound to (the table included)
+  std::string hand = "hand";         ///< the object the manipulator role stands for
+  RelationalState initial;
+  std::vector<Literal> goal;  ///< over objects (and the hand)
+  /// Whether an object may take a role (typing: the table is moved by no action); all may
+  /// when unset.
+  std::function<bool(const std::string& role, const std::string& object)> may_bind;
+};
+
+/// Every plan of the shortest length that reaches the goal, in the order the search meets them
+/// (actions in the problem's order, objects in its order), up to `most`; empty when no plan of
+/// at most `max_length` steps reaches it. A goal that holds already has the one empty plan.
+std::vector<std::vector<PlanStep>> shortest_plans(const PlanningProblem& problem, int max_length, std::size_t most = 1);
+
+/// The state after a step, or none when its preconditions do not hold there.
+std::optional<RelationalState> apply(const PlanningProblem& problem, const RelationalState& state, const PlannerAction& action,
+                                     const PlanStep& step);
+
+}  // namespace lam

@@ -1,0 +1,144 @@
+#include "lam/core/planner.hpp"
+
+#include <algorithm>
+#include <map>
+
+#include "lam/core/action.hpp"
+
+namespace lam {
+
+void RelationalState::set(const std::string& a, const std::string& b, bool touching) {
+  const auto key = std::minmax(a, b);
+  if (touching)
+    pairs_.insert({key.first, key.second});
+  else
+    pairs_.erase({key.first, key.second});
+}
+
+bool RelationalState::touching(const std::string& a, const std::string& b) const {
+  const auto key = std::minmax(a, b);
+  return pairs_.count({key.first, key.second}) > 0;
+}
+
+PlannerAction planner_action(const ActionDef& action) {
+  PlannerAction out;
+  out.id = action.id;
+  for (const RoleDecl& d : action.roles)
+    if (d.role != Role::manipulator && !d.same_as) out.parameters.emplace_back(role_name(d.role));
+  // A role declared the same object as another is that one (put_on_top's secondary_support is
+  // its primary), so two rows may give one literal.
+  const auto canonical = [&](const std::string& name) {
+    const std::optional<Role> role = role_from_name(name);
+    return role ? std::string(role_name(action.canonical(*role))) : name;
+  };
+  const auto add = [&](std::vector<Literal>& to, const std::vector<Literal>& from) {
+    for (const Literal& l : from) {
+      const Literal c{l.touching, canonical(l.a), canonical(l.b)};
+      if (std::find(to.begin(), to.end(), c) == to.end()) to.push_back(c);
+    }
+  };
+  const PlanningOperator op = make_operator(action);
+  add(out.preconditions, op.preconditions);
+  add(out.effects, op.effects);
+  return out;
+}
+
+std::string to_string(const PlanStep& step) {
+  std::string out = step.action + "(";
+  for (std::size_t i = 0; i < step.bindings.size(); ++i)
+    out += (i ? ", " : "") + step.bindings[i].first + " = " + step.bindings[i].second;
+  return out + ")";
+}
+
+namespace {
+
+/// The literal with its roles replaced by the step's objects (the manipulator by the hand).
+Literal ground(const Literal& l, const PlanStep& step, const std::string& hand) {
+  const auto object = [&](const std::string& role) {
+    if (role == "manipulator") return hand;
+    for (const auto& [r, o] : step.bindings)
+      if (r == role) return o;
+    return role;  // a role the action does not bind: a name that no object has, never touching
+  };
+  return {l.touching, object(l.a), object(l.b)};
+}
+
+bool satisfied(const RelationalState& state, const std::vector<Literal>& goal) {
+  return std::all_of(goal.begin(), goal.end(), [&](const Literal& l) { return state.holds(l); });
+}
+
+/// Every binding of the action's parameters to distinct objects the problem allows.
+std::vector<PlanStep> groundings(const PlanningProblem& problem, const PlannerAction& action) {
+  std::vector<PlanStep> out;
+  PlanStep step{action.id, {}};
+  std::vector<bool> used(problem.objects.size(), false);
+  const std::function<void(std::size_t)> bind = [&](std::size_t k) {
+    if (k == action.parameters.size()) {
+      out.push_back(step);
+      return;
+    }
+    for (std::size_t i = 0; i < problem.objects.size(); ++i) {
+      const std::string& o = problem.objects[i];
+      if (used[i] || o == problem.hand || (problem.may_bind && !problem.may_bind(action.parameters[k], o))) continue;
+      used[i] = true;
+      step.bindings.emplace_back(action.parameters[k], o);
+      bind(k + 1);
+      step.bindings.pop_back();
+      used[i] = false;
+    }
+  };
+  bind(0);
+  return out;
+}
+
+}  // namespace
+
+std::optional<RelationalState> apply(const PlanningProblem& problem, const RelationalState& state, const PlannerAction& action,
+                                     const PlanStep& step) {
+  for (const Literal& l : action.preconditions)
+    if (!state.holds(ground(l, step, problem.hand))) return std::nullopt;
+  RelationalState next = state;
+  for (const Literal& l : action.effects) {
+    const Literal g = ground(l, step, problem.hand);
+    next.set(g.a, g.b, g.touching);
+  }
+  return next;
+}
+
+std::vector<std::vector<PlanStep>> shortest_plans(const PlanningProblem& problem, int max_length, std::size_t most) {
+  if (satisfied(problem.initial, problem.goal)) return {{}};
+  std::vector<std::vector<PlanStep>> steps;  // every grounded step, per action
+  for (const PlannerAction& a : problem.actions) steps.push_back(groundings(problem, a));
+  // Breadth first, a level at a time: the first level that reaches the goal gives the shortest
+  // plans. A state met at an earlier level is not expanded again; one met at this level keeps
+  // every path to it (up to `most`), so that plans through the same state are all found (thesis
+  // Figure 4.5: taking the red apple down and putting it on the table leave the same state).
+  using Paths = std::vector<std::vector<PlanStep>>;
+  std::set<RelationalState> seen{problem.initial};
+  std::map<RelationalState, Paths> frontier{{problem.initial, {{}}}};
+  Paths plans;
+  for (int depth = 0; depth < max_length && !frontier.empty() && plans.empty(); ++depth) {
+    std::map<RelationalState, Paths> next;
+    for (const auto& [state, paths] : frontier) {
+      for (std::size_t a = 0; a < problem.actions.size(); ++a) {
+        for (const PlanStep& step : steps[a]) {
+          std::optional<RelationalState> after = apply(problem, state, problem.actions[a], step);
+          if (!after || (seen.count(*after) && !next.count(*after))) continue;
+          const bool goal = satisfied(*after, problem.goal);
+          Paths& to = goal ? plans : next[*after];
+          for (const std::vector<PlanStep>& path : paths) {
+            if (to.size() >= most) break;
+            std::vector<PlanStep> longer = path;
+            longer.push_back(step);
+            to.push_back(std::move(longer));
+          }
+        }
+      }
+    }
+    for (const auto& [state, paths] : next) seen.insert(state);
+    frontier = std::move(next);
+  }
+  return plans;
+}
+
+}  // namespace lam

@@ -1,0 +1,135 @@
+// The planner over touching relations (thesis 4.2): Figure 4.5's two plans, shortest plans,
+// goals that cannot be reached, and typing that keeps the table where it is.
+
+#include "lam/core/planner.hpp"
+
+#include <algorithm>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "fixtures.hpp"
+
+namespace lam {
+namespace {
+
+using ::testing::Contains;
+using ::testing::ElementsAre;
+
+Literal t(std::string a, std::string b) { return {true, std::move(a), std::move(b)}; }
+Literal n(std::string a, std::string b) { return {false, std::move(a), std::move(b)}; }
+
+std::vector<std::string> printed(const std::vector<PlanStep>& plan) {
+  std::vector<std::string> out;
+  for (const PlanStep& s : plan) out.push_back(to_string(s));
+  return out;
+}
+
+/// Thesis Figure 4.5: the red apple on the box, the green one on the table; the goal swaps them.
+PlanningProblem apples_and_box() {
+  PlanningProblem p;
+  p.actions = {planner_action(test::put_on_top()), planner_action(test::take_down())};
+  p.objects = {"apple_green", "apple_red", "box", "table"};
+  p.initial.set("apple_red", "box", true);
+  p.initial.set("apple_green", "table", true);
+  p.initial.set("box", "table", true);
+  p.goal = {t("apple_green", "box"), n("apple_red", "box"), t("apple_red", "table"), n("apple_green", "table")};
+  p.may_bind = [](const std::string& role, const std::string& object) { return !(role == "main" && object == "table"); };
+  return p;
+}
+
+TEST(Planner, ARoleDeclaredTheSameAsAnotherIsThatOne) {
+  const PlannerAction put = planner_action(test::put_on_top());
+  EXPECT_EQ(put.parameters, (std::vector<std::string>{"main", "primary", "secondary"}));
+  // main–secondary_support is main–primary: one literal, not two.
+  EXPECT_EQ(std::count(put.preconditions.begin(), put.preconditions.end(), t("main", "primary")), 1);
+  EXPECT_EQ(std::count(put.effects.begin(), put.effects.end(), n("main", "primary")), 1);
+  const PlannerAction take = planner_action(test::take_down());
+  EXPECT_THAT(take.effects, Contains(t("main", "secondary")));
+}
+
+TEST(Planner, FindsBothPlansOfFigure4_5) {
+  const std::vector<std::vector<PlanStep>> plans = shortest_plans(apples_and_box(), 4, 100);
+  ASSERT_FALSE(plans.empty());
+  for (const auto& plan : plans) EXPECT_EQ(plan.size(), 2u) << "the shortest plans take two actions";
+  std::vector<std::vector<std::string>> all;
+  for (const auto& plan : plans) all.push_back(printed(plan));
+  // Both are valid by the SEC's preconditions; the first fails on the robot, the box being
+  // occupied (what the teacher's preconditions are for, thesis 4.2).
+  EXPECT_THAT(all, Contains(ElementsAre("put_on_top(main = apple_green, primary = table, secondary = box)",
+                                        "take_down(main = apple_red, primary = box, secondary = table)")));
+  EXPECT_THAT(all, Contains(ElementsAre("take_down(main = apple_red, primary = box, secondary = table)",
+                                        "put_on_top(main = apple_green, primary = table, secondary = box)")));
+}
+
+TEST(Planner, AStepWhosePreconditionsDoNotHoldDoesNotApply) {
+  const PlanningProblem p = apples_and_box();
+  // The green apple does not lie on the box, so it cannot be taken down from it.
+  const PlanStep step{"take_down", {{"main", "apple_green"}, {"primary", "box"}, {"secondary", "table"}}};
+  EXPECT_FALSE(apply(p, p.initial, p.actions[1], step).has_value());
+  const PlanStep red{"take_down", {{"main", "apple_red"}, {"primary", "box"}, {"secondary", "table"}}};
+  const std::optional<RelationalState> after = apply(p, p.initial, p.actions[1], red);
+  ASSERT_TRUE(after.has_value());
+  EXPECT_TRUE(after->touching("apple_red", "table"));
+  EXPECT_FALSE(after->touching("apple_red", "box"));
+  EXPECT_TRUE(after->touching("box", "table")) << "what the step does not say stays";
+}
+
+TEST(Planner, PlansAreShortestAndAGoalThatHoldsNeedsNone) {
+  // A tower: the cube on the box and the apple on the cube, all from the table.
+  PlanningProblem p;
+  p.actions = {planner_action(test::put_on_top())};
+  p.objects = {"apple", "box", "cube", "table"};
+  for (const char* o : {"apple", "box", "cube"}) p.initial.set(o, "table", true);
+  p.may_bind = [](const std::string& role, const std::string& object) { return !(role == "main" && object == "table"); };
+  p.goal = {t("cube", "box"), t("apple", "cube"), n("apple", "table")};
+  const auto plans = shortest_plans(p, 5, 100);
+  ASSERT_FALSE(plans.empty());
+  for (const auto& plan : plans) {
+    ASSERT_EQ(plan.size(), 2u) << "one step cannot, two can";
+    // Each reaches the goal, step by step (touching is symmetric: the box on the cube will do).
+    RelationalState state = p.initial;
+    for (const PlanStep& s : plan) {
+      const std::optional<RelationalState> after = apply(p, state, p.actions[0], s);
+      ASSERT_TRUE(after.has_value()) << to_string(s);
+      state = *after;
+    }
+    for (const Literal& l : p.goal) EXPECT_TRUE(state.holds(l)) << to_string(l);
+  }
+  EXPECT_THAT(plans, Contains(::testing::ResultOf(printed, ElementsAre("put_on_top(main = apple, primary = table, secondary = cube)",
+                                                                      "put_on_top(main = cube, primary = table, secondary = box)"))));
+  p.goal = {t("box", "table")};
+  const auto none_needed = shortest_plans(p, 5);
+  ASSERT_EQ(none_needed.size(), 1u);
+  EXPECT_TRUE(none_needed[0].empty());
+}
+
+TEST(Planner, AGoalNoPlanReachesGivesNoPlan) {
+  PlanningProblem p = apples_and_box();
+  p.goal = {t("box", "apple_green"), n("box", "table")};  // the box moves only as main, and it may not
+  p.may_bind = [](const std::string& role, const std::string& object) {
+    return !(role == "main" && (object == "table" || object == "box"));
+  };
+  EXPECT_TRUE(shortest_plans(p, 4).empty());
+}
+
+TEST(Planner, TypingKeepsTheTableWhereItIs) {
+  // The red apple touching the table and the table free of the box: untyped, the shortest plan
+  // puts the table on the red apple; typed, the apple comes down and the box goes elsewhere.
+  PlanningProblem p = apples_and_box();
+  p.goal = {t("table", "apple_red"), n("table", "box")};
+  p.may_bind = nullptr;
+  const auto untyped = shortest_plans(p, 3);
+  ASSERT_EQ(untyped.size(), 1u);
+  EXPECT_THAT(printed(untyped[0]), ElementsAre("put_on_top(main = table, primary = box, secondary = apple_red)"));
+  p.may_bind = apples_and_box().may_bind;
+  const auto typed = shortest_plans(p, 3, 100);
+  ASSERT_FALSE(typed.empty());
+  for (const auto& plan : typed) {
+    EXPECT_EQ(plan.size(), 2u);
+    for (const PlanStep& s : plan) EXPECT_NE(s.bindings.at(0).second, "table") << to_string(s);
+  }
+}
+
+}  // namespace
+}  // namespace lam
