@@ -66,6 +66,14 @@ struct RunHooks {
   std::function<PrimitiveFactory(PrimitiveFactory robot)> performer;
 };
 
+/// lamrun plan: the shortest plan to a goal from its scene (docs/planning.md).
+struct PlanOptions {
+  std::string actions;  ///< --actions ID,...: the operators; empty: every action of the ontology
+  int max_length = 6;   ///< --max-length: the longest plan searched for
+};
+int plan(const std::filesystem::path& file, const std::string& goal, const PlanOptions& options, const CommonOptions& common,
+         const RunOptions& run_options);
+
 int plugins(const CommonOptions& options);
 /// lamrun plot RUN_DIR: renders the run's timeline.svg and trajectory.svg to PNG beside them.
 int plot_pngs(const std::filesystem::path& run_dir);

@@ -23,7 +23,8 @@ int main(int argc, char** argv) {
                "  lamrun adt check FILE...        validate action data tables (a run writes one an action in adt/)\n"
                "  lamrun adt list DIR...          the action data tables of a database\n"
                "  lamrun compile \"INSTRUCTION\" --scene FILE.act --adt-db DIR   a new instruction compiled from\n"
-               "                                  the ontology and a database of ADTs (--run: and executed)\n\n"
+               "                                  the ontology and a database of ADTs (--run: and executed)\n"
+               "  lamrun plan FILE.act GOAL       the shortest plan from the goal's scene to the goal (thesis 4.2)\n\n"
                "Exit codes: 0 success, 1 an action failed or a checked file has errors,\n"
                "2 the input or the set-up is wrong.",
                "lamrun"};
@@ -72,6 +73,27 @@ int main(int argc, char** argv) {
   std::string run_task;
   app.add_option("file", run_file, "the .act file whose task to run")->type_name("FILE.act");
   app.add_option("task", run_task, "the task to run, when the file has several")->type_name("TASK");
+
+  PlanOptions plan_options;
+  std::filesystem::path plan_file;
+  std::string plan_goal;
+  auto* plan_cmd = app.add_subcommand(
+      "plan",
+      "the shortest plan from a goal's scene, as perception sees it, to the goal: the actions as planning operators "
+      "(thesis 4.2; docs/planning.md), printed one numbered invocation a line. Exit 0 a plan (or the goal holds "
+      "already), 2 bad input or no plan");
+  plan_cmd->add_option("file", plan_file, "the .act file with the goal block")->required()->type_name("FILE.act");
+  plan_cmd->add_option("goal", plan_goal, "the goal: goal NAME in SCENE { touching(a, b) ... }")->required()->type_name("GOAL");
+  plan_cmd->add_option("--actions", plan_options.actions, "the actions to plan with, by id (default: every action)")
+      ->type_name("ID,...");
+  plan_cmd->add_option("--max-length", plan_options.max_length, "the longest plan searched for")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 20));
+  plan_cmd->add_option("--backend", run_options.backend, "the world whose perception gives the scene's relations "
+                                                         "(default: ode)")->type_name("NAME");
+  plan_cmd->add_option("--seed", run_options.seed, "random seed of that world (default: the scene's seed, else 1)")
+      ->type_name("UINT");
+  add_robot(*plan_cmd, "the robot whose thresholds judge touching, whatever the scene names");
 
   std::vector<std::filesystem::path> check_files;
   auto* check_cmd = app.add_subcommand("check", "parse and validate .act files; exit 1 on any error");
@@ -233,6 +255,8 @@ int main(int argc, char** argv) {
   compile_cmd->get_option("--out")->description(
       "where the compiled task and, with --run, each attempt's run (attempt-N/) go (default lam-out/compile-TIMESTAMP)");
 
+  add_library(*plan_cmd);
+  add_quiet(*plan_cmd);
   for (CLI::App* sub : {demonstrate_cmd, learn_cmd, check_cmd, list_cmd, show_cmd, fsm_cmd, plugins_cmd, view_cmd, bench_cmd}) add_library(*sub);
   for (CLI::App* sub : {check_cmd, view_cmd, bench_cmd}) add_quiet(*sub);
   add_robot(*check_cmd, "check every task against this robot, whatever its scene names");
@@ -263,6 +287,10 @@ int main(int argc, char** argv) {
     if (*plot_cmd) return plot_pngs(plot_dir);
     if (*adt_check_cmd) return adt_check(adt_files, common.quiet);
     if (*adt_list_cmd) return adt_list(adt_dirs);
+    if (*plan_cmd) {
+      run_options.seed_given = plan_cmd->count("--seed") > 0;
+      return plan(plan_file, plan_goal, plan_options, common, run_options);
+    }
     if (*compile_cmd) {
       run_options.seed_given = compile_cmd->count("--seed") > 0;
       return compile(compile_options, common, run_options);

@@ -1,0 +1,139 @@
+// lamrun plan: the shortest plan from a goal's scene, as perception sees it, to the goal
+// (thesis 4.2; docs/planning.md).
+
+#include <iostream>
+#include <set>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "lam/core/backend.hpp"
+#include "lam/core/did_you_mean.hpp"
+#include "lam/core/planner.hpp"
+#include "lam/core/rules.hpp"
+
+namespace lam::tools {
+
+namespace {
+
+/// The roles whose object the hand moves: the table never takes them (typing, thesis 4.2).
+bool moved_by_the_hand(const std::string& role) { return role == "main" || role == "tool" || role == "load"; }
+
+std::vector<std::string> split_list(const std::string& list) {
+  std::vector<std::string> out;
+  std::stringstream in(list);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+}  // namespace
+
+int plan(const std::filesystem::path& file, const std::string& goal_name, const PlanOptions& options,
+         const CommonOptions& common, const RunOptions& run_options) {
+  PluginRegistry registry;
+  registry.load_from(PluginRegistry::search_path(common.plugin_path));
+  const std::optional<dsl::LoadResult> loaded = load_to_run(file, common, registry);
+  if (!loaded) return 2;
+  const dsl::Program& program = loaded->program;
+
+  const Goal* goal = nullptr;
+  std::vector<std::string> goal_names;
+  for (const Goal& g : program.goals) {
+    goal_names.push_back(g.name);
+    if (g.name == goal_name) goal = &g;
+  }
+  if (!goal) {
+    std::cerr << fmt::format("lamrun plan: {} has no goal '{}'{}\n", file.string(), goal_name,
+                             goal_names.empty() ? std::string("; it has no goal block") : did_you_mean(goal_name, goal_names));
+    return 2;
+  }
+  const auto scene_it = program.scenes.find(goal->scene);
+  if (scene_it == program.scenes.end()) {
+    std::cerr << fmt::format("lamrun plan: goal {} is in scene '{}', which {} does not declare\n", goal->name, goal->scene,
+                             file.string());
+    return 2;
+  }
+  const Scene& scene = scene_it->second;
+  const std::string robot_name = !common.robot.empty() ? common.robot : scene.robot.value_or("");
+  const auto robot = program.robots.find(robot_name);
+  if (robot == program.robots.end()) {
+    std::cerr << fmt::format("lamrun plan: {}\n", robot_name.empty() ? fmt::format("scene {} has no robot; add `robot NAME` to it or pass --robot NAME", scene.name)
+                                                                      : fmt::format("no robot '{}' is declared", robot_name));
+    return 2;
+  }
+
+  // The operators: every action of the ontology, or those --actions names.
+  PlanningProblem problem;
+  std::vector<std::string> ids;
+  for (const ActionDef& a : program.ontology.actions()) ids.push_back(a.id);
+  for (const std::string& id : options.actions.empty() ? ids : split_list(options.actions)) {
+    const ActionDef* a = program.ontology.find(id);
+    if (!a) {
+      std::cerr << fmt::format("lamrun plan: --actions: no action '{}'{}\n", id, did_you_mean(id, ids));
+      return 2;
+    }
+    problem.actions.push_back(planner_action(*a));
+  }
+
+  // The initial state: the scene as perception sees it when nothing has moved, touching by the
+  // vision rule (thesis Table 2.3, rule 8, the robot's d81) and the hand touching nothing.
+  problem.hand = "hand";
+  try {
+    const RobotDecl placed = robot->second.placed_at(scene.robot_at);
+    const std::shared_ptr<Backend> backend = registry.create_as<Backend>(ComponentKind::backend, run_options.backend);
+    unsigned seed = run_options.seed;
+    if (!run_options.seed_given && scene.properties.count("seed"))
+      seed = static_cast<unsigned>(scene.properties.at("seed").quantity()->value);
+    backend->load({&scene, &program.classes, &placed, seed});
+    Perception& perception = backend->perception();
+    for (const PerceivedObject& o : perception.perceive()) problem.objects.push_back(o.name);
+    const double d81 = placed.number("d81", RuleThresholds{}.d81);
+    for (std::size_t i = 0; i < problem.objects.size(); ++i)
+      for (std::size_t j = i + 1; j < problem.objects.size(); ++j)
+        if (vision_relation(perception.surface_distance(problem.objects[i], problem.objects[j]), d81) == Rel::T)
+          problem.initial.set(problem.objects[i], problem.objects[j], true);
+  } catch (const std::exception& e) {
+    std::cerr << "lamrun plan: " << e.what() << "\n";
+    return 2;
+  }
+  const std::set<std::string> known(problem.objects.begin(), problem.objects.end());
+  for (const Literal& l : goal->literals)
+    for (const std::string& o : {l.a, l.b})
+      if (!known.count(o) && o != problem.hand) {
+        std::cerr << fmt::format("lamrun plan: goal {} names {}, which scene {} does not have{}\n", goal->name, o, scene.name,
+                                 did_you_mean(o, problem.objects));
+        return 2;
+      }
+  for (std::size_t i = 0; i < goal->literals.size(); ++i)
+    for (std::size_t j = i + 1; j < goal->literals.size(); ++j) {
+      const Literal& a = goal->literals[i];
+      const Literal& b = goal->literals[j];
+      if (std::minmax(a.a, a.b) == std::minmax(b.a, b.b) && a.touching != b.touching) {
+        std::cerr << fmt::format("lamrun plan: goal {} asks for {} and {}: no state has both\n", goal->name, to_string(a),
+                                 to_string(b));
+        return 2;
+      }
+    }
+  problem.goal = goal->literals;
+  problem.may_bind = [&](const std::string& role, const std::string& object) {
+    const SceneObject* so = scene.find(object);
+    const bool table = object == "table" || (so && program.classes.is_a(so->cls, "table"));
+    return !(table && moved_by_the_hand(role));
+  };
+
+  const std::vector<std::vector<PlanStep>> plans = shortest_plans(problem, options.max_length, 1);
+  if (plans.empty()) {
+    std::cerr << fmt::format("lamrun plan: no plan of at most {} actions reaches goal {} from scene {} (with {})\n",
+                             options.max_length, goal->name, scene.name,
+                             options.actions.empty() ? std::string("every action of the ontology") : options.actions);
+    return 2;
+  }
+  if (plans.front().empty() && !common.quiet) std::cerr << fmt::format("goal {} holds already\n", goal->name);
+  int n = 0;
+  for (const PlanStep& step : plans.front()) std::cout << ++n << " " << to_string(step) << "\n";
+  return 0;
+}
+
+}  // namespace lam::tools
