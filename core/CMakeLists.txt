@@ -15,6 +15,7 @@ add_library(lam_core
   src/motion/periodic.cpp
   src/object_class.cpp
   src/ontology.cpp
+  src/pddl.cpp
   src/planner.cpp
   src/planning.cpp
   src/plugin.cpp

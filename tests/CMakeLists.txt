@@ -19,6 +19,7 @@ lam_test_program(core_tests
   core/motion/dmp_test.cpp
   core/motion/force_control_test.cpp
   core/motion/periodic_test.cpp
+  core/pddl_test.cpp
   core/planner_test.cpp
   core/planning_test.cpp
   core/role_binding_test.cpp

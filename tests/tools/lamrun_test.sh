@@ -280,6 +280,9 @@ expect plan_contradiction 2 "goal odd asks for touching\(red, box1\) and !touchi
 expect plan_holds_already 0 "goal done holds already" -- "$lamrun" plan "$tmp/goals.act" done
 expect plan_one_step    0 "^1 [a-z_]+\(main = red, " -- "$lamrun" plan "$tmp/goals.act" red_on_table --backend kinematic
 expect plan_none        2 "no plan of at most 1 actions reaches goal apples_swapped" -- "$lamrun" plan examples/chained.act apples_swapped --max-length 1
+expect plan_pddl        0 "wrote $tmp/pddl/domain.pddl and $tmp/pddl/problem.pddl" -- "$lamrun" plan examples/chained.act apples_swapped --actions put_on_top,take_down --pddl "$tmp/pddl"
+expect plan_pddl_domain 0 "^  \(:action take_down$" -- cat "$tmp/pddl/domain.pddl"
+expect plan_pddl_problem 0 "\(:init .*\(touching box1 red\) \(touching red box1\)" -- cat "$tmp/pddl/problem.pddl"
 
 # The examples in the README and the language guide are real, checked files.
 sed -n '/^import "std.act"/,/^task tap_it/p' README.md > "$tmp/readme.act"

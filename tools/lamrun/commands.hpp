@@ -70,6 +70,7 @@ struct RunHooks {
 struct PlanOptions {
   std::string actions;  ///< --actions ID,...: the operators; empty: every action of the ontology
   int max_length = 6;   ///< --max-length: the longest plan searched for
+  std::filesystem::path pddl;  ///< --pddl DIR: also write domain.pddl and problem.pddl there
 };
 int plan(const std::filesystem::path& file, const std::string& goal, const PlanOptions& options, const CommonOptions& common,
          const RunOptions& run_options);

@@ -89,6 +89,10 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("--max-length", plan_options.max_length, "the longest plan searched for")
       ->capture_default_str()
       ->check(CLI::Range(1, 20));
+  plan_cmd->add_option("--pddl", plan_options.pddl,
+                       "also write the domain and the problem as PDDL (STRIPS with typing, equality and negative "
+                       "preconditions) to DIR/domain.pddl and DIR/problem.pddl, for an external planner")
+      ->type_name("DIR");
   plan_cmd->add_option("--backend", run_options.backend, "the world whose perception gives the scene's relations "
                                                          "(default: ode)")->type_name("NAME");
   plan_cmd->add_option("--seed", run_options.seed, "random seed of that world (default: the scene's seed, else 1)")

@@ -1,6 +1,7 @@
 // lamrun plan: the shortest plan from a goal's scene, as perception sees it, to the goal
 // (thesis 4.2; docs/planning.md).
 
+#include <fstream>
 #include <iostream>
 #include <set>
 #include <sstream>
@@ -10,6 +11,7 @@
 #include "commands.hpp"
 #include "lam/core/backend.hpp"
 #include "lam/core/did_you_mean.hpp"
+#include "lam/core/pddl.hpp"
 #include "lam/core/planner.hpp"
 #include "lam/core/rules.hpp"
 
@@ -123,6 +125,19 @@ int plan(const std::filesystem::path& file, const std::string& goal_name, const 
     return !(table && moved_by_the_hand(role));
   };
 
+  if (!options.pddl.empty()) {
+    // The same domain and problem for an external planner, written before this one searches.
+    std::error_code ec;
+    std::filesystem::create_directories(options.pddl, ec);
+    std::ofstream domain(options.pddl / "domain.pddl"), task(options.pddl / "problem.pddl");
+    domain << pddl_domain(problem, "lam");
+    task << pddl_problem(problem, goal->name, "lam");
+    if (ec || !domain || !task) {
+      std::cerr << fmt::format("lamrun plan: --pddl: cannot write {}/domain.pddl and problem.pddl\n", options.pddl.string());
+      return 2;
+    }
+    if (!common.quiet) std::cerr << fmt::format("wrote {} and {}\n", (options.pddl / "domain.pddl").string(), (options.pddl / "problem.pddl").string());
+  }
   const std::vector<std::vector<PlanStep>> plans = shortest_plans(problem, options.max_length, 1);
   if (plans.empty()) {
     std::cerr << fmt::format("lamrun plan: no plan of at most {} actions reaches goal {} from scene {} (with {})\n",

@@ -1,0 +1,20 @@
+#pragma once
+// A planning problem written as PDDL (STRIPS with typing, equality and negative preconditions),
+// for an external planner (docs/planning.md): the same operators and state lamrun plan uses.
+
+#include <string>
+
+#include "lam/core/planner.hpp"
+
+namespace lam {
+
+/// The domain: a type `movable` for what the hand may move (main, tool, load), `fixed` for the
+/// rest, the constant `hand`, the predicate `touching`, and one action per operator. Touching is
+/// symmetric, so every effect is written both ways round; the parameters are distinct.
+std::string pddl_domain(const PlanningProblem& problem, const std::string& name);
+
+/// The problem: the objects with their types, the touching pairs of the initial state (both
+/// ways round) and the goal.
+std::string pddl_problem(const PlanningProblem& problem, const std::string& name, const std::string& domain);
+
+}  // namespace lam

@@ -1,0 +1,69 @@
+#include "lam/core/pddl.hpp"
+
+#include <fmt/format.h>
+
+namespace lam {
+
+namespace {
+
+/// The roles whose object the hand moves: typed `movable`.
+bool moved_by_the_hand(const std::string& role) { return role == "main" || role == "tool" || role == "load"; }
+
+std::string term(const std::string& role) { return role == "manipulator" ? std::string("hand") : "?" + role; }
+
+std::string literal(const Literal& l, bool both_ways) {
+  const std::string a = term(l.a), b = term(l.b);
+  std::string out = fmt::format("(touching {} {})", a, b);
+  if (both_ways) out += fmt::format(" (touching {} {})", b, a);
+  return l.touching ? out : both_ways ? fmt::format("(not (touching {} {})) (not (touching {} {}))", a, b, b, a)
+                                      : fmt::format("(not (touching {} {}))", a, b);
+}
+
+bool movable(const PlanningProblem& problem, const std::string& object) {
+  return !problem.may_bind || problem.may_bind("main", object);
+}
+
+}  // namespace
+
+std::string pddl_domain(const PlanningProblem& problem, const std::string& name) {
+  std::string out = fmt::format(
+      "(define (domain {})\n"
+      "  (:requirements :strips :typing :equality :negative-preconditions)\n"
+      "  (:types movable fixed - thing thing hand - object)\n"
+      "  (:constants hand - hand)\n"
+      "  (:predicates (touching ?a - object ?b - object))\n",
+      name);
+  for (const PlannerAction& a : problem.actions) {
+    out += fmt::format("  (:action {}\n    :parameters (", a.id);
+    for (std::size_t i = 0; i < a.parameters.size(); ++i)
+      out += fmt::format("{}?{} - {}", i ? " " : "", a.parameters[i], moved_by_the_hand(a.parameters[i]) ? "movable" : "thing");
+    out += ")\n    :precondition (and";
+    for (std::size_t i = 0; i < a.parameters.size(); ++i)
+      for (std::size_t j = i + 1; j < a.parameters.size(); ++j)
+        out += fmt::format(" (not (= ?{} ?{}))", a.parameters[i], a.parameters[j]);
+    for (const Literal& l : a.preconditions) out += " " + literal(l, false);
+    out += ")\n    :effect (and";
+    for (const Literal& l : a.effects) out += " " + literal(l, true);
+    out += "))\n";
+  }
+  return out + ")\n";
+}
+
+std::string pddl_problem(const PlanningProblem& problem, const std::string& name, const std::string& domain) {
+  std::string out = fmt::format("(define (problem {})\n  (:domain {})\n  (:objects", name, domain);
+  for (const std::string& o : problem.objects)
+    if (o != problem.hand) out += fmt::format(" {} - {}", o, movable(problem, o) ? "movable" : "fixed");
+  out += ")\n  (:init";
+  for (const auto& [a, b] : problem.initial.pairs()) {
+    const std::string x = a == problem.hand ? "hand" : a, y = b == problem.hand ? "hand" : b;
+    out += fmt::format(" (touching {} {}) (touching {} {})", x, y, y, x);
+  }
+  out += ")\n  (:goal (and";
+  for (const Literal& l : problem.goal) {
+    const std::string a = l.a == problem.hand ? "hand" : l.a, b = l.b == problem.hand ? "hand" : l.b;
+    out += l.touching ? fmt::format(" (touching {} {})", a, b) : fmt::format(" (not (touching {} {}))", a, b);
+  }
+  return out + "))\n)\n";
+}
+
+}  // namespace lam

@@ -1,0 +1,168 @@
+// The PDDL lamrun plan writes (docs/planning.md), read back with a small S-expression reader: the
+// same operators, objects, initial state and goal as the planner's.
+
+#include "lam/core/pddl.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <memory>
+#include <set>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "fixtures.hpp"
+
+namespace lam {
+namespace {
+
+/// An S-expression: an atom, or a list of them.
+struct Sexp {
+  std::string atom;
+  std::vector<Sexp> list;
+  bool is_list = false;
+  const Sexp& operator[](std::size_t i) const { return list.at(i); }
+};
+
+Sexp read(const std::string& text, std::size_t& at) {
+  while (at < text.size() && std::isspace(static_cast<unsigned char>(text[at]))) ++at;
+  if (at >= text.size()) throw std::runtime_error("unexpected end");
+  Sexp out;
+  if (text[at] == '(') {
+    out.is_list = true;
+    ++at;
+    for (;;) {
+      while (at < text.size() && std::isspace(static_cast<unsigned char>(text[at]))) ++at;
+      if (at >= text.size()) throw std::runtime_error("unclosed (");
+      if (text[at] == ')') {
+        ++at;
+        return out;
+      }
+      out.list.push_back(read(text, at));
+    }
+  }
+  if (text[at] == ')') throw std::runtime_error("unexpected )");
+  while (at < text.size() && !std::isspace(static_cast<unsigned char>(text[at])) && text[at] != '(' && text[at] != ')')
+    out.atom += text[at++];
+  return out;
+}
+
+Sexp read(const std::string& text) {
+  std::size_t at = 0;
+  Sexp s = read(text, at);
+  while (at < text.size() && std::isspace(static_cast<unsigned char>(text[at]))) ++at;
+  if (at != text.size()) throw std::runtime_error("text after the expression");
+  return s;
+}
+
+/// A section of a define: (:name ...).
+const Sexp* section(const Sexp& define, const std::string& name) {
+  for (const Sexp& s : define.list)
+    if (s.is_list && !s.list.empty() && s[0].atom == name) return &s;
+  return nullptr;
+}
+
+/// A touching literal read back, its two sides in order (touching is symmetric).
+using Fact = std::tuple<bool, std::string, std::string>;
+Fact fact(bool touching, std::string a, std::string b) {
+  if (b < a) std::swap(a, b);
+  return {touching, a, b};
+}
+std::string role_of(const std::string& term) { return term == "hand" ? "manipulator" : term.substr(term[0] == '?' ? 1 : 0); }
+
+/// The touching literals of an (and ...), the parameters' distinctness left out.
+std::set<Fact> facts(const Sexp& conjunction, bool terms_are_roles) {
+  std::set<Fact> out;
+  for (const Sexp& l : conjunction.list) {
+    if (!l.is_list) continue;
+    const bool negated = l[0].atom == "not";
+    const Sexp& p = negated ? l[1] : l;
+    if (p[0].atom == "=") continue;
+    EXPECT_EQ(p[0].atom, "touching");
+    const auto name = [&](const std::string& t) { return terms_are_roles ? role_of(t) : t; };
+    out.insert(fact(!negated, name(p[1].atom), name(p[2].atom)));
+  }
+  return out;
+}
+
+std::set<Fact> facts(const std::vector<Literal>& literals) {
+  std::set<Fact> out;
+  for (const Literal& l : literals) out.insert(fact(l.touching, l.a, l.b));
+  return out;
+}
+
+PlanningProblem apples_and_box() {
+  PlanningProblem p;
+  p.actions = {planner_action(test::put_on_top()), planner_action(test::take_down())};
+  p.objects = {"apple_green", "apple_red", "box", "table"};
+  p.initial.set("apple_red", "box", true);
+  p.initial.set("apple_green", "table", true);
+  p.initial.set("box", "table", true);
+  p.goal = {{true, "apple_green", "box"}, {false, "apple_red", "box"}};
+  p.may_bind = [](const std::string& role, const std::string& object) { return !(role == "main" && object == "table"); };
+  return p;
+}
+
+TEST(Pddl, TheDomainReadsBackAsTheSameOperators) {
+  const PlanningProblem p = apples_and_box();
+  const Sexp domain = read(pddl_domain(p, "lam"));
+  ASSERT_TRUE(domain.is_list);
+  EXPECT_EQ(domain[0].atom, "define");
+  EXPECT_EQ(domain[1][1].atom, "lam");
+  const Sexp* requirements = section(domain, ":requirements");
+  ASSERT_NE(requirements, nullptr);
+  std::set<std::string> asked;
+  for (const Sexp& r : requirements->list) asked.insert(r.atom);
+  for (const char* r : {":strips", ":typing", ":equality", ":negative-preconditions"}) EXPECT_TRUE(asked.count(r)) << r;
+  std::size_t actions = 0;
+  for (const Sexp& s : domain.list) {
+    if (!s.is_list || s[0].atom != ":action") continue;
+    const auto op = std::find_if(p.actions.begin(), p.actions.end(), [&](const PlannerAction& a) { return a.id == s[1].atom; });
+    ASSERT_NE(op, p.actions.end()) << s[1].atom;
+    ++actions;
+    // :parameters (?main - movable ?primary - thing ...), in the operator's order.
+    const Sexp& params = s[3];
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < params.list.size(); i += 3) {
+      names.push_back(role_of(params[i].atom));
+      EXPECT_EQ(params[i + 1].atom, "-");
+      EXPECT_EQ(params[i + 2].atom, names.back() == "main" ? "movable" : "thing");
+    }
+    EXPECT_EQ(names, op->parameters);
+    EXPECT_EQ(facts(s[5], true), facts(op->preconditions)) << op->id;
+    EXPECT_EQ(facts(s[7], true), facts(op->effects)) << op->id;
+    // Every pair of parameters is distinct, as the planner binds them.
+    const std::size_t n = op->parameters.size();
+    EXPECT_EQ(std::count_if(s[5].list.begin(), s[5].list.end(), [](const Sexp& l) { return l.is_list && l[0].atom == "not" && l[1].is_list && l[1][0].atom == "="; }),
+              static_cast<long>(n * (n - 1) / 2));
+  }
+  EXPECT_EQ(actions, p.actions.size());
+}
+
+TEST(Pddl, TheProblemReadsBackAsTheSameObjectsStateAndGoal) {
+  const PlanningProblem p = apples_and_box();
+  const Sexp problem = read(pddl_problem(p, "apples", "lam"));
+  EXPECT_EQ(section(problem, ":domain")->list.at(1).atom, "lam");
+  const Sexp& objects = *section(problem, ":objects");
+  std::vector<std::string> names;
+  for (std::size_t i = 1; i < objects.list.size(); i += 3) {
+    names.push_back(objects[i].atom);
+    EXPECT_EQ(objects[i + 2].atom, objects[i].atom == "table" ? "fixed" : "movable") << objects[i].atom;
+  }
+  EXPECT_EQ(names, p.objects);
+  Sexp init = *section(problem, ":init");
+  init.list.erase(init.list.begin());
+  std::set<Fact> state;
+  for (const auto& [a, b] : p.initial.pairs()) state.insert(fact(true, a, b));
+  EXPECT_EQ(facts(init, false), state);
+  EXPECT_EQ(init.list.size(), 2 * state.size()) << "each pair both ways round";
+  EXPECT_EQ(facts(section(problem, ":goal")->list.at(1), false), facts(p.goal));
+}
+
+TEST(Pddl, TheReaderRefusesWhatIsNotOneExpression) {
+  EXPECT_THROW(read("(define (domain lam)"), std::runtime_error);
+  EXPECT_THROW(read("(a))"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace lam
