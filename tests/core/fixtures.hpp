@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "lam/core/action.hpp"
+#include "lam/core/planner.hpp"
 
 namespace lam::test {
 
@@ -94,6 +95,20 @@ inline ActionDef cut() {
   });
   a.steps = {{call("hand_grasp")}, {call("arm_move", "main")}, {call("arm_move_periodic")}, {call("hand_release")}};
   return a;
+}
+
+/// Thesis Figure 4.5: the red apple on the box, the green one on the table; the goal swaps them
+/// (put on top and take down, the table never main).
+inline PlanningProblem apples_and_box() {
+  PlanningProblem p;
+  p.actions = {planner_action(put_on_top()), planner_action(take_down())};
+  p.objects = {"apple_green", "apple_red", "box", "table"};
+  p.initial.set("apple_red", "box", true);
+  p.initial.set("apple_green", "table", true);
+  p.initial.set("box", "table", true);
+  p.goal = {{true, "apple_green", "box"}, {false, "apple_red", "box"}, {true, "apple_red", "table"}, {false, "apple_green", "table"}};
+  p.may_bind = [](const std::string& role, const std::string& object) { return !(role == "main" && object == "table"); };
+  return p;
 }
 
 }  // namespace lam::test

@@ -91,20 +91,8 @@ std::set<Fact> facts(const std::vector<Literal>& literals) {
   return out;
 }
 
-PlanningProblem apples_and_box() {
-  PlanningProblem p;
-  p.actions = {planner_action(test::put_on_top()), planner_action(test::take_down())};
-  p.objects = {"apple_green", "apple_red", "box", "table"};
-  p.initial.set("apple_red", "box", true);
-  p.initial.set("apple_green", "table", true);
-  p.initial.set("box", "table", true);
-  p.goal = {{true, "apple_green", "box"}, {false, "apple_red", "box"}};
-  p.may_bind = [](const std::string& role, const std::string& object) { return !(role == "main" && object == "table"); };
-  return p;
-}
-
 TEST(Pddl, TheDomainReadsBackAsTheSameOperators) {
-  const PlanningProblem p = apples_and_box();
+  const PlanningProblem p = test::apples_and_box();
   const Sexp domain = read(pddl_domain(p, "lam"));
   ASSERT_TRUE(domain.is_list);
   EXPECT_EQ(domain[0].atom, "define");
@@ -140,7 +128,7 @@ TEST(Pddl, TheDomainReadsBackAsTheSameOperators) {
 }
 
 TEST(Pddl, TheProblemReadsBackAsTheSameObjectsStateAndGoal) {
-  const PlanningProblem p = apples_and_box();
+  const PlanningProblem p = test::apples_and_box();
   const Sexp problem = read(pddl_problem(p, "apples", "lam"));
   EXPECT_EQ(section(problem, ":domain")->list.at(1).atom, "lam");
   const Sexp& objects = *section(problem, ":objects");

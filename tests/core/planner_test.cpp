@@ -25,19 +25,6 @@ std::vector<std::string> printed(const std::vector<PlanStep>& plan) {
   return out;
 }
 
-/// Thesis Figure 4.5: the red apple on the box, the green one on the table; the goal swaps them.
-PlanningProblem apples_and_box() {
-  PlanningProblem p;
-  p.actions = {planner_action(test::put_on_top()), planner_action(test::take_down())};
-  p.objects = {"apple_green", "apple_red", "box", "table"};
-  p.initial.set("apple_red", "box", true);
-  p.initial.set("apple_green", "table", true);
-  p.initial.set("box", "table", true);
-  p.goal = {t("apple_green", "box"), n("apple_red", "box"), t("apple_red", "table"), n("apple_green", "table")};
-  p.may_bind = [](const std::string& role, const std::string& object) { return !(role == "main" && object == "table"); };
-  return p;
-}
-
 TEST(Planner, ARoleDeclaredTheSameAsAnotherIsThatOne) {
   const PlannerAction put = planner_action(test::put_on_top());
   EXPECT_EQ(put.parameters, (std::vector<std::string>{"main", "primary", "secondary"}));
@@ -49,7 +36,7 @@ TEST(Planner, ARoleDeclaredTheSameAsAnotherIsThatOne) {
 }
 
 TEST(Planner, FindsBothPlansOfFigure4_5) {
-  const std::vector<std::vector<PlanStep>> plans = shortest_plans(apples_and_box(), 4, 100);
+  const std::vector<std::vector<PlanStep>> plans = shortest_plans(test::apples_and_box(), 4, 100);
   ASSERT_FALSE(plans.empty());
   for (const auto& plan : plans) EXPECT_EQ(plan.size(), 2u) << "the shortest plans take two actions";
   std::vector<std::vector<std::string>> all;
@@ -63,7 +50,7 @@ TEST(Planner, FindsBothPlansOfFigure4_5) {
 }
 
 TEST(Planner, AStepWhosePreconditionsDoNotHoldDoesNotApply) {
-  const PlanningProblem p = apples_and_box();
+  const PlanningProblem p = test::apples_and_box();
   // The green apple does not lie on the box, so it cannot be taken down from it.
   const PlanStep step{"take_down", {{"main", "apple_green"}, {"primary", "box"}, {"secondary", "table"}}};
   EXPECT_FALSE(apply(p, p.initial, p.actions[1], step).has_value());
@@ -105,7 +92,7 @@ TEST(Planner, PlansAreShortestAndAGoalThatHoldsNeedsNone) {
 }
 
 TEST(Planner, AGoalNoPlanReachesGivesNoPlan) {
-  PlanningProblem p = apples_and_box();
+  PlanningProblem p = test::apples_and_box();
   p.goal = {t("box", "apple_green"), n("box", "table")};  // the box moves only as main, and it may not
   p.may_bind = [](const std::string& role, const std::string& object) {
     return !(role == "main" && (object == "table" || object == "box"));
@@ -116,13 +103,13 @@ TEST(Planner, AGoalNoPlanReachesGivesNoPlan) {
 TEST(Planner, TypingKeepsTheTableWhereItIs) {
   // The red apple touching the table and the table free of the box: untyped, the shortest plan
   // puts the table on the red apple; typed, the apple comes down and the box goes elsewhere.
-  PlanningProblem p = apples_and_box();
+  PlanningProblem p = test::apples_and_box();
   p.goal = {t("table", "apple_red"), n("table", "box")};
   p.may_bind = nullptr;
   const auto untyped = shortest_plans(p, 3);
   ASSERT_EQ(untyped.size(), 1u);
   EXPECT_THAT(printed(untyped[0]), ElementsAre("put_on_top(main = table, primary = box, secondary = apple_red)"));
-  p.may_bind = apples_and_box().may_bind;
+  p.may_bind = test::apples_and_box().may_bind;
   const auto typed = shortest_plans(p, 3, 100);
   ASSERT_FALSE(typed.empty());
   for (const auto& plan : typed) {
