@@ -6,17 +6,17 @@ namespace lam {
 
 namespace {
 
-/// The roles whose object the hand moves: typed `movable`.
-bool moved_by_the_hand(const std::string& role) { return role == "main" || role == "tool" || role == "load"; }
-
 std::string term(const std::string& role) { return role == "manipulator" ? std::string("hand") : "?" + role; }
 
+std::string atom(const std::string& a, const std::string& b, bool touching) {
+  return touching ? fmt::format("(touching {} {})", a, b) : fmt::format("(not (touching {} {}))", a, b);
+}
+
+/// An operator's literal over its parameters; an effect both ways round, so that the state stays
+/// symmetric and a precondition may ask either way.
 std::string literal(const Literal& l, bool both_ways) {
   const std::string a = term(l.a), b = term(l.b);
-  std::string out = fmt::format("(touching {} {})", a, b);
-  if (both_ways) out += fmt::format(" (touching {} {})", b, a);
-  return l.touching ? out : both_ways ? fmt::format("(not (touching {} {})) (not (touching {} {}))", a, b, b, a)
-                                      : fmt::format("(not (touching {} {}))", a, b);
+  return both_ways ? atom(a, b, l.touching) + " " + atom(b, a, l.touching) : atom(a, b, l.touching);
 }
 
 bool movable(const PlanningProblem& problem, const std::string& object) {
@@ -54,15 +54,10 @@ std::string pddl_problem(const PlanningProblem& problem, const std::string& name
   for (const std::string& o : problem.objects)
     if (o != problem.hand) out += fmt::format(" {} - {}", o, movable(problem, o) ? "movable" : "fixed");
   out += ")\n  (:init";
-  for (const auto& [a, b] : problem.initial.pairs()) {
-    const std::string x = a == problem.hand ? "hand" : a, y = b == problem.hand ? "hand" : b;
-    out += fmt::format(" (touching {} {}) (touching {} {})", x, y, y, x);
-  }
+  const auto pddl_name = [&](const std::string& o) { return o == problem.hand ? std::string("hand") : o; };
+  for (const auto& [a, b] : problem.initial.pairs()) out += " " + atom(pddl_name(a), pddl_name(b), true) + " " + atom(pddl_name(b), pddl_name(a), true);
   out += ")\n  (:goal (and";
-  for (const Literal& l : problem.goal) {
-    const std::string a = l.a == problem.hand ? "hand" : l.a, b = l.b == problem.hand ? "hand" : l.b;
-    out += l.touching ? fmt::format(" (touching {} {})", a, b) : fmt::format(" (not (touching {} {}))", a, b);
-  }
+  for (const Literal& l : problem.goal) out += " " + atom(pddl_name(l.a), pddl_name(l.b), l.touching);
   return out + "))\n)\n";
 }
 

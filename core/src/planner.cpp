@@ -20,6 +20,8 @@ bool RelationalState::touching(const std::string& a, const std::string& b) const
   return pairs_.count({key.first, key.second}) > 0;
 }
 
+bool moved_by_the_hand(const std::string& role) { return role == "main" || role == "tool" || role == "load"; }
+
 PlannerAction planner_action(const ActionDef& action) {
   PlannerAction out;
   out.id = action.id;

@@ -48,6 +48,21 @@ std::span<const ParamSpec> robot_property_specs() {
   return kProps;
 }
 
+RuleThresholds RobotDecl::thresholds() const {
+  RuleThresholds d;
+  d.d11 = number("d11", d.d11);
+  d.d21 = number("d21", d.d21);
+  d.d51 = number("d51", d.d51);
+  d.d52 = number("d52", d.d52);
+  d.d61 = number("d61", d.d61);
+  d.d62 = number("d62", d.d62);
+  d.d71 = number("d71", d.d71);
+  d.d72 = number("d72", d.d72);
+  d.d81 = number("d81", d.d81);
+  d.d91 = number("d91", d.d91);
+  return d;
+}
+
 const Value* RobotDecl::property(std::string_view name) const {
   for (const auto& [n, v] : properties) {
     if (n == name) return &v;

@@ -93,6 +93,12 @@ void print_category(const Ontology& ontology, const CategoryNode& node, std::vec
 
 }  // namespace
 
+unsigned run_seed(const Scene& scene, const RunOptions& options) {
+  if (!options.seed_given && scene.properties.count("seed"))
+    return static_cast<unsigned>(scene.properties.at("seed").quantity()->value);
+  return options.seed;
+}
+
 std::string timestamp() {
   const std::time_t now = std::time(nullptr);
   char buf[32];

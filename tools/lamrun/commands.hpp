@@ -49,6 +49,9 @@ struct RunOptions {
   bool png = false;   ///< --png: the plots as PNG too
 };
 
+/// The seed a run's world takes: --seed, else the scene's `seed`, else 1.
+unsigned run_seed(const Scene& scene, const RunOptions& options);
+
 /// What a caller of run() may follow (lamrun view --live): the run's own settings hooks, and the
 /// output directory once everything is written.
 struct RunHooks {
@@ -68,7 +71,7 @@ struct RunHooks {
 
 /// lamrun plan: the shortest plan to a goal from its scene (docs/planning.md).
 struct PlanOptions {
-  std::string actions;  ///< --actions ID,...: the operators; empty: every action of the ontology
+  std::vector<std::string> actions;  ///< --actions ID,...: the operators; empty: every action of the ontology
   int max_length = 6;   ///< --max-length: the longest plan searched for
   std::filesystem::path pddl;  ///< --pddl DIR: also write domain.pddl and problem.pddl there
 };

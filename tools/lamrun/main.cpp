@@ -85,7 +85,8 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("file", plan_file, "the .act file with the goal block")->required()->type_name("FILE.act");
   plan_cmd->add_option("goal", plan_goal, "the goal: goal NAME in SCENE { touching(a, b) ... }")->required()->type_name("GOAL");
   plan_cmd->add_option("--actions", plan_options.actions, "the actions to plan with, by id (default: every action)")
-      ->type_name("ID,...");
+      ->type_name("ID,...")
+      ->delimiter(',');
   plan_cmd->add_option("--max-length", plan_options.max_length, "the longest plan searched for")
       ->capture_default_str()
       ->check(CLI::Range(1, 20));

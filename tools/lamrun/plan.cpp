@@ -4,9 +4,9 @@
 #include <fstream>
 #include <iostream>
 #include <set>
-#include <sstream>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "commands.hpp"
 #include "lam/core/backend.hpp"
@@ -16,21 +16,6 @@
 #include "lam/core/rules.hpp"
 
 namespace lam::tools {
-
-namespace {
-
-/// The roles whose object the hand moves: the table never takes them (typing, thesis 4.2).
-bool moved_by_the_hand(const std::string& role) { return role == "main" || role == "tool" || role == "load"; }
-
-std::vector<std::string> split_list(const std::string& list) {
-  std::vector<std::string> out;
-  std::stringstream in(list);
-  for (std::string item; std::getline(in, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
-}  // namespace
 
 int plan(const std::filesystem::path& file, const std::string& goal_name, const PlanOptions& options,
          const CommonOptions& common, const RunOptions& run_options) {
@@ -70,7 +55,7 @@ int plan(const std::filesystem::path& file, const std::string& goal_name, const 
   PlanningProblem problem;
   std::vector<std::string> ids;
   for (const ActionDef& a : program.ontology.actions()) ids.push_back(a.id);
-  for (const std::string& id : options.actions.empty() ? ids : split_list(options.actions)) {
+  for (const std::string& id : options.actions.empty() ? ids : options.actions) {
     const ActionDef* a = program.ontology.find(id);
     if (!a) {
       std::cerr << fmt::format("lamrun plan: --actions: no action '{}'{}\n", id, did_you_mean(id, ids));
@@ -81,17 +66,13 @@ int plan(const std::filesystem::path& file, const std::string& goal_name, const 
 
   // The initial state: the scene as perception sees it when nothing has moved, touching by the
   // vision rule (thesis Table 2.3, rule 8, the robot's d81) and the hand touching nothing.
-  problem.hand = "hand";
   try {
     const RobotDecl placed = robot->second.placed_at(scene.robot_at);
     const std::shared_ptr<Backend> backend = registry.create_as<Backend>(ComponentKind::backend, run_options.backend);
-    unsigned seed = run_options.seed;
-    if (!run_options.seed_given && scene.properties.count("seed"))
-      seed = static_cast<unsigned>(scene.properties.at("seed").quantity()->value);
-    backend->load({&scene, &program.classes, &placed, seed});
+    backend->load({&scene, &program.classes, &placed, run_seed(scene, run_options)});
     Perception& perception = backend->perception();
     for (const PerceivedObject& o : perception.perceive()) problem.objects.push_back(o.name);
-    const double d81 = placed.number("d81", RuleThresholds{}.d81);
+    const double d81 = placed.thresholds().d81;
     for (std::size_t i = 0; i < problem.objects.size(); ++i)
       for (std::size_t j = i + 1; j < problem.objects.size(); ++j)
         if (vision_relation(perception.surface_distance(problem.objects[i], problem.objects[j]), d81) == Rel::T)
@@ -142,7 +123,7 @@ int plan(const std::filesystem::path& file, const std::string& goal_name, const 
   if (plans.empty()) {
     std::cerr << fmt::format("lamrun plan: no plan of at most {} actions reaches goal {} from scene {} (with {})\n",
                              options.max_length, goal->name, scene.name,
-                             options.actions.empty() ? std::string("every action of the ontology") : options.actions);
+                             options.actions.empty() ? std::string("every action of the ontology") : fmt::format("{}", fmt::join(options.actions, ",")));
     return 2;
   }
   if (plans.front().empty() && !common.quiet) std::cerr << fmt::format("goal {} holds already\n", goal->name);

@@ -121,9 +121,7 @@ int run(const std::filesystem::path& file, const std::string& task_name, const C
   }
   // The robot where the scene puts it (`robot NAME at (…)`): one base for the world and the primitives.
   const RobotDecl placed = robot->second.placed_at(scene.robot_at);
-  unsigned seed = run_options.seed;
-  if (!run_options.seed_given && scene.properties.count("seed"))
-    seed = static_cast<unsigned>(scene.properties.at("seed").quantity()->value);
+  const unsigned seed = run_seed(scene, run_options);
 
   std::shared_ptr<Backend> backend;
   SensorSet sensors;

@@ -11,30 +11,11 @@
 
 namespace lam::run {
 
-namespace {
-
-RuleThresholds thresholds(const RobotDecl& robot) {
-  RuleThresholds d;
-  d.d11 = robot.number("d11", d.d11);
-  d.d21 = robot.number("d21", d.d21);
-  d.d51 = robot.number("d51", d.d51);
-  d.d52 = robot.number("d52", d.d52);
-  d.d61 = robot.number("d61", d.d61);
-  d.d62 = robot.number("d62", d.d62);
-  d.d71 = robot.number("d71", d.d71);
-  d.d72 = robot.number("d72", d.d72);
-  d.d81 = robot.number("d81", d.d81);
-  d.d91 = robot.number("d91", d.d91);
-  return d;
-}
-
-}  // namespace
-
 ActionWorld::ActionWorld(Bindings bindings, Backend& backend, const PrimitiveFactory& primitives, const SensorSet& sensors,
                          const RunSettings& settings, Trace* trace, int index, double& next_sample)
     : context_(bindings, backend, *sensors.grasped), backend_(backend), primitives_(primitives), sensors_(sensors),
       settings_(settings), trace_(trace), index_(index), next_sample_(next_sample),
-      monitor_(bindings.action, bindings.objects, thresholds(bindings.robot)) {
+      monitor_(bindings.action, bindings.objects, bindings.robot.thresholds()) {
   context_.aim_by(backend_.perception().perceive(), true);
   start_orientation_ = backend_.arm().pose().orientation;
   monitor_.from_vision(context_.aimed(), backend_.perception(), backend_.arm().pose().position,

@@ -24,7 +24,6 @@ class RelationalState {
   bool holds(const Literal& literal) const { return touching(literal.a, literal.b) == literal.touching; }
   const std::set<std::pair<std::string, std::string>>& pairs() const { return pairs_; }
   bool operator<(const RelationalState& other) const { return pairs_ < other.pairs_; }
-  bool operator==(const RelationalState& other) const { return pairs_ == other.pairs_; }
 
  private:
   std::set<std::pair<std::string, std::string>> pairs_;
@@ -39,6 +38,10 @@ struct PlannerAction {
   std::vector<Literal> preconditions;
   std::vector<Literal> effects;
 };
+
+/// Whether a role's object is one the hand moves (main, tool, load): what typing keeps the table
+/// out of, and what PDDL types `movable`.
+bool moved_by_the_hand(const std::string& role);
 
 /// The action's operator (make_operator) with its roles made the planner's parameters.
 PlannerAction planner_action(const ActionDef& action);

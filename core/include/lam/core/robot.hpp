@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 
 #include "lam/core/primitive.hpp"
+#include "lam/core/rules.hpp"
 #include "lam/core/value.hpp"
 
 namespace lam {
@@ -52,6 +53,8 @@ struct RobotDecl {
   RobotDecl placed_at(const std::vector<double>& at) const;
   /// Where the tool centre point starts and rests, from the base (`start = (…)`).
   Eigen::Vector3d start() const { return vector3("start", kDefaultStart); }
+  /// The distance thresholds D_ij of thesis Table 2.3 (`d11 = …`), the defaults where unset.
+  RuleThresholds thresholds() const;
   /// How far from the base, horizontally, the hand can go (`reach = …`).
   double reach() const { return number("reach", kDefaultReach); }
   /// `mount = floating`: no arm carries the hand (a virtual-reality demonstration's hand).
