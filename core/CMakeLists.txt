@@ -16,7 +16,9 @@ add_library(lam_core
   src/object_class.cpp
   src/ontology.cpp
   src/pddl.cpp
+  src/plan_execution.cpp
   src/planner.cpp
+  src/precondition_learning.cpp
   src/planning.cpp
   src/plugin.cpp
   src/plugin_registry.cpp

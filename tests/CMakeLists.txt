@@ -20,7 +20,9 @@ lam_test_program(core_tests
   core/motion/force_control_test.cpp
   core/motion/periodic_test.cpp
   core/pddl_test.cpp
+  core/plan_execution_test.cpp
   core/planner_test.cpp
+  core/precondition_learning_test.cpp
   core/planning_test.cpp
   core/role_binding_test.cpp
   core/plugin_registry_test.cpp

@@ -15,6 +15,14 @@ void Ontology::add(ActionDef action) {
   actions_.push_back(std::move(action));
 }
 
+void Ontology::add_preconditions(std::string_view id_or_alias, const std::vector<Literal>& literals) {
+  auto it = index_.find(id_or_alias);
+  if (it == index_.end()) throw std::invalid_argument("no action '" + std::string(id_or_alias) + "'");
+  std::vector<Literal>& pre = actions_[it->second].pre;
+  for (const Literal& l : literals)
+    if (std::find(pre.begin(), pre.end(), l) == pre.end()) pre.push_back(l);
+}
+
 const ActionDef* Ontology::find(std::string_view id_or_alias) const {
   auto it = index_.find(id_or_alias);
   return it == index_.end() ? nullptr : &actions_[it->second];

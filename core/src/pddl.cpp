@@ -1,5 +1,7 @@
 #include "lam/core/pddl.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 namespace lam {
@@ -19,20 +21,35 @@ std::string literal(const Literal& l, bool both_ways) {
   return both_ways ? atom(a, b, l.touching) + " " + atom(b, a, l.touching) : atom(a, b, l.touching);
 }
 
-bool movable(const PlanningProblem& problem, const std::string& object) {
-  return !problem.may_bind || problem.may_bind("main", object);
+bool uses_other(const PlanningProblem& problem) {
+  return std::any_of(problem.actions.begin(), problem.actions.end(), [](const PlannerAction& a) {
+    return std::any_of(a.preconditions.begin(), a.preconditions.end(),
+                       [](const Literal& l) { return l.a == kOtherObject || l.b == kOtherObject; });
+  });
+}
+
+/// `!touching(other, R)`: R has room (a fixed object), or every movable object is a parameter or
+/// does not touch it.
+std::string no_other(const PlannerAction& action, const Literal& l) {
+  const std::string of = term(l.a == kOtherObject ? l.b : l.a);
+  std::string out = fmt::format("(or (has-room {}) (forall (?o - movable) (or", of);
+  for (const std::string& p : action.parameters) out += fmt::format(" (= ?o ?{})", p);
+  return out + fmt::format(" {})))", atom("?o", of, false));
 }
 
 }  // namespace
 
 std::string pddl_domain(const PlanningProblem& problem, const std::string& name) {
+  // Preconditions over `other` need quantifiers and disjunction, and a predicate for the
+  // objects with room for more (the fixed ones); without them the domain stays STRIPS.
+  const bool other = uses_other(problem);
   std::string out = fmt::format(
       "(define (domain {})\n"
-      "  (:requirements :strips :typing :equality :negative-preconditions)\n"
+      "  (:requirements :strips :typing :equality :negative-preconditions{})\n"
       "  (:types movable fixed - thing thing hand - object)\n"
       "  (:constants hand - hand)\n"
-      "  (:predicates (touching ?a - object ?b - object))\n",
-      name);
+      "  (:predicates (touching ?a - object ?b - object){})\n",
+      name, other ? " :disjunctive-preconditions :universal-preconditions" : "", other ? " (has-room ?x - object)" : "");
   for (const PlannerAction& a : problem.actions) {
     out += fmt::format("  (:action {}\n    :parameters (", a.id);
     for (std::size_t i = 0; i < a.parameters.size(); ++i)
@@ -41,7 +58,8 @@ std::string pddl_domain(const PlanningProblem& problem, const std::string& name)
     for (std::size_t i = 0; i < a.parameters.size(); ++i)
       for (std::size_t j = i + 1; j < a.parameters.size(); ++j)
         out += fmt::format(" (not (= ?{} ?{}))", a.parameters[i], a.parameters[j]);
-    for (const Literal& l : a.preconditions) out += " " + literal(l, false);
+    for (const Literal& l : a.preconditions)
+      out += " " + (l.a == kOtherObject || l.b == kOtherObject ? no_other(a, l) : literal(l, false));
     out += ")\n    :effect (and";
     for (const Literal& l : a.effects) out += " " + literal(l, true);
     out += "))\n";
@@ -52,8 +70,11 @@ std::string pddl_domain(const PlanningProblem& problem, const std::string& name)
 std::string pddl_problem(const PlanningProblem& problem, const std::string& name, const std::string& domain) {
   std::string out = fmt::format("(define (problem {})\n  (:domain {})\n  (:objects", name, domain);
   for (const std::string& o : problem.objects)
-    if (o != problem.hand) out += fmt::format(" {} - {}", o, movable(problem, o) ? "movable" : "fixed");
+    if (o != problem.hand) out += fmt::format(" {} - {}", o, problem.movable(o) ? "movable" : "fixed");
   out += ")\n  (:init";
+  if (uses_other(problem))
+    for (const std::string& o : problem.objects)
+      if (o != problem.hand && !problem.movable(o)) out += fmt::format(" (has-room {})", o);
   const auto pddl_name = [&](const std::string& o) { return o == problem.hand ? std::string("hand") : o; };
   for (const auto& [a, b] : problem.initial.pairs()) out += " " + atom(pddl_name(a), pddl_name(b), true) + " " + atom(pddl_name(b), pddl_name(a), true);
   out += ")\n  (:goal (and";

@@ -22,6 +22,10 @@ bool RelationalState::touching(const std::string& a, const std::string& b) const
 
 bool moved_by_the_hand(const std::string& role) { return role == "main" || role == "tool" || role == "load"; }
 
+bool PlanningProblem::movable(const std::string& object) const {
+  return object != hand && (!may_bind || may_bind("main", object));
+}
+
 PlannerAction planner_action(const ActionDef& action) {
   PlannerAction out;
   out.id = action.id;
@@ -65,8 +69,21 @@ Literal ground(const Literal& l, const PlanStep& step, const std::string& hand) 
   return {l.touching, object(l.a), object(l.b)};
 }
 
-bool satisfied(const RelationalState& state, const std::vector<Literal>& goal) {
-  return std::all_of(goal.begin(), goal.end(), [&](const Literal& l) { return state.holds(l); });
+bool bound(const PlanStep& step, const std::string& object) {
+  return std::any_of(step.bindings.begin(), step.bindings.end(), [&](const auto& b) { return b.second == object; });
+}
+
+/// Whether a precondition holds for the step. One over `other` holds for every movable object
+/// the step does not bind, and says nothing of a fixed object: the table has room for more.
+bool holds(const PlanningProblem& problem, const RelationalState& state, const Literal& l, const PlanStep& step) {
+  const bool other_a = l.a == kOtherObject, other_b = l.b == kOtherObject;
+  if (!other_a && !other_b) return state.holds(ground(l, step, problem.hand));
+  const Literal g = ground(l, step, problem.hand);
+  const std::string& of = other_a ? g.b : g.a;
+  if (!problem.movable(of)) return true;
+  return std::all_of(problem.objects.begin(), problem.objects.end(), [&](const std::string& o) {
+    return !problem.movable(o) || bound(step, o) || o == of || state.touching(o, of) == l.touching;
+  });
 }
 
 /// Every binding of the action's parameters to distinct objects the problem allows.
@@ -98,7 +115,7 @@ std::vector<PlanStep> groundings(const PlanningProblem& problem, const PlannerAc
 std::optional<RelationalState> apply(const PlanningProblem& problem, const RelationalState& state, const PlannerAction& action,
                                      const PlanStep& step) {
   for (const Literal& l : action.preconditions)
-    if (!state.holds(ground(l, step, problem.hand))) return std::nullopt;
+    if (!holds(problem, state, l, step)) return std::nullopt;
   RelationalState next = state;
   for (const Literal& l : action.effects) {
     const Literal g = ground(l, step, problem.hand);
@@ -107,8 +124,26 @@ std::optional<RelationalState> apply(const PlanningProblem& problem, const Relat
   return next;
 }
 
+bool holds_all(const RelationalState& state, const std::vector<Literal>& literals) {
+  return std::all_of(literals.begin(), literals.end(), [&](const Literal& l) { return state.holds(l); });
+}
+
+const PlannerAction* find_action(const PlanningProblem& problem, const std::string& id) {
+  for (const PlannerAction& a : problem.actions)
+    if (a.id == id) return &a;
+  return nullptr;
+}
+
+std::vector<PlanStep> applicable_steps(const PlanningProblem& problem, const RelationalState& state) {
+  std::vector<PlanStep> out;
+  for (const PlannerAction& a : problem.actions)
+    for (const PlanStep& step : groundings(problem, a))
+      if (apply(problem, state, a, step)) out.push_back(step);
+  return out;
+}
+
 std::vector<std::vector<PlanStep>> shortest_plans(const PlanningProblem& problem, int max_length, std::size_t most) {
-  if (satisfied(problem.initial, problem.goal)) return {{}};
+  if (holds_all(problem.initial, problem.goal)) return {{}};
   std::vector<std::vector<PlanStep>> steps;  // every grounded step, per action
   for (const PlannerAction& a : problem.actions) steps.push_back(groundings(problem, a));
   // Breadth first, a level at a time: the first level that reaches the goal gives the shortest
@@ -124,9 +159,10 @@ std::vector<std::vector<PlanStep>> shortest_plans(const PlanningProblem& problem
     for (const auto& [state, paths] : frontier) {
       for (std::size_t a = 0; a < problem.actions.size(); ++a) {
         for (const PlanStep& step : steps[a]) {
+          if (!problem.failed.empty() && problem.failed.count({state, to_string(step)})) continue;
           std::optional<RelationalState> after = apply(problem, state, problem.actions[a], step);
           if (!after || (seen.count(*after) && !next.count(*after))) continue;
-          const bool goal = satisfied(*after, problem.goal);
+          const bool goal = holds_all(*after, problem.goal);
           Paths& to = goal ? plans : next[*after];
           for (const std::vector<PlanStep>& path : paths) {
             if (to.size() >= most) break;

@@ -242,7 +242,14 @@ struct Import : x3::position_tagged {
   std::string path;
 };
 
-struct Item : x3::variant<Import, Action, Class, Robot, Scene, Task, Goal, Campaign> {
+/// `pre ACTION { literals }`: preconditions added to an action defined elsewhere (what
+/// `lamrun plan --learn` writes).
+struct Precondition : x3::position_tagged {
+  Ident action;
+  std::vector<Literal> literals;
+};
+
+struct Item : x3::variant<Import, Action, Class, Robot, Scene, Task, Goal, Campaign, Precondition> {
   using base_type::base_type;
   using base_type::operator=;
 };

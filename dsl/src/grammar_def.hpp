@@ -194,6 +194,7 @@ x3::rule<class fault_class, ast::Fault> const fault = "a fault";
 x3::rule<class task_item_class, ast::TaskItem> const task_item = "an invocation or a fault";
 x3::rule<class task_class, ast::Task> const task = "a task";
 x3::rule<class goal_class, ast::Goal> const goal = "a goal";
+x3::rule<class precondition_class, ast::Precondition> const precondition = "preconditions of an action";
 x3::rule<class placement_word_class, ast::Ident> const placement_word = "'on', 'in' or 'beside'";
 x3::rule<class placement_class, ast::Placement> const placement = "a placement (on, in or beside OBJECT)";
 x3::rule<class expectation_class, ast::Expectation> const expectation = "expect N of M";
@@ -202,7 +203,7 @@ x3::rule<class case_class, ast::Case> const case_ = "a case";
 x3::rule<class campaign_item_class, ast::CampaignItem> const campaign_item = "a campaign item (robot, case or a setting)";
 x3::rule<class campaign_class, ast::Campaign> const campaign = "a campaign";
 x3::rule<class import_class, ast::Import> const import = "an import";
-item_type const item = "'import', 'action', 'class', 'robot', 'scene', 'task', 'goal' or 'campaign'";
+item_type const item = "'import', 'action', 'class', 'robot', 'scene', 'task', 'goal', 'campaign' or 'pre'";
 
 const auto comment = lexeme[(lit('#') | "//") >> *(char_ - eol)];
 const auto skipper_rule_def = char_(" \t\r\n\f\v") | comment;
@@ -274,6 +275,7 @@ const auto task_def = item_mark[kw("task") > ident > kw_in > ident > '{' > *task
 
 const auto goal_def = item_mark[kw("goal") > ident > kw_in > ident > '{' > *literal > '}'];
 const auto import_def = item_mark[kw("import") > raw_str];
+const auto precondition_def = item_mark[kw("pre") > ident > '{' > *literal > '}'];
 
 const auto placement_word_def = lexeme[(x3::string("on") | x3::string("in") | x3::string("beside")) >> !ident_char];
 const auto placement_def = placement_word > ident;
@@ -283,14 +285,14 @@ const auto case__def = kw("case") > ident > '(' > -(case_binding % ',') > ')' > 
 const auto campaign_item_def = item_mark[(scene_robot | case_ | property) >> -lit(';')];
 const auto campaign_def = item_mark[kw("campaign") > ident > '{' > *campaign_item > '}'];
 
-const auto item_def = import | action | class_ | robot | scene | task | goal | campaign;
+const auto item_def = import | action | class_ | robot | scene | task | goal | campaign | precondition;
 
 BOOST_SPIRIT_DEFINE(skipper_rule, name, decimal_text, ident, number_list, rel_letter, call_list, arg_list, ident_list,
                     category_path, role_decl_list, rels, rule_numbers, binding_list, kw_at, kw_in, kw_when, role_name, str, raw_str, unit, number, vector, value,
                     call, arg, property, category, role_decl, roles, rel, row_end, rules_end, sec_row,
                     sec, step, primitives, rule_row, rules, literal, pre, effect, param, action_item,
                     action, class_, robot, scene_robot, object_block, scene_object, scene_item, scene,
-                    binding, invocation, condition_kind, fault, task_item, task, goal, import, item)
+                    binding, invocation, condition_kind, fault, task_item, task, goal, precondition, import, item)
 // Two lists: one would pass the preprocessor's limit on a macro's arguments.
 BOOST_SPIRIT_DEFINE(placement_word, placement, expectation, case_binding, case_, campaign_item, campaign)
 
@@ -335,6 +337,7 @@ struct robot_class : resync_on_error {};
 struct scene_class : resync_on_error {};
 struct task_class : resync_on_error {};
 struct goal_class : resync_on_error {};
+struct precondition_class : resync_on_error {};
 struct placement_word_class : annotate_position {};
 struct placement_class {};
 struct expectation_class {};

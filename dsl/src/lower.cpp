@@ -148,6 +148,7 @@ void Lowerer::run(const std::vector<ParsedFile*>& files) {
   for_each<ast::Class>(files, [&](ErrorHandler& h, const ast::Class& c) { check_class(h, c); });
   for_each<ast::Robot>(files, [&](ErrorHandler& h, const ast::Robot& r) { add_robot(h, r); });
   for_each<ast::Action>(files, [&](ErrorHandler& h, const ast::Action& a) { add_action(h, a); });
+  for_each<ast::Precondition>(files, [&](ErrorHandler& h, const ast::Precondition& p) { add_preconditions(h, p); });
   for_each<ast::Scene>(files, [&](ErrorHandler& h, const ast::Scene& s) { add_scene(h, s); });
   for_each<ast::Task>(files, [&](ErrorHandler& h, const ast::Task& t) { add_task(h, t); });
   for_each<ast::Goal>(files, [&](ErrorHandler& h, const ast::Goal& g) { add_goal(h, g); });
@@ -169,6 +170,7 @@ void Lowerer::note_broken(const ast::Item& item) {
     void operator()(const ast::Task&) const {}
     void operator()(const ast::Goal&) const {}
     void operator()(const ast::Campaign&) const {}
+    void operator()(const ast::Precondition&) const {}
   };
   boost::apply_visitor(Names{*this}, item.get());
 }

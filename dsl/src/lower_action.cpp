@@ -8,6 +8,7 @@
 
 #include "declaration_checks.hpp"
 #include "lam/core/did_you_mean.hpp"
+#include "lam/core/planner.hpp"
 #include "lam/core/validation.hpp"
 
 namespace lam::dsl::lowering {
@@ -142,22 +143,13 @@ void Lowerer::add_action(ErrorHandler& h, const ast::Action& a) {
     }
   }
 
-  // Names a role parameter or literal may use: the declared roles.
+  // Names a role parameter may use: the declared roles.
   std::vector<std::string> roles;
   for (const RoleDecl& d : def.roles) roles.emplace_back(role_name(d.role));
-  auto literal = [&](const ast::Literal* l, std::vector<Literal>& out) {
-    bool ok = true;
-    for (const ast::Ident* id : {&l->a, &l->b}) {
-      if (std::find(roles.begin(), roles.end(), id->name) == roles.end()) {
-        h.error(h.where(*id), fmt::format("'{}' is not a role of action {}{}", id->name, def.id,
-                                          did_you_mean(id->name, roles)));
-        ok = false;
-      }
-    }
-    if (ok) out.push_back({!l->negated, l->a.name, l->b.name});
-  };
-  for (const ast::Literal* l : pre) literal(l, def.pre);
-  for (const ast::Literal* l : effect) literal(l, def.effect);
+  for (const ast::Literal* l : pre)
+    if (auto lowered = action_literal(h, *l, def, true)) def.pre.push_back(*lowered);
+  for (const ast::Literal* l : effect)
+    if (auto lowered = action_literal(h, *l, def, false)) def.effect.push_back(*lowered);
 
   if (primitives) {
     std::vector<std::string> targets;
@@ -233,6 +225,40 @@ void Lowerer::add_action(ErrorHandler& h, const ast::Action& a) {
     }
   }
   p_.ontology.add(std::move(def));
+}
+
+std::optional<Literal> Lowerer::action_literal(ErrorHandler& h, const ast::Literal& l, const ActionDef& action,
+                                               bool precondition) {
+  std::vector<std::string> roles;
+  for (const RoleDecl& d : action.roles) roles.emplace_back(role_name(d.role));
+  bool ok = true;
+  int others = 0;
+  for (const ast::Ident* id : {&l.a, &l.b}) {
+    if (precondition && id->name == kOtherObject) {
+      ++others;
+      continue;
+    }
+    if (std::find(roles.begin(), roles.end(), id->name) == roles.end()) {
+      h.error(h.where(*id), fmt::format("'{}' is not a role of action {}{}", id->name, action.id, did_you_mean(id->name, roles)));
+      ok = false;
+    }
+  }
+  if (ok && others > 0 && (!l.negated || others == 2)) {
+    h.error(h.where(l), "'other' stands for every object the step does not bind: a precondition over it is "
+                        "!touching(other, ROLE) (docs/planning.md)");
+    ok = false;
+  }
+  if (!ok) return std::nullopt;
+  return Literal{!l.negated, l.a.name, l.b.name};
+}
+
+void Lowerer::add_preconditions(ErrorHandler& h, const ast::Precondition& p) {
+  const ActionDef* action = action_named(h, p.action);
+  if (!action) return;
+  std::vector<Literal> literals;
+  for (const ast::Literal& l : p.literals)
+    if (auto lowered = action_literal(h, l, *action, true)) literals.push_back(*lowered);
+  p_.ontology.add_preconditions(action->id, literals);
 }
 
 }  // namespace lam::dsl::lowering

@@ -109,6 +109,11 @@ class Lowerer {
 
   // ---- actions (lower_action.cpp)
   void add_action(ErrorHandler& h, const ast::Action& a);
+  /// A literal of an action's `pre` or `effect` (or of a `pre ACTION` item) over its roles:
+  /// `other` is allowed in a precondition, as `!touching(other, ROLE)`. Errors at the names.
+  std::optional<Literal> action_literal(ErrorHandler& h, const ast::Literal& l, const ActionDef& action, bool precondition);
+  /// `pre ACTION { … }`: preconditions added to an action defined anywhere.
+  void add_preconditions(ErrorHandler& h, const ast::Precondition& p);
 
   // ---- scenes (lower_scene.cpp)
   std::optional<std::vector<double>> position(ErrorHandler& h, const ast::Vector& v, bool allow_xy);

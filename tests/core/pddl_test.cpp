@@ -70,11 +70,36 @@ Fact fact(bool touching, std::string a, std::string b) {
 }
 std::string role_of(const std::string& term) { return term == "hand" ? "manipulator" : term.substr(term[0] == '?' ? 1 : 0); }
 
+/// `(or (has-room ?r) (forall (?o - movable) (or (= ?o ?p)… (not (touching ?o ?r)))))` read
+/// back as !touching(other, r); every parameter of the action must be excluded.
+Fact no_other(const Sexp& l, const std::vector<std::string>& parameters) {
+  EXPECT_EQ(l[1][0].atom, "has-room");
+  const Sexp& forall = l[2];
+  EXPECT_EQ(forall[0].atom, "forall");
+  EXPECT_EQ(forall[1][0].atom, "?o");
+  EXPECT_EQ(forall[1][2].atom, "movable");
+  const Sexp& body = forall[2];
+  std::vector<std::string> excluded;
+  for (std::size_t i = 1; i + 1 < body.list.size(); ++i) {
+    EXPECT_EQ(body[i][0].atom, "=");
+    excluded.push_back(role_of(body[i][2].atom));
+  }
+  EXPECT_EQ(excluded, parameters);
+  const Sexp& touching = body.list.back()[1];
+  EXPECT_EQ(touching[1].atom, "?o");
+  EXPECT_EQ(touching[2].atom, l[1][1].atom);
+  return fact(false, role_of(touching[2].atom), kOtherObject);
+}
+
 /// The touching literals of an (and ...), the parameters' distinctness left out.
-std::set<Fact> facts(const Sexp& conjunction, bool terms_are_roles) {
+std::set<Fact> facts(const Sexp& conjunction, bool terms_are_roles, const std::vector<std::string>& parameters = {}) {
   std::set<Fact> out;
   for (const Sexp& l : conjunction.list) {
     if (!l.is_list) continue;
+    if (l[0].atom == "or") {
+      out.insert(no_other(l, parameters));
+      continue;
+    }
     const bool negated = l[0].atom == "not";
     const Sexp& p = negated ? l[1] : l;
     if (p[0].atom == "=") continue;
@@ -91,8 +116,18 @@ std::set<Fact> facts(const std::vector<Literal>& literals) {
   return out;
 }
 
-TEST(Pddl, TheDomainReadsBackAsTheSameOperators) {
-  const PlanningProblem p = test::apples_and_box();
+/// Figure 4.5's problem, with put on top's learned precondition or without.
+PlanningProblem apples(bool learned) {
+  PlanningProblem p = test::apples_and_box();
+  if (learned) p.actions[0].preconditions.push_back({false, kOtherObject, "secondary"});
+  return p;
+}
+
+class Pddl : public ::testing::TestWithParam<bool> {};
+INSTANTIATE_TEST_SUITE_P(Learned, Pddl, ::testing::Bool());
+
+TEST_P(Pddl, TheDomainReadsBackAsTheSameOperators) {
+  const PlanningProblem p = apples(GetParam());
   const Sexp domain = read(pddl_domain(p, "lam"));
   ASSERT_TRUE(domain.is_list);
   EXPECT_EQ(domain[0].atom, "define");
@@ -102,6 +137,8 @@ TEST(Pddl, TheDomainReadsBackAsTheSameOperators) {
   std::set<std::string> asked;
   for (const Sexp& r : requirements->list) asked.insert(r.atom);
   for (const char* r : {":strips", ":typing", ":equality", ":negative-preconditions"}) EXPECT_TRUE(asked.count(r)) << r;
+  for (const char* r : {":disjunctive-preconditions", ":universal-preconditions"})
+    EXPECT_EQ(asked.count(r), GetParam() ? 1u : 0u) << r << ": only where `other` needs it";
   std::size_t actions = 0;
   for (const Sexp& s : domain.list) {
     if (!s.is_list || s[0].atom != ":action") continue;
@@ -117,7 +154,7 @@ TEST(Pddl, TheDomainReadsBackAsTheSameOperators) {
       EXPECT_EQ(params[i + 2].atom, names.back() == "main" ? "movable" : "thing");
     }
     EXPECT_EQ(names, op->parameters);
-    EXPECT_EQ(facts(s[5], true), facts(op->preconditions)) << op->id;
+    EXPECT_EQ(facts(s[5], true, op->parameters), facts(op->preconditions)) << op->id;
     EXPECT_EQ(facts(s[7], true), facts(op->effects)) << op->id;
     // Every pair of parameters is distinct, as the planner binds them.
     const std::size_t n = op->parameters.size();
@@ -127,8 +164,8 @@ TEST(Pddl, TheDomainReadsBackAsTheSameOperators) {
   EXPECT_EQ(actions, p.actions.size());
 }
 
-TEST(Pddl, TheProblemReadsBackAsTheSameObjectsStateAndGoal) {
-  const PlanningProblem p = test::apples_and_box();
+TEST_P(Pddl, TheProblemReadsBackAsTheSameObjectsStateAndGoal) {
+  const PlanningProblem p = apples(GetParam());
   const Sexp problem = read(pddl_problem(p, "apples", "lam"));
   EXPECT_EQ(section(problem, ":domain")->list.at(1).atom, "lam");
   const Sexp& objects = *section(problem, ":objects");
@@ -140,6 +177,10 @@ TEST(Pddl, TheProblemReadsBackAsTheSameObjectsStateAndGoal) {
   EXPECT_EQ(names, p.objects);
   Sexp init = *section(problem, ":init");
   init.list.erase(init.list.begin());
+  // The fixed objects have room for more, where a precondition over `other` asks.
+  std::vector<std::string> room;
+  std::erase_if(init.list, [&](const Sexp& l) { return l[0].atom == "has-room" && (room.push_back(l[1].atom), true); });
+  EXPECT_EQ(room, GetParam() ? std::vector<std::string>{"table"} : std::vector<std::string>{});
   std::set<Fact> state;
   for (const auto& [a, b] : p.initial.pairs()) state.insert(fact(true, a, b));
   EXPECT_EQ(facts(init, false), state);
@@ -147,7 +188,7 @@ TEST(Pddl, TheProblemReadsBackAsTheSameObjectsStateAndGoal) {
   EXPECT_EQ(facts(section(problem, ":goal")->list.at(1), false), facts(p.goal));
 }
 
-TEST(Pddl, TheReaderRefusesWhatIsNotOneExpression) {
+TEST(PddlReader, RefusesWhatIsNotOneExpression) {
   EXPECT_THROW(read("(define (domain lam)"), std::runtime_error);
   EXPECT_THROW(read("(a))"), std::runtime_error);
 }

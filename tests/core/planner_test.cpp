@@ -118,5 +118,47 @@ TEST(Planner, TypingKeepsTheTableWhereItIs) {
   }
 }
 
+TEST(Planner, OtherRangesOverTheMovableObjectsTheStepDoesNotBind) {
+  // Thesis 4.2's learned precondition: nothing else on the secondary.
+  PlanningProblem p = test::apples_and_box();
+  p.actions[0].preconditions.push_back(n(kOtherObject, "secondary"));
+  const PlanStep onto_box{"put_on_top", {{"main", "apple_green"}, {"primary", "table"}, {"secondary", "box"}}};
+  EXPECT_FALSE(apply(p, p.initial, p.actions[0], onto_box)) << "the red apple lies on the box";
+  // The green apple lies on the table, which has room for more: the red apple may go there too.
+  const PlanStep onto_table{"put_on_top", {{"main", "apple_red"}, {"primary", "box"}, {"secondary", "table"}}};
+  EXPECT_TRUE(apply(p, p.initial, p.actions[0], onto_table)) << "`other` says nothing of a fixed object";
+  // No plan puts the green apple on the box first any more.
+  const auto plans = shortest_plans(p, 4, 100);
+  ASSERT_FALSE(plans.empty());
+  for (const auto& plan : plans) {
+    ASSERT_EQ(plan.size(), 2u);
+    EXPECT_NE(to_string(plan[0]), to_string(onto_box));
+  }
+}
+
+TEST(Planner, AStepThatFailedInAStateIsNotPlannedFromItAgain) {
+  PlanningProblem p = test::apples_and_box();
+  p.actions = {p.actions[1], p.actions[0]};  // take_down first: its plan is met first
+  const auto first = shortest_plans(p, 4);
+  ASSERT_EQ(first.size(), 1u);
+  p.failed.insert({p.initial, to_string(first[0][0])});
+  const auto second = shortest_plans(p, 4, 100);
+  ASSERT_FALSE(second.empty());
+  for (const auto& plan : second) EXPECT_NE(to_string(plan[0]), to_string(first[0][0]));
+  // From another state the step may be planned again.
+  RelationalState elsewhere = p.initial;
+  elsewhere.set("apple_green", "apple_red", true);
+  EXPECT_TRUE(apply(p, elsewhere, p.actions[0], first[0][0]));
+}
+
+TEST(Planner, ApplicableStepsAreThoseWhosePreconditionsHold) {
+  const PlanningProblem p = test::apples_and_box();
+  std::vector<std::string> steps;
+  for (const PlanStep& s : applicable_steps(p, p.initial)) steps.push_back(to_string(s));
+  EXPECT_THAT(steps, Contains("take_down(main = apple_red, primary = box, secondary = table)"));
+  EXPECT_THAT(steps, Contains("put_on_top(main = apple_green, primary = table, secondary = box)"));
+  EXPECT_THAT(steps, ::testing::Not(Contains("take_down(main = apple_green, primary = box, secondary = table)")));
+}
+
 }  // namespace
 }  // namespace lam

@@ -176,6 +176,20 @@ task t in s { cut(tool = k, main = c); cut(main = c) }
   EXPECT_THAT(all_diagnostics(r), HasSubstr("test.act:4:40: error: cut needs the role bound: tool"));
 }
 
+TEST(Grammar, PreconditionsAddedToAnActionDefinedElsewhere) {
+  // What lamrun plan --learn writes; the item may come before the action's own file is read.
+  const LoadResult r = load(R"(
+pre put_on_top { !touching(other, secondary); !touching(main, secondary) }
+import "std.act"
+pre put_on_top { !touching(other, secondary) }
+)");
+  ASSERT_TRUE(r.ok()) << all_diagnostics(r);
+  const ActionDef* put = r.program.ontology.find("put_on_top");
+  ASSERT_NE(put, nullptr);
+  // The action's own `pre` has none; one said twice is there once.
+  EXPECT_EQ(put->pre, (std::vector<Literal>{{false, "other", "secondary"}, {false, "main", "secondary"}}));
+}
+
 TEST(Diagnostics, TheFormatIsPathLineColumnThenTheLineAndACaret) {
   const Diagnostic d{Diagnostic::Severity::error, "a.act", 3, 7, "unknown role 'mian'", "  ab\tmian, x : N"};
   EXPECT_EQ(format(d), "a.act:3:7: error: unknown role 'mian'\n  ab\tmian, x : N\n    \t ^\n");

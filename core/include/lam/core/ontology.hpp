@@ -17,6 +17,9 @@ class Ontology {
 
   /// The action with this id or alias, or nullptr.
   const ActionDef* find(std::string_view id_or_alias) const;
+  /// Adds preconditions to an action (a `pre ACTION { … }` item, docs/dsl.md); those it has
+  /// already are not added twice. Throws std::invalid_argument for an unknown action.
+  void add_preconditions(std::string_view id_or_alias, const std::vector<Literal>& literals);
   /// Actions in the order they were added.
   const std::vector<ActionDef>& actions() const { return actions_; }
   /// Every id and alias, for did-you-mean suggestions.

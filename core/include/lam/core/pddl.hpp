@@ -10,11 +10,13 @@ namespace lam {
 
 /// The domain: a type `movable` for what the hand may move (main, tool, load), `fixed` for the
 /// rest, the constant `hand`, the predicate `touching`, and one action per operator. Touching is
-/// symmetric, so every effect is written both ways round; the parameters are distinct.
+/// symmetric, so every effect is written both ways round; the parameters are distinct. A
+/// precondition over `other` (planner.hpp) becomes `(or (has-room ?r) (forall (?o - movable)
+/// (or (= ?o ?p)… (not (touching ?o ?r)))))`, with the requirements that needs.
 std::string pddl_domain(const PlanningProblem& problem, const std::string& name);
 
 /// The problem: the objects with their types, the touching pairs of the initial state (both
-/// ways round) and the goal.
+/// ways round), `has-room` for the fixed objects where the domain uses it, and the goal.
 std::string pddl_problem(const PlanningProblem& problem, const std::string& name, const std::string& domain);
 
 }  // namespace lam

@@ -43,6 +43,12 @@ struct PlannerAction {
 /// out of, and what PDDL types `movable`.
 bool moved_by_the_hand(const std::string& role);
 
+/// In a precondition, `!touching(other, secondary)`: no object that the step does not bind, and
+/// that the hand could move, touches the secondary (thesis 4.2's learned "no other object on top
+/// of the secondary object"; docs/planning.md). It says nothing where the secondary is fixed:
+/// the table has room for more than one thing.
+inline constexpr const char* kOtherObject = "other";
+
 /// The action's operator (make_operator) with its roles made the planner's parameters.
 PlannerAction planner_action(const ActionDef& action);
 
@@ -64,12 +70,27 @@ struct PlanningProblem {
   /// Whether an object may take a role (typing: the table is moved by no action); all may
   /// when unset.
   std::function<bool(const std::string& role, const std::string& object)> may_bind;
+  /// Steps that failed when they were executed, with the state they were tried in: the search
+  /// does not plan them from that state again (plan_execution.hpp), as to_string(step).
+  std::set<std::pair<RelationalState, std::string>> failed;
+
+  /// Whether the hand could move the object (it may be bound to main): what `other` ranges over.
+  bool movable(const std::string& object) const;
 };
 
 /// Every plan of the shortest length that reaches the goal, in the order the search meets them
 /// (actions in the problem's order, objects in its order), up to `most`; empty when no plan of
 /// at most `max_length` steps reaches it. A goal that holds already has the one empty plan.
 std::vector<std::vector<PlanStep>> shortest_plans(const PlanningProblem& problem, int max_length, std::size_t most = 1);
+
+/// The steps whose preconditions hold in the state, in the problem's order of actions and objects.
+std::vector<PlanStep> applicable_steps(const PlanningProblem& problem, const RelationalState& state);
+
+/// The problem's action of that id, or null.
+const PlannerAction* find_action(const PlanningProblem& problem, const std::string& id);
+
+/// Whether every literal holds in the state.
+bool holds_all(const RelationalState& state, const std::vector<Literal>& literals);
 
 /// The state after a step, or none when its preconditions do not hold there.
 std::optional<RelationalState> apply(const PlanningProblem& problem, const RelationalState& state, const PlannerAction& action,
