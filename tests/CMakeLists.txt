@@ -88,6 +88,9 @@ lam_test_program(library_tests
 add_test(NAME lamrun_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/lamrun_test.sh $<TARGET_FILE:lamrun> ${LAM_TEST_PLUGIN_DIR}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+add_test(NAME lamrun_plan COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/lamrun_plan_test.sh $<TARGET_FILE:lamrun>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 add_test(NAME lamrun_learn COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/lamrun_learn_test.sh $<TARGET_FILE:lamrun>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 

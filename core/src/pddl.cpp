@@ -21,6 +21,12 @@ std::string literal(const Literal& l, bool both_ways) {
   return both_ways ? atom(a, b, l.touching) + " " + atom(b, a, l.touching) : atom(a, b, l.touching);
 }
 
+/// What the hand moves, and what the action names the support of, is never fixed.
+bool movable_parameter(const PlannerAction& action, const std::string& parameter) {
+  return moved_by_the_hand(parameter) ||
+         std::find(action.supported.begin(), action.supported.end(), parameter) != action.supported.end();
+}
+
 bool uses_other(const PlanningProblem& problem) {
   return std::any_of(problem.actions.begin(), problem.actions.end(), [](const PlannerAction& a) {
     return std::any_of(a.preconditions.begin(), a.preconditions.end(),
@@ -53,7 +59,7 @@ std::string pddl_domain(const PlanningProblem& problem, const std::string& name)
   for (const PlannerAction& a : problem.actions) {
     out += fmt::format("  (:action {}\n    :parameters (", a.id);
     for (std::size_t i = 0; i < a.parameters.size(); ++i)
-      out += fmt::format("{}?{} - {}", i ? " " : "", a.parameters[i], moved_by_the_hand(a.parameters[i]) ? "movable" : "thing");
+      out += fmt::format("{}?{} - {}", i ? " " : "", a.parameters[i], movable_parameter(a, a.parameters[i]) ? "movable" : "thing");
     out += ")\n    :precondition (and";
     for (std::size_t i = 0; i < a.parameters.size(); ++i)
       for (std::size_t j = i + 1; j < a.parameters.size(); ++j)

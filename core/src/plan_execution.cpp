@@ -20,6 +20,7 @@ class Executor {
         out_.reached = true;
         return std::move(out_);
       }
+      if (hooks_.stopped && hooks_.stopped()) return give_up("interrupted");
       if (static_cast<int>(out_.steps.size()) >= settings_.max_steps)
         return give_up(fmt::format("{} steps executed and the goal does not hold", out_.steps.size()));
       problem_.initial = state_;
@@ -36,9 +37,10 @@ class Executor {
         const PlannerAction* action = find_action(problem_, step.action);
         const std::optional<RelationalState> expected = action ? apply(problem_, state_, *action, step) : std::nullopt;
         if (!expected) break;  // the scene changed under the plan: plan again
+        if (hooks_.stopped && hooks_.stopped()) return give_up("interrupted");
         const RelationalState before = state_;
         if (!execute(step, false)) {
-          problem_.failed.insert({before, to_string(step)});
+          problem_.failed.insert({before, *expected});
           if (too_many_failures()) return give_up(failures_reason());
           ask_teacher(fmt::format("{} failed", to_string(step)));  // none given: plan again without it
           if (too_many_failures()) return give_up(failures_reason());

@@ -31,6 +31,8 @@ PlannerAction planner_action(const ActionDef& action) {
   out.id = action.id;
   for (const RoleDecl& d : action.roles)
     if (d.role != Role::manipulator && !d.same_as) out.parameters.emplace_back(role_name(d.role));
+  for (const RoleDecl& d : action.roles)
+    if (const std::optional<Role> on = supported_by(d.role)) out.supported.emplace_back(role_name(action.canonical(*on)));
   // A role declared the same object as another is that one (put_on_top's secondary_support is
   // its primary), so two rows may give one literal.
   const auto canonical = [&](const std::string& name) {
@@ -99,6 +101,7 @@ std::vector<PlanStep> groundings(const PlanningProblem& problem, const PlannerAc
     for (std::size_t i = 0; i < problem.objects.size(); ++i) {
       const std::string& o = problem.objects[i];
       if (used[i] || o == problem.hand || (problem.may_bind && !problem.may_bind(action.parameters[k], o))) continue;
+      if (!problem.movable(o) && std::count(action.supported.begin(), action.supported.end(), action.parameters[k])) continue;
       used[i] = true;
       step.bindings.emplace_back(action.parameters[k], o);
       bind(k + 1);
@@ -159,9 +162,9 @@ std::vector<std::vector<PlanStep>> shortest_plans(const PlanningProblem& problem
     for (const auto& [state, paths] : frontier) {
       for (std::size_t a = 0; a < problem.actions.size(); ++a) {
         for (const PlanStep& step : steps[a]) {
-          if (!problem.failed.empty() && problem.failed.count({state, to_string(step)})) continue;
           std::optional<RelationalState> after = apply(problem, state, problem.actions[a], step);
           if (!after || (seen.count(*after) && !next.count(*after))) continue;
+          if (!problem.failed.empty() && problem.failed.count({state, *after})) continue;
           const bool goal = holds_all(*after, problem.goal);
           Paths& to = goal ? plans : next[*after];
           for (const std::vector<PlanStep>& path : paths) {

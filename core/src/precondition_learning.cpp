@@ -26,8 +26,8 @@ std::set<std::pair<std::string, std::string>> lifted(const PlanningProblem& prob
     if (!ra || !rb || (*ra == kOtherObject && *rb == kOtherObject)) continue;
     // What touches a fixed object (the table) says nothing of it: it has room for more.
     if ((*ra == kOtherObject && !problem.movable(b)) || (*rb == kOtherObject && !problem.movable(a))) continue;
-    // `other` second, then by name: one spelling per pair.
-    if (*ra == kOtherObject || (*rb != kOtherObject && *rb < *ra))
+    // `other` first (as docs/dsl.md writes it), else by name: one spelling per pair.
+    if (*rb == kOtherObject || (*ra != kOtherObject && *rb < *ra))
       out.insert({*rb, *ra});
     else
       out.insert({*ra, *rb});
@@ -53,7 +53,7 @@ std::vector<Literal> learned_preconditions(const PlanningProblem& problem, const
   for (const auto& [a, b] : at_failure)
     if (!at_success.count({a, b})) add({false, a, b});
   for (const auto& [a, b] : at_success)
-    if (!at_failure.count({a, b}) && b != kOtherObject) add({true, a, b});
+    if (!at_failure.count({a, b}) && a != kOtherObject) add({true, a, b});
   return out;
 }
 

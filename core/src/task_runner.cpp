@@ -43,7 +43,7 @@ TaskResult run_task(const RunInputs& in, Backend& backend, const PrimitiveFactor
   const int count = static_cast<int>(in.task->invocations.size());
   for (int i = 0; i < count; ++i) {
     ActionResult r;
-    r.index = i + 1;
+    r.index = in.first_action + i;
     r.action = in.task->invocations[i].action;
     result.actions.push_back(r);
   }
@@ -65,7 +65,7 @@ TaskResult run_task(const RunInputs& in, Backend& backend, const PrimitiveFactor
     if (settings.on_action) settings.on_action(r);
 
     run::ActionWorld world({*action, objects, inv, *in.scene, *in.classes, *in.robot}, backend, primitives, sensors, settings,
-                           trace, i + 1, next_sample);
+                           trace, in.first_action + i, next_sample);
     ActionExecutor engine(*action, world, settings.engine);
     int last_column = 0;
     std::string last_primitive;
@@ -112,7 +112,7 @@ TaskResult run_task(const RunInputs& in, Backend& backend, const PrimitiveFactor
     const bool not_through_its_sec = engine.state() == EngineState::Success && !sec.equal;
     if (engine.state() == EngineState::Success && !not_through_its_sec) {
       r.outcome = "success";
-      if (i + 1 < count) world.retract(kRetractHeight, kRetractClearance, kRetractDuration);
+      if (i + 1 < count || settings.retract_after_last) world.retract(kRetractHeight, kRetractClearance, kRetractDuration);
       continue;
     }
     r.outcome = "failure";
@@ -124,7 +124,7 @@ TaskResult run_task(const RunInputs& in, Backend& backend, const PrimitiveFactor
                                    : fmt::format("action {}: it took longer than {} s of simulated time", action->id,
                                                  settings.action_time_limit);
     result.success = false;
-    result.reason = fmt::format("action {} ({}) failed: {}", i + 1, action->id, r.reason);
+    result.reason = fmt::format("action {} ({}) failed: {}", r.index, action->id, r.reason);
     break;
   }
   result.sim_time = backend.time();

@@ -151,7 +151,8 @@ TEST_P(Pddl, TheDomainReadsBackAsTheSameOperators) {
     for (std::size_t i = 0; i < params.list.size(); i += 3) {
       names.push_back(role_of(params[i].atom));
       EXPECT_EQ(params[i + 1].atom, "-");
-      EXPECT_EQ(params[i + 2].atom, names.back() == "main" ? "movable" : "thing");
+      const bool supported = std::count(op->supported.begin(), op->supported.end(), names.back()) > 0;
+      EXPECT_EQ(params[i + 2].atom, names.back() == "main" || supported ? "movable" : "thing") << names.back();
     }
     EXPECT_EQ(names, op->parameters);
     EXPECT_EQ(facts(s[5], true, op->parameters), facts(op->preconditions)) << op->id;

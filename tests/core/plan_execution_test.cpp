@@ -4,8 +4,6 @@
 
 #include "lam/core/plan_execution.hpp"
 
-#include <set>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -48,18 +46,17 @@ TEST(PlanExecution, AFailedStepIsPlannedAroundAndItsPreconditionLearned) {
   ApplesWorld world;
   const PlanExecution run = execute_plans(put_first(), world.hooks(), {});
   EXPECT_TRUE(run.reached) << run.reason;
-  ASSERT_GE(world.executed.size(), 3u);
-  EXPECT_EQ(world.executed.front(), "put_on_top(main = apple_green, primary = table, secondary = box)");
-  EXPECT_EQ(world.executed.back(), "put_on_top(main = apple_green, primary = table, secondary = box)");
-  // The planner also binds take_down the wrong way round (the green apple "down" onto the box),
-  // which fails here too; no failed step is tried again from the state it failed in.
-  std::set<std::pair<RelationalState, std::string>> failed;
-  for (const ExecutedStep& s : run.steps)
-    if (!s.success) EXPECT_TRUE(failed.insert({s.before, to_string(s.step)}).second) << to_string(s.step);
-  EXPECT_LE(failed.size(), 2u);
-  ASSERT_FALSE(run.learned.empty());
+  // Then the red apple off the box (put on the table or taken down: the same state), and the
+  // green one onto it.
+  ASSERT_EQ(world.executed.size(), 3u);
+  EXPECT_EQ(world.executed[0], "put_on_top(main = apple_green, primary = table, secondary = box)");
+  EXPECT_THAT(world.executed[1], ::testing::HasSubstr("(main = apple_red, primary = box, secondary = table)"));
+  EXPECT_EQ(world.executed[2], "put_on_top(main = apple_green, primary = table, secondary = box)");
+  ASSERT_EQ(run.plans.size(), 2u);
+  EXPECT_EQ(run.plans[1].size(), 2u) << "from the same state, not by the same transition";
+  ASSERT_EQ(run.learned.size(), 1u);
   EXPECT_EQ(run.learned[0].action, "put_on_top");
-  EXPECT_EQ(run.learned[0].literal, (Literal{false, "secondary", kOtherObject}));
+  EXPECT_EQ(run.learned[0].literal, (Literal{false, kOtherObject, "secondary"}));
   // Learned from the next success of put_on_top, whichever objects it bound.
   EXPECT_THAT(run.learned[0].from,
               ::testing::StartsWith("put_on_top(main = apple_green, primary = table, secondary = box) failed, "));
@@ -81,13 +78,13 @@ TEST(PlanExecution, TheTeachersStepIsExecutedAndTheRestPlanned) {
                                           "teacher: take_down(main = apple_red, primary = box, secondary = table)",
                                           "put_on_top(main = apple_green, primary = table, secondary = box)"));
   ASSERT_EQ(run.learned.size(), 1u);
-  EXPECT_EQ(run.learned[0].literal, (Literal{false, "secondary", kOtherObject}));
+  EXPECT_EQ(run.learned[0].literal, (Literal{false, kOtherObject, "secondary"}));
 }
 
 TEST(PlanExecution, WithThePreconditionLearnedThePlanIsRightAtTheFirstTry) {
   ApplesWorld world;
   PlanningProblem p = put_first();
-  for (PlannerAction& a : p.actions) a.preconditions.push_back({false, "secondary", kOtherObject});
+  for (PlannerAction& a : p.actions) a.preconditions.push_back({false, kOtherObject, "secondary"});
   const PlanExecution run = execute_plans(p, world.hooks(), {});
   EXPECT_TRUE(run.reached);
   EXPECT_EQ(world.executed.size(), 2u);

@@ -136,19 +136,46 @@ TEST(Planner, OtherRangesOverTheMovableObjectsTheStepDoesNotBind) {
   }
 }
 
-TEST(Planner, AStepThatFailedInAStateIsNotPlannedFromItAgain) {
+TEST(Planner, ATransitionThatFailedIsNotPlannedAgainByAnyAction) {
   PlanningProblem p = test::apples_and_box();
-  p.actions = {p.actions[1], p.actions[0]};  // take_down first: its plan is met first
-  const auto first = shortest_plans(p, 4);
-  ASSERT_EQ(first.size(), 1u);
-  p.failed.insert({p.initial, to_string(first[0][0])});
-  const auto second = shortest_plans(p, 4, 100);
-  ASSERT_FALSE(second.empty());
-  for (const auto& plan : second) EXPECT_NE(to_string(plan[0]), to_string(first[0][0]));
-  // From another state the step may be planned again.
+  const PlanStep put{"put_on_top", {{"main", "apple_green"}, {"primary", "table"}, {"secondary", "box"}}};
+  const RelationalState onto_box = *apply(p, p.initial, p.actions[0], put);
+  p.failed.insert({p.initial, onto_box});
+  // take_down binds the green apple "down" from the table onto the box, to the same end.
+  const auto plans = shortest_plans(p, 4, 100);
+  ASSERT_FALSE(plans.empty());
+  for (const auto& plan : plans)
+    EXPECT_NE(apply(p, p.initial, *find_action(p, plan[0].action), plan[0])->pairs(), onto_box.pairs())
+        << to_string(plan[0]) << " leads where the failed step was to lead";
+  // From another state the same step may be planned again.
   RelationalState elsewhere = p.initial;
-  elsewhere.set("apple_green", "apple_red", true);
-  EXPECT_TRUE(apply(p, elsewhere, p.actions[0], first[0][0]));
+  elsewhere.set("apple_red", "box", false);
+  elsewhere.set("apple_red", "table", true);
+  p.initial = elsewhere;
+  p.goal = {t("apple_green", "box")};
+  const auto again = shortest_plans(p, 4, 100);
+  ASSERT_FALSE(again.empty());
+  std::vector<std::string> first;
+  for (const auto& plan : again) first.push_back(to_string(plan[0]));
+  EXPECT_THAT(first, Contains(to_string(put)));
+}
+
+TEST(Planner, WhatRestsOnSomethingIsNeverTheTable) {
+  // take_down's primary_support = secondary: the primary rests on the secondary, so the table,
+  // which rests on nothing, is no primary; put_on_top's secondary_support = primary likewise
+  // keeps the table from being the secondary. Without that, the green apple would be "taken
+  // down" from the table onto the box.
+  const PlanningProblem p = test::apples_and_box();
+  EXPECT_EQ(p.actions[0].supported, (std::vector<std::string>{"secondary"}));
+  EXPECT_EQ(p.actions[1].supported, (std::vector<std::string>{"primary"}));
+  const auto plans = shortest_plans(p, 4, 100);
+  ASSERT_EQ(plans.size(), 2u) << "only thesis Figure 4.5's two plans are left";
+  for (const auto& plan : plans)
+    for (const PlanStep& s : plan) {
+      const std::string& primary = s.bindings.at(1).second;
+      const std::string& secondary = s.bindings.at(2).second;
+      EXPECT_NE(s.action == "take_down" ? primary : secondary, "table") << to_string(s);
+    }
 }
 
 TEST(Planner, ApplicableStepsAreThoseWhosePreconditionsHold) {

@@ -24,7 +24,7 @@ TEST(PreconditionLearning, TheRedAppleOnTheBoxIsWhatMadePutOnTopFail) {
   const std::vector<Literal> learned =
       learned_preconditions(p, p.actions[0], {p.initial, kGreenOntoBox}, {cleared, kGreenOntoBox});
   // Not "some other object must touch the table": one success shows what suffices, not what is needed.
-  EXPECT_THAT(learned, ElementsAre(Literal{false, "secondary", kOtherObject}));
+  EXPECT_THAT(learned, ElementsAre(Literal{false, kOtherObject, "secondary"}));
 }
 
 TEST(PreconditionLearning, StatesAreComparedOverTheRolesNotTheObjects) {
@@ -38,7 +38,7 @@ TEST(PreconditionLearning, StatesAreComparedOverTheRolesNotTheObjects) {
   const PlanStep red_onto_box2{"put_on_top", {{"main", "apple_green"}, {"primary", "table"}, {"secondary", "box2"}}};
   const std::vector<Literal> learned =
       learned_preconditions(p, p.actions[0], {failed_in, kGreenOntoBox}, {other, red_onto_box2});
-  EXPECT_THAT(learned, ElementsAre(Literal{false, "secondary", kOtherObject}));
+  EXPECT_THAT(learned, ElementsAre(Literal{false, kOtherObject, "secondary"}));
 }
 
 TEST(PreconditionLearning, PairsOfRolesAreLearnedBothWaysAndWhatTheActionSaysIsNot) {
@@ -52,12 +52,12 @@ TEST(PreconditionLearning, PairsOfRolesAreLearnedBothWaysAndWhatTheActionSaysIsN
   succeeded_in.set("apple_red", "box", false);
   // put_on_top's SEC says both already (main, secondary: N; primary, secondary: T).
   EXPECT_THAT(learned_preconditions(p, p.actions[0], {failed_in, kGreenOntoBox}, {succeeded_in, kGreenOntoBox}),
-              ElementsAre(Literal{false, "secondary", kOtherObject}));
+              ElementsAre(Literal{false, kOtherObject, "secondary"}));
   PlannerAction without = p.actions[0];
   std::erase(without.preconditions, Literal{false, "main", "secondary"});
   std::erase(without.preconditions, Literal{true, "primary", "secondary"});
   EXPECT_THAT(learned_preconditions(p, without, {failed_in, kGreenOntoBox}, {succeeded_in, kGreenOntoBox}),
-              UnorderedElementsAre(Literal{false, "main", "secondary"}, Literal{false, "secondary", kOtherObject},
+              UnorderedElementsAre(Literal{false, "main", "secondary"}, Literal{false, kOtherObject, "secondary"},
                                    Literal{true, "primary", "secondary"}));
 }
 

@@ -268,22 +268,6 @@ missing=$("$lamrun" list | awk '/^      [a-z_]+ /{print $1}' | while read -r a; 
 if [[ -n $missing ]]; then echo "FAIL library_examples: no example for" $missing; failures=$((failures + 1));
 else echo "ok   library_examples"; fi
 
-# lamrun plan (docs/planning.md): thesis Figure 4.5 from the chained scenario's scene, as the
-# simulation's perception sees it; bad goals and unreachable ones exit 2.
-expect plan_figure_4_5  0 "^1 put_on_top\(main = green, primary = table, secondary = box1\)" -- "$lamrun" plan examples/chained.act apples_swapped --actions put_on_top,take_down
-expect plan_second_step 0 "^2 put_on_top\(main = red, primary = box1, secondary = table\)" -- "$lamrun" plan examples/chained.act apples_swapped --actions put_on_top,take_down
-expect plan_actions_order 0 "^2 take_down\(main = red, primary = box1, secondary = table\)" -- "$lamrun" plan examples/chained.act apples_swapped --actions take_down,put_on_top --max-length 2
-expect plan_unknown_goal 2 "has no goal 'apples_swaped' \(did you mean 'apples_swapped'\?\)" -- "$lamrun" plan examples/chained.act apples_swaped
-expect plan_unknown_action 2 "--actions: no action 'put_ontop' \(did you mean 'put_on_top'\?\)" -- "$lamrun" plan examples/chained.act apples_swapped --actions put_ontop
-printf 'import "std.act"\nscene s { robot lwr_sdh\n  object box1 : box at (0.55, 0.10)\n  object red : red_apple at (0.55, 0.10, 0.14) }\ngoal odd in s { touching(red, box1); !touching(box1, red) }\ngoal done in s { touching(red, box1) }\ngoal red_on_table in s { touching(red, table); !touching(red, box1) }\n' > "$tmp/goals.act"
-expect plan_contradiction 2 "goal odd asks for touching\(red, box1\) and !touching\(box1, red\): no state has both" -- "$lamrun" plan "$tmp/goals.act" odd
-expect plan_holds_already 0 "goal done holds already" -- "$lamrun" plan "$tmp/goals.act" done
-expect plan_one_step    0 "^1 [a-z_]+\(main = red, " -- "$lamrun" plan "$tmp/goals.act" red_on_table --backend kinematic
-expect plan_none        2 "no plan of at most 1 actions reaches goal apples_swapped" -- "$lamrun" plan examples/chained.act apples_swapped --max-length 1
-expect plan_pddl        0 "wrote $tmp/pddl/domain.pddl and $tmp/pddl/problem.pddl" -- "$lamrun" plan examples/chained.act apples_swapped --actions put_on_top,take_down --pddl "$tmp/pddl"
-expect plan_pddl_domain 0 "^  \(:action take_down$" -- cat "$tmp/pddl/domain.pddl"
-expect plan_pddl_problem 0 "\(:init .*\(touching box1 red\) \(touching red box1\)" -- cat "$tmp/pddl/problem.pddl"
-
 # The examples in the README and the language guide are real, checked files.
 sed -n '/^import "std.act"/,/^task tap_it/p' README.md > "$tmp/readme.act"
 expect readme_example   0 "^ok: 9 files, 32 actions" -- "$lamrun" check "$tmp/readme.act"

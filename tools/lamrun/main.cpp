@@ -24,7 +24,8 @@ int main(int argc, char** argv) {
                "  lamrun adt list DIR...          the action data tables of a database\n"
                "  lamrun compile \"INSTRUCTION\" --scene FILE.act --adt-db DIR   a new instruction compiled from\n"
                "                                  the ontology and a database of ADTs (--run: and executed)\n"
-               "  lamrun plan FILE.act GOAL       the shortest plan from the goal's scene to the goal (thesis 4.2)\n\n"
+               "  lamrun plan FILE.act GOAL       the shortest plan from the goal's scene to the goal (thesis 4.2;\n"
+               "                                  --run: acted in the simulation, replanned, learned from)\n\n"
                "Exit codes: 0 success, 1 an action failed or a checked file has errors,\n"
                "2 the input or the set-up is wrong.",
                "lamrun"};
@@ -81,7 +82,7 @@ int main(int argc, char** argv) {
       "plan",
       "the shortest plan from a goal's scene, as perception sees it, to the goal: the actions as planning operators "
       "(thesis 4.2; docs/planning.md), printed one numbered invocation a line. Exit 0 a plan (or the goal holds "
-      "already), 2 bad input or no plan");
+      "already), 2 bad input or no plan; with --run, 0 the goal reached, 1 not reached");
   plan_cmd->add_option("file", plan_file, "the .act file with the goal block")->required()->type_name("FILE.act");
   plan_cmd->add_option("goal", plan_goal, "the goal: goal NAME in SCENE { touching(a, b) ... }")->required()->type_name("GOAL");
   plan_cmd->add_option("--actions", plan_options.actions, "the actions to plan with, by id (default: every action)")
@@ -94,6 +95,28 @@ int main(int argc, char** argv) {
                        "also write the domain and the problem as PDDL (STRIPS with typing, equality and negative "
                        "preconditions) to DIR/domain.pddl and DIR/problem.pddl, for an external planner")
       ->type_name("DIR");
+  CLI::Option* plan_run = plan_cmd->add_flag("--run", plan_options.run,
+                     "execute the plan in the simulation, a step at a time; after a failed step, put back what the "
+                     "hand holds and plan again from the relations perceived, without that step from that state");
+  plan_cmd->add_option("--max-failures", plan_options.max_failures, "--run: failed steps before it gives up")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber)
+      ->needs(plan_run);
+  plan_cmd->add_option("--teacher", plan_options.teacher,
+                       "--run: where a step fails or no plan exists, the teacher gives the next step: the invocations "
+                       "of a task in FILE.act (in the goal's scene), in turn, or - to ask on the terminal")
+      ->type_name("FILE.act|-")
+      ->needs(plan_run);
+  plan_cmd->add_option("--learn", plan_options.learn,
+                       "--run: append the preconditions learned (an action that failed and later succeeded, thesis 4.2) "
+                       "to FILE as `pre ACTION { ... }` lines, to import next time")
+      ->type_name("FILE")
+      ->needs(plan_run);
+  plan_cmd->add_option("--out", run_options.out, "--run: where the run's trace.csv, report.json and replay.html go "
+                                                 "(default lam-out/plan-GOAL-TIMESTAMP)")
+      ->type_name("DIR")
+      ->needs(plan_run);
+  plan_cmd->add_flag("--png", run_options.png, "--run: also render the plots to PNG")->needs(plan_run);
   plan_cmd->add_option("--backend", run_options.backend, "the world whose perception gives the scene's relations "
                                                          "(default: ode)")->type_name("NAME");
   plan_cmd->add_option("--seed", run_options.seed, "random seed of that world (default: the scene's seed, else 1)")

@@ -9,6 +9,7 @@
 #include <fmt/ranges.h>
 
 #include "commands.hpp"
+#include "plan_run.hpp"
 #include "lam/core/backend.hpp"
 #include "lam/core/did_you_mean.hpp"
 #include "lam/core/pddl.hpp"
@@ -16,6 +17,17 @@
 #include "lam/core/rules.hpp"
 
 namespace lam::tools {
+
+RelationalState perceived_relations(Perception& perception, const std::vector<std::string>& objects, double d81,
+                                    const std::string& hand, const std::string& held) {
+  RelationalState state;
+  for (std::size_t i = 0; i < objects.size(); ++i)
+    for (std::size_t j = i + 1; j < objects.size(); ++j)
+      if (vision_relation(perception.surface_distance(objects[i], objects[j]), d81) == Rel::T)
+        state.set(objects[i], objects[j], true);
+  if (!held.empty()) state.set(hand, held, true);
+  return state;
+}
 
 int plan(const std::filesystem::path& file, const std::string& goal_name, const PlanOptions& options,
          const CommonOptions& common, const RunOptions& run_options) {
@@ -66,17 +78,13 @@ int plan(const std::filesystem::path& file, const std::string& goal_name, const 
 
   // The initial state: the scene as perception sees it when nothing has moved, touching by the
   // vision rule (thesis Table 2.3, rule 8, the robot's d81) and the hand touching nothing.
+  PlanContext context{file, &program, goal, &scene, robot_name, robot->second.placed_at(scene.robot_at),
+                      run_seed(scene, run_options), {}, {}};
   try {
-    const RobotDecl placed = robot->second.placed_at(scene.robot_at);
-    const std::shared_ptr<Backend> backend = registry.create_as<Backend>(ComponentKind::backend, run_options.backend);
-    backend->load({&scene, &program.classes, &placed, run_seed(scene, run_options)});
-    Perception& perception = backend->perception();
+    context.world = open_world(registry, run_options.backend, scene, program.classes, context.placed, context.seed);
+    Perception& perception = context.world.backend->perception();
     for (const PerceivedObject& o : perception.perceive()) problem.objects.push_back(o.name);
-    const double d81 = placed.thresholds().d81;
-    for (std::size_t i = 0; i < problem.objects.size(); ++i)
-      for (std::size_t j = i + 1; j < problem.objects.size(); ++j)
-        if (vision_relation(perception.surface_distance(problem.objects[i], problem.objects[j]), d81) == Rel::T)
-          problem.initial.set(problem.objects[i], problem.objects[j], true);
+    problem.initial = perceived_relations(perception, problem.objects, context.placed.thresholds().d81, problem.hand, {});
   } catch (const std::exception& e) {
     std::cerr << "lamrun plan: " << e.what() << "\n";
     return 2;
@@ -118,6 +126,10 @@ int plan(const std::filesystem::path& file, const std::string& goal_name, const 
       return 2;
     }
     if (!common.quiet) std::cerr << fmt::format("wrote {} and {}\n", (options.pddl / "domain.pddl").string(), (options.pddl / "problem.pddl").string());
+  }
+  if (options.run) {
+    context.problem = std::move(problem);
+    return run_plan(context, registry, options, common, run_options);
   }
   const std::vector<std::vector<PlanStep>> plans = shortest_plans(problem, options.max_length, 1);
   if (plans.empty()) {

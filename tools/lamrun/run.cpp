@@ -5,20 +5,14 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
-#include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "plots.hpp"
-#include "replay.hpp"
-#include "sec_json.hpp"
-#include "lam/adt/adt_from_run.hpp"
-#include "lam/adt/adt_xml.hpp"
+#include "run_outputs.hpp"
 #include "lam/core/did_you_mean.hpp"
 #include "lam/core/plugin_registry.hpp"
 #include "lam/core/task_runner.hpp"
@@ -30,45 +24,6 @@ namespace {
 
 std::atomic<bool> g_stop{false};
 void on_interrupt(int) { g_stop = true; }
-
-nlohmann::json report_json(const TaskResult& r, const std::string& file, unsigned seed, const std::string& backend,
-                           double wall) {
-  nlohmann::json actions = nlohmann::json::array();
-  for (const ActionResult& a : r.actions) {
-    nlohmann::json recoveries = nlohmann::json::array();
-    for (const Recovery& rec : a.recoveries)
-      recoveries.push_back({{"column", rec.column}, {"cause", rec.cause}, {"resumed_at", rec.resumed_at}});
-    actions.push_back({{"index", a.index},
-                       {"action", a.action},
-                       {"bindings", a.bindings},
-                       {"outcome", a.outcome},
-                       {"reason", a.reason.empty() ? nlohmann::json(nullptr) : nlohmann::json(a.reason)},
-                       {"columns", a.columns},
-                       {"column_reached", a.outcome == "not_run" ? 0 : a.column_reached},
-                       {"retries", a.recoveries.size()},
-                       {"recoveries", recoveries},
-                       {"t_start", a.t_start},
-                       {"t_end", a.t_end},
-                       {"sec_expected", sec_json(a.sec_expected)},
-                       {"sec_observed", a.outcome == "not_run" ? nlohmann::json(nullptr) : sec_json(a.sec_observed)},
-                       {"sec_match", a.sec_match}});
-  }
-  nlohmann::json faults = nlohmann::json::array();
-  for (const AppliedFault& f : r.faults)
-    faults.push_back({{"t", f.t}, {"action", f.action}, {"column", f.column}, {"operation", f.operation}});
-  return {{"task", r.task},
-          {"file", file},
-          {"seed", seed},
-          {"backend", backend},
-          {"outcome", r.interrupted ? "interrupted" : r.success ? "success" : "failure"},
-          {"reason", r.reason.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.reason)},
-          {"sim_time", r.sim_time},
-          {"wall_time", wall},
-          {"real_time_factor", wall > 0 ? r.sim_time / wall : 0.0},
-          {"interrupted", r.interrupted},
-          {"actions", actions},
-          {"faults", faults}};
-}
 
 }  // namespace
 
@@ -123,19 +78,14 @@ int run(const std::filesystem::path& file, const std::string& task_name, const C
   const RobotDecl placed = robot->second.placed_at(scene.robot_at);
   const unsigned seed = run_seed(scene, run_options);
 
-  std::shared_ptr<Backend> backend;
-  SensorSet sensors;
+  RunWorld world;
   try {
-    backend = registry.create_as<Backend>(ComponentKind::backend, run_options.backend);
-    backend->load({&scene, &program.classes, &placed, seed});
-    sensors.grasped = registry.create_as<Sensor>(ComponentKind::sensor, "grasped");
-    sensors.contact_z = registry.create_as<Sensor>(ComponentKind::sensor, "contact_z");
-    sensors.grasped->configure(placed);
-    sensors.contact_z->configure(placed);
+    world = open_world(registry, run_options.backend, scene, program.classes, placed, seed);
   } catch (const std::exception& e) {
     std::cerr << "lamrun: " << e.what() << "\n";
     return 2;
   }
+  Backend& backend = *world.backend;
 
   const bool tty = ::isatty(STDOUT_FILENO) != 0;
   RunSettings settings;
@@ -177,7 +127,7 @@ int run(const std::filesystem::path& file, const std::string& task_name, const C
       return registry.create_as<Primitive>(ComponentKind::primitive, name);
     };
     if (hooks.performer) primitives = hooks.performer(std::move(primitives));
-    result = run_task({task, &program.ontology, &program.classes, &scene, &placed}, *backend, primitives, sensors,
+    result = run_task({task, &program.ontology, &program.classes, &scene, &placed}, backend, primitives, world.sensors,
                       settings, &trace);
   } catch (const std::exception& e) {
     std::cerr << "\nlamrun: " << e.what() << "\n";
@@ -190,31 +140,8 @@ int run(const std::filesystem::path& file, const std::string& task_name, const C
   const std::filesystem::path out = !run_options.out.empty()
                                         ? std::filesystem::path(run_options.out)
                                         : std::filesystem::path("lam-out") / (task->name + "-" + timestamp());
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec) {
-    std::cerr << fmt::format("lamrun: cannot create {}: {}\n", out.string(), ec.message());
-    return 2;
-  }
-  std::ofstream(out / "report.json") << report_json(result, file.string(), seed, run_options.backend, wall).dump(2) << "\n";
-  std::ofstream csv(out / "trace.csv");
-  trace.write_csv(csv);
-  if (!trace.samples().empty()) {
-    plots::write(trace, result, {placed.base(), placed.reach()}, out);
-    if (run_options.png && plot_pngs(out) != 0) return 2;
-  }
-  replay::write(trace, result, {file.string(), robot_name, run_options.backend, seed}, out);
-  // One action data table per executed action (thesis 3.3.1; docs/adt.md).
-  for (const ActionResult& a : result.actions) {
-    if (a.outcome == "not_run") continue;
-    try {
-      adt::write_adt(out / "adt" / fmt::format("{:02}_{}.xml", a.index, a.action),
-                     adt::adt_of(a, scene, robot_name, "../trace.csv"));
-    } catch (const adt::AdtError& e) {
-      std::cerr << "lamrun: " << e.what() << "\n";
-      return 2;
-    }
-  }
+  const RunIdentity who{file.string(), robot_name, run_options.backend, seed};
+  if (!write_run_outputs(out, report_json(result, who, wall), trace, result, who, placed, scene, run_options.png)) return 2;
   if (hooks.on_end) hooks.on_end(trace, result, out);
 
   // The summary: on stdout, or on stderr with --json (stdout holds only JSON lines). --quiet

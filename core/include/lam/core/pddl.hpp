@@ -8,8 +8,8 @@
 
 namespace lam {
 
-/// The domain: a type `movable` for what the hand may move (main, tool, load), `fixed` for the
-/// rest, the constant `hand`, the predicate `touching`, and one action per operator. Touching is
+/// The domain: a type `movable` for what the hand may move (main, tool, load) and for the
+/// parameters whose support the action names, `fixed` for the rest, the constant `hand`, the predicate `touching`, and one action per operator. Touching is
 /// symmetric, so every effect is written both ways round; the parameters are distinct. A
 /// precondition over `other` (planner.hpp) becomes `(or (has-room ?r) (forall (?o - movable)
 /// (or (= ?o ?p)… (not (touching ?o ?r)))))`, with the requirements that needs.

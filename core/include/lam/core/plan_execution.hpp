@@ -43,6 +43,8 @@ struct PlanExecutionHooks {
   /// preconditions hold in it: the step to execute, or none to give up. Unset: no teacher.
   std::function<std::optional<PlanStep>(const RelationalState&, const std::vector<PlanStep>& applicable, const std::string& why)>
       teacher;
+  /// Whether to stop now (Ctrl-C): checked before each plan and each step.
+  std::function<bool()> stopped;
   /// Told each plan made, each step as it ends, each precondition learned.
   std::function<void(const std::vector<PlanStep>& plan)> on_plan;
   std::function<void(const ExecutedStep&)> on_step;
@@ -67,8 +69,8 @@ struct PlanExecution {
 /// is perceived to hold, no plan exists (and no teacher helps), `max_failures` steps failed or
 /// `max_steps` were executed. A teacher that gives no step where one failed leaves it to the
 /// planner.
-/// A failed step is not planned again from the state it failed in; what is learned joins the
-/// operators at once.
+/// What a failed step was to do (from the state it was tried in, to the one its operator gives)
+/// is not planned again; what is learned joins the operators at once.
 PlanExecution execute_plans(PlanningProblem problem, const PlanExecutionHooks& hooks, const PlanExecutionSettings& settings);
 
 }  // namespace lam

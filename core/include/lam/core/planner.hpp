@@ -37,6 +37,10 @@ struct PlannerAction {
   std::vector<std::string> parameters;
   std::vector<Literal> preconditions;
   std::vector<Literal> effects;
+  /// The parameters whose support the action names (take down's primary, whose primary_support
+  /// is the secondary): objects that rest on something, which a fixed object such as the table
+  /// never is.
+  std::vector<std::string> supported;
 };
 
 /// Whether a role's object is one the hand moves (main, tool, load): what typing keeps the table
@@ -70,9 +74,11 @@ struct PlanningProblem {
   /// Whether an object may take a role (typing: the table is moved by no action); all may
   /// when unset.
   std::function<bool(const std::string& role, const std::string& object)> may_bind;
-  /// Steps that failed when they were executed, with the state they were tried in: the search
-  /// does not plan them from that state again (plan_execution.hpp), as to_string(step).
-  std::set<std::pair<RelationalState, std::string>> failed;
+  /// Transitions that failed when they were executed: the state a step was tried in and the one
+  /// it was to lead to. The search plans no step, of any action, from the one to the other again
+  /// (plan_execution.hpp): what failed is getting there, and another action binding the same
+  /// objects to the same end meets the same obstacle.
+  std::set<std::pair<RelationalState, RelationalState>> failed;
 
   /// Whether the hand could move the object (it may be bound to main): what `other` ranges over.
   bool movable(const std::string& object) const;

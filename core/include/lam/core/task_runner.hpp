@@ -36,6 +36,9 @@ struct RunSettings {
   double action_time_limit = 300;   ///< simulated seconds an action may take
   EngineConfig engine;
   const std::atomic<bool>* stop = nullptr;  ///< set (e.g. by Ctrl-C) to end the run cleanly
+  /// The hand retracts after a successful action when another follows; also after the last one
+  /// when the world goes on to a next task (lamrun plan --run runs a task per step).
+  bool retract_after_last = false;
   /// Called at each change of action, column or primitive, and about once a simulated second.
   std::function<void(const struct Progress&)> on_progress;
   /// Called when an invocation starts, its roles bound (ActionResult's bindings, columns, t_start
@@ -98,6 +101,9 @@ struct RunInputs {
   const ClassLibrary* classes = nullptr;
   const Scene* scene = nullptr;
   const RobotDecl* robot = nullptr;
+  /// The number the task's first action has in the result and the trace: a run made of several
+  /// tasks on one backend (lamrun plan --run) numbers its actions on.
+  int first_action = 1;
 };
 
 /// The execution settings a robot and a scene declare, over `settings`: the recoveries an action
