@@ -32,7 +32,7 @@ expect plan_pddl_domain 0 "^  \(:action take_down$" -- cat "$tmp/pddl/domain.pdd
 expect plan_pddl_problem 0 "\(:init .*\(touching box1 red\) \(touching red box1\)" -- cat "$tmp/pddl/problem.pddl"
 
 # --run, no teacher: the failed step is planned around, and its precondition learned.
-expect run_fails_first  0 "step 1: put_on_top\(main = green, primary = table, secondary = box1\)
+expect run_fails_first  1 "step 1: put_on_top\(main = green, primary = table, secondary = box1\)
   failed: .*relation 'main, secondary' is N, column 4 expects T" -- "$lamrun" plan $apples apples_swapped $only --run --out "$tmp/run1" --learn "$tmp/learned.act"
 expect run_report       0 '"reached": true' -- cat "$tmp/run1/report.json"
 expect run_put_back     0 '"action": "put_back"' -- cat "$tmp/run1/report.json"
@@ -62,15 +62,22 @@ scene drawn {{ robot lwr_sdh; noise = 2 mm; seed = {sys.argv[1]}
   object green : green_apple at ({gx:.3f}, {gy:.3f}) }}
 goal swapped in drawn {{ touching(green, box1); !touching(red, box1); touching(red, table); !touching(green, table) }}""")
 PY
-  expect drawn_$seed 0 "learned: pre put_on_top \{ !touching\(other, secondary\) \}.*goal swapped: reached after 3 steps \(1 failed\)" -- bash -c "'$lamrun' plan '$tmp/drawn$seed.act' swapped $only --run --out '$tmp/drawn$seed' | tr '\n' ' '"
+  expect drawn_$seed 1 "learned: pre put_on_top \{ !touching\(other, secondary\) \}.*goal swapped: reached after 3 steps \(1 failed\)" -- bash -c "'$lamrun' plan '$tmp/drawn$seed.act' swapped $only --run --out '$tmp/drawn$seed' | tr '\n' ' '; exit \${PIPESTATUS[0]}"
 done
 
 # The teacher: a file's task, then the terminal (a wrong line is refused and asked again).
-expect teacher_file     0 "step 2 \(teacher\): take_down\(main = red, primary = box1, secondary = table\)" -- "$lamrun" plan $apples apples_swapped $only --run --out "$tmp/run3" --teacher examples/planning/teacher.act
+expect teacher_file     1 "step 2 \(teacher\): take_down\(main = red, primary = box1, secondary = table\)" -- "$lamrun" plan $apples apples_swapped $only --run --out "$tmp/run3" --teacher examples/planning/teacher.act
 expect teacher_file_learns 0 '"literal": "!touching\(other, secondary\)"' -- cat "$tmp/run3/report.json"
-expect teacher_terminal 0 "unknown action 'take_dwn' \(did you mean 'take_down'\?\).*step 2 \(teacher\): take_down\(main = red, primary = box1, secondary = table\)" -- bash -c "printf 'take_dwn(main = red)\ntake_down(main = red, primary = box1, secondary = table)\n' | '$lamrun' plan $apples apples_swapped $only --run --out '$tmp/run4' --teacher - 2>&1 | tr '\n' ' '"
+expect teacher_terminal 1 "unknown action 'take_dwn' \(did you mean 'take_down'\?\).*step 2 \(teacher\): take_down\(main = red, primary = box1, secondary = table\)" -- bash -c "printf 'take_dwn(main = red)\ntake_down(main = red, primary = box1, secondary = table)\n' | '$lamrun' plan $apples apples_swapped $only --run --out '$tmp/run4' --teacher - 2>&1 | tr '\n' ' '; exit \${PIPESTATUS[1]}"
+# A teacher file may also be bare invocations, one a line; its errors are at its own lines.
+printf '# the teacher\ntake_down(main = red, primary = box1, secondary = table)\n' > "$tmp/teacher.txt"
+expect teacher_lines    1 "step 2 \(teacher\): take_down\(main = red, primary = box1, secondary = table\)" -- "$lamrun" plan $apples apples_swapped $only --run --out "$tmp/run5" --teacher "$tmp/teacher.txt"
+printf 'take_dwn(main = red)\n' > "$tmp/teacher_bad1.txt"
+expect teacher_lines_bad1 2 "^$tmp/teacher_bad1.txt:1:1: error: unknown action 'take_dwn'" -- "$lamrun" plan $apples apples_swapped --run --teacher "$tmp/teacher_bad1.txt"
+printf 'take_down(main = red, primary = box1, secondary = table)\n  take_down(main = rde)\n' > "$tmp/teacher_bad2.txt"
+expect teacher_lines_bad2 2 "^$tmp/teacher_bad2.txt:2:20: error: scene apples_and_box has no object 'rde'" -- "$lamrun" plan $apples apples_swapped --run --teacher "$tmp/teacher_bad2.txt"
 printf 'import "%s/%s"\n' "$PWD" $apples > "$tmp/no_task.act"
-expect teacher_no_task  2 "it has no task of its own" -- "$lamrun" plan $apples apples_swapped --run --teacher "$tmp/no_task.act"
+expect teacher_no_task  2 "it gives no invocation" -- "$lamrun" plan $apples apples_swapped --run --teacher "$tmp/no_task.act"
 printf 'import "%s/%s"\ntask t in apples_and_box { take_down(main = rde) }\n' "$PWD" $apples > "$tmp/bad_teacher.act"
 expect teacher_bad_file 2 "bad_teacher.act:2:[0-9]+: error: scene apples_and_box has no object 'rde'" -- "$lamrun" plan $apples apples_swapped --run --teacher "$tmp/bad_teacher.act"
 expect teacher_needs_run 2 "requires --run|--run is required|needs --run" -- "$lamrun" plan $apples apples_swapped --teacher examples/planning/teacher.act

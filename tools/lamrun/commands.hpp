@@ -76,7 +76,7 @@ struct PlanOptions {
   std::filesystem::path pddl;  ///< --pddl DIR: also write domain.pddl and problem.pddl there
   bool run = false;            ///< --run: execute the plan in the simulation, planning again after a failure
   int max_failures = 3;        ///< --max-failures: failed steps before --run gives up
-  std::string teacher;         ///< --teacher FILE.act (a task's invocations, in turn) or - (the terminal)
+  std::string teacher;         ///< --teacher FILE (invocations one a line, or an .act file's own task) or - (the terminal)
   std::filesystem::path learn; ///< --learn FILE: the preconditions learned, appended as `pre ACTION { … }`
 };
 int plan(const std::filesystem::path& file, const std::string& goal, const PlanOptions& options, const CommonOptions& common,

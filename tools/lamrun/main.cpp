@@ -103,9 +103,10 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->needs(plan_run);
   plan_cmd->add_option("--teacher", plan_options.teacher,
-                       "--run: where a step fails or no plan exists, the teacher gives the next step: the invocations "
-                       "of a task in FILE.act (in the goal's scene), in turn, or - to ask on the terminal")
-      ->type_name("FILE.act|-")
+                       "--run: where a step fails or no plan exists, the teacher gives the next step: a FILE's "
+                       "invocations in turn (one a line, or an .act file's own task in the goal's scene), or - to ask "
+                       "on the terminal")
+      ->type_name("FILE|-")
       ->needs(plan_run);
   plan_cmd->add_option("--learn", plan_options.learn,
                        "--run: append the preconditions learned (an action that failed and later succeeded, thesis 4.2) "

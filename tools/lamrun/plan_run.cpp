@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <regex>
 #include <set>
 
 #include <fmt/format.h>
@@ -47,33 +48,58 @@ std::optional<PlanStep> step_of(const Invocation& inv, const Ontology& ontology,
   return step;
 }
 
-/// The teacher (thesis 4.2, Figure 4.6): the invocations of a task in a file, given in turn, or
-/// what is typed on the terminal.
+/// Invocations written as a task's body would hold them (one a line, or `;` between), read in
+/// the goal's scene: parsed as the body of a task whose header is put before the first line, the
+/// diagnostics then told of the text as written.
+std::optional<std::vector<Invocation>> invocations_in(const std::string& text, const std::string& path, const PlanContext& c,
+                                                      const dsl::LoadOptions& options) {
+  const std::string prefix = fmt::format("import \"{}\"; task lam_teacher in {} {{ ",
+                                         std::filesystem::absolute(c.file).string(), c.scene->name);
+  dsl::LoadResult loaded = dsl::load_source(prefix + text + "\n}\n", path, options);
+  const auto characters = [](const std::string& s) {
+    return static_cast<int>(std::count_if(s.begin(), s.end(), [](char ch) { return (ch & 0xC0) != 0x80; }));
+  };
+  for (dsl::Diagnostic& d : loaded.diagnostics) {
+    if (d.file == path && d.line == 1 && d.source_line.rfind(prefix, 0) == 0) {
+      d.column = std::max(1, d.column - characters(prefix));
+      d.source_line.erase(0, prefix.size());
+    }
+    std::cerr << format(d);
+  }
+  const Task* task = loaded.ok() ? loaded.program.find_task("lam_teacher") : nullptr;
+  if (!task) return std::nullopt;
+  return task->invocations;
+}
+
+/// The teacher (thesis 4.2, Figure 4.6): the invocations of a file given in turn (one a line, or
+/// an .act file's own task), or what is typed on the terminal.
 class Teacher {
  public:
   Teacher(const PlanContext& context, const std::string& source, const dsl::LoadOptions& options)
       : context_(context), source_(source), options_(options) {}
 
-  /// Loads a teacher file; false, with the diagnostics printed, when it is wrong.
+  /// Reads a teacher file; false, with the diagnostics printed, when it is wrong.
   bool load() {
     if (source_ == "-") return true;
-    loaded_ = dsl::load_files({context_.file, source_}, options_);
-    for (const dsl::Diagnostic& d : loaded_.diagnostics) std::cerr << format(d);
-    if (!loaded_.ok()) return false;
-    std::set<std::string> own;
-    for (const Task& t : context_.program->tasks) own.insert(t.name);
-    for (const Task& t : loaded_.program.tasks) {
-      if (own.count(t.name)) continue;
-      if (t.scene != context_.scene->name) {
-        std::cerr << fmt::format("lamrun plan: --teacher {}: task {} is in scene {}, the goal in scene {}\n", source_, t.name,
-                                 t.scene, context_.scene->name);
-        return false;
-      }
-      steps_.insert(steps_.end(), t.invocations.begin(), t.invocations.end());
+    std::ifstream in(source_);
+    if (!in) {
+      std::cerr << fmt::format("lamrun plan: --teacher: cannot read {}\n", source_);
+      return false;
+    }
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    // An .act file of its own (it imports, or has a task), else bare invocations.
+    static const std::regex act_item(R"((^|\n)[ \t]*(task|import)[ \t])");
+    if (std::regex_search(text, act_item)) {
+      if (!load_act_file()) return false;
+    } else if (const auto given = invocations_in(text, source_, context_, options_)) {
+      steps_ = *given;
+    } else {
+      return false;
     }
     if (steps_.empty()) {
-      std::cerr << fmt::format("lamrun plan: --teacher {}: it has no task of its own; write the teacher's actions as "
-                               "task NAME in {} {{ … }}\n", source_, context_.scene->name);
+      std::cerr << fmt::format("lamrun plan: --teacher {}: it gives no invocation; write one a line "
+                               "(take_down(main = red, primary = box1, secondary = table)), or a task in {} {{ … }}\n",
+                               source_, context_.scene->name);
       return false;
     }
     return true;
@@ -87,7 +113,7 @@ class Teacher {
       if (next_ >= steps_.size()) return std::nullopt;
       const Invocation& inv = steps_[next_++];
       std::cout << fmt::format("teacher ({}): {}\n", why, inv.action);
-      const std::optional<PlanStep> step = step_of(inv, loaded_.program.ontology, perception);
+      const std::optional<PlanStep> step = step_of(inv, context_.program->ontology, perception);
       if (!step) return std::nullopt;
       return std::pair{*step, inv};
     }
@@ -107,25 +133,39 @@ class Teacher {
         for (const auto& [role, object] : step.bindings) inv.roles[*role_from_name(role)] = object;
         return std::pair{step, inv};
       }
-      const std::string text = fmt::format("import \"{}\"\ntask lam_teacher in {} {{\n{}\n}}\n",
-                                           std::filesystem::absolute(context_.file).string(), context_.scene->name, line);
-      const dsl::LoadResult typed = dsl::load_source(text, "<teacher>", options_);
-      for (const dsl::Diagnostic& d : typed.diagnostics) std::cerr << format(d);
-      const Task* task = typed.ok() ? typed.program.find_task("lam_teacher") : nullptr;
-      if (!task || task->invocations.size() != 1) {
+      const std::optional<std::vector<Invocation>> typed = invocations_in(line, "<teacher>", context_, options_);
+      if (!typed || typed->size() != 1) {
         std::cerr << "That is not one invocation of an action in this scene; try again.\n";
         continue;
       }
-      if (const std::optional<PlanStep> step = step_of(task->invocations[0], typed.program.ontology, perception))
-        return std::pair{*step, task->invocations[0]};
+      if (const std::optional<PlanStep> step = step_of(typed->front(), context_.program->ontology, perception))
+        return std::pair{*step, typed->front()};
     }
   }
 
  private:
+  /// An .act file with a task of its own in the goal's scene: that task's invocations.
+  bool load_act_file() {
+    const dsl::LoadResult loaded = dsl::load_files({context_.file, source_}, options_);
+    for (const dsl::Diagnostic& d : loaded.diagnostics) std::cerr << format(d);
+    if (!loaded.ok()) return false;
+    std::set<std::string> own;
+    for (const Task& t : context_.program->tasks) own.insert(t.name);
+    for (const Task& t : loaded.program.tasks) {
+      if (own.count(t.name)) continue;
+      if (t.scene != context_.scene->name) {
+        std::cerr << fmt::format("lamrun plan: --teacher {}: task {} is in scene {}, the goal in scene {}\n", source_, t.name,
+                                 t.scene, context_.scene->name);
+        return false;
+      }
+      steps_.insert(steps_.end(), t.invocations.begin(), t.invocations.end());
+    }
+    return true;
+  }
+
   const PlanContext& context_;
   std::string source_;
   dsl::LoadOptions options_;
-  dsl::LoadResult loaded_;
   std::vector<Invocation> steps_;
   std::size_t next_ = 0;
 };
@@ -298,7 +338,11 @@ int run_plan(PlanContext& context, const PluginRegistry& registry, const PlanOpt
                                done.learned.size() == 1 ? "" : "s", options.learn.string());
   }
   if (!done.reached) std::cerr << fmt::format("lamrun plan: goal {} not reached: {}\n", context.goal->name, done.reason);
-  return all.interrupted ? 130 : done.reached ? 0 : 1;
+  // As a task's run: exit 0 only when every action succeeded and the goal holds at the end.
+  if (done.reached && failed > 0 && !common.quiet)
+    std::cout << fmt::format("{} step{} failed on the way: exit 1 (0 is for the goal reached with every step succeeding)\n",
+                             failed, failed == 1 ? "" : "s");
+  return all.interrupted ? 130 : done.reached && failed == 0 ? 0 : 1;
 }
 
 }  // namespace lam::tools
