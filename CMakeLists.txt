@@ -56,7 +56,7 @@ configure_package_config_file(cmake/lamConfig.cmake.in ${PROJECT_BINARY_DIR}/lam
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/lamConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/lamConfig.cmake ${PROJECT_BINARY_DIR}/lamConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lam)
-install(DIRECTORY actions DESTINATION ${CMAKE_INSTALL_DATADIR}/lam FILES_MATCHING PATTERN "*.act")
+install(DIRECTORY actions DESTINATION ${CMAKE_INSTALL_DATADIR}/lam FILES_MATCHING PATTERN "*.act" PATTERN "*.json")
 install(DIRECTORY robots DESTINATION ${CMAKE_INSTALL_DATADIR}/lam FILES_MATCHING PATTERN "*.act" PATTERN "*.urdf")  # a robot is its .act and its models
 
 if(LAM_BUILD_TESTS)

@@ -139,9 +139,59 @@ bool World::in_vessel(int vessel, int object) const {
   const Object& o = objects[object];
   if (!o.body || !v.vessel) return false;
   const bool was = in_vessel_.count({vessel, object}) > 0;
-  const bool now = inside(v, vec(dBodyGetPosition(o.body)), was ? kLeaveVessel : 0.0);
+  // Its centre in the vessel, or, for a long object, its lower end well in (kDipInVessel under
+  // the rim): a knife dipped into a bowl to stir is in it with its middle still above the rim. A
+  // spoon's head, its centre, is in first; an end only grazing the rim is not.
+  const double margin = was ? kLeaveVessel : 0.0;
+  const auto dipped = [&] {
+    if (!o.elongated) return false;
+    const Eigen::Vector3d end = lowest_point(o);
+    const double depth = v.half.z() - (body_pose(v.body).inverse() * end).z();
+    return inside(v, end, margin) && (was || depth >= kDipInVessel);
+  };
+  const bool now = inside(v, vec(dBodyGetPosition(o.body)), margin) || dipped();
   if (now != was) now ? (void)in_vessel_.insert({vessel, object}) : (void)in_vessel_.erase({vessel, object});
   return now;
+}
+
+Eigen::Vector3d World::lowest_point(const Object& object) const {
+  Eigen::Vector3d lowest = Eigen::Vector3d::Constant(1e9);
+  const auto consider = [&](const Eigen::Vector3d& p) {
+    if (p.z() < lowest.z()) lowest = p;
+  };
+  for (dGeomID g : object.geoms) {
+    const Eigen::Vector3d p = vec(dGeomGetPosition(g));
+    const Eigen::Matrix3d r = rotation(dGeomGetRotation(g));
+    switch (dGeomGetClass(g)) {
+      case dBoxClass: {
+        dVector3 lengths;
+        dGeomBoxGetLengths(g, lengths);
+        for (int corner = 0; corner < 8; ++corner)
+          consider(p + r * Eigen::Vector3d((corner & 1 ? 0.5 : -0.5) * lengths[0], (corner & 2 ? 0.5 : -0.5) * lengths[1],
+                                           (corner & 4 ? 0.5 : -0.5) * lengths[2]));
+        break;
+      }
+      case dCapsuleClass:
+      case dCylinderClass: {
+        dReal radius = 0, length = 0;
+        if (dGeomGetClass(g) == dCapsuleClass)
+          dGeomCapsuleGetParams(g, &radius, &length);
+        else
+          dGeomCylinderGetParams(g, &radius, &length);
+        for (double end : {-0.5, 0.5}) consider(p + end * length * r.col(2) - Eigen::Vector3d(0, 0, radius));
+        break;
+      }
+      case dSphereClass:
+        consider(p - Eigen::Vector3d(0, 0, dGeomSphereGetRadius(g)));
+        break;
+      default: {
+        dReal aabb[6];
+        dGeomGetAABB(g, aabb);
+        consider({p.x(), p.y(), aabb[4]});
+      }
+    }
+  }
+  return lowest.z() < 1e8 ? lowest : (object.body ? vec(dBodyGetPosition(object.body)) : Eigen::Vector3d::Zero());
 }
 
 double World::distance(int i, int j) const {

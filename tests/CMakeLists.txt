@@ -20,6 +20,7 @@ lam_test_program(core_tests
   core/motion/force_control_test.cpp
   core/motion/periodic_test.cpp
   core/pddl_test.cpp
+  core/object_repository_test.cpp
   core/plan_execution_test.cpp
   core/planner_test.cpp
   core/precondition_learning_test.cpp
@@ -89,6 +90,9 @@ add_test(NAME lamrun_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/lamrun_test.s
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 add_test(NAME lamrun_plan COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/lamrun_plan_test.sh $<TARGET_FILE:lamrun>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+add_test(NAME lamrun_replace COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/lamrun_replace_test.sh $<TARGET_FILE:lamrun>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 add_test(NAME lamrun_learn COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/lamrun_learn_test.sh $<TARGET_FILE:lamrun>

@@ -88,6 +88,15 @@ int plot_pngs(const std::filesystem::path& run_dir);
 int run(const std::filesystem::path& file, const std::string& task, const CommonOptions& options,
         const RunOptions& run_options, const RunHooks& hooks = {});
 
+/// lamrun FILE.act [TASK] --in SCENE (docs/replacement.md): the task run in another scene, the
+/// objects it lacks replaced (thesis 4.3).
+struct ReplaceOptions {
+  std::string scene;                                 ///< --in
+  std::vector<std::filesystem::path> affordances;    ///< --affordances: the campaign evidence
+};
+int run_in_scene(const std::filesystem::path& file, const std::string& task, const ReplaceOptions& options,
+                 const CommonOptions& common, const RunOptions& run_options);
+
 /// lamrun demonstrate FILE.act [TASK] --operator NAME (docs/learning.md): the task performed
 /// by a simulated human operator, recorded for lamrun learn.
 struct DemonstrateOptions {

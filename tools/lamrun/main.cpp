@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   using namespace lam::tools;
   CLI::App app{"lamrun — define, check and run robot manipulation actions written in .act files.\n\n"
                "  lamrun FILE.act [TASK]   run a task (the only one in the file, or the one named)\n"
+               "  lamrun FILE.act [TASK] --in SCENE   run it in another scene, missing objects replaced (thesis 4.3)\n"
                "  lamrun check FILE...     parse and validate; errors as PATH:LINE:COL: error: ...\n"
                "  lamrun list              the ontology: category tree, actions and aliases\n"
                "  lamrun show ACTION       an action's SEC, roles, primitives and planning operator\n"
@@ -66,6 +67,20 @@ int main(int argc, char** argv) {
                  "JSON lines on stdout: progress, then the result as the last line (the summary goes to stderr)");
   };
   app.add_flag("--png", run_options.png, "also render the plots to timeline.png and trajectory.png");
+  ReplaceOptions replace_options;
+  app.add_option("--in", replace_options.scene,
+                 "run the task in another scene of the files: an object it names that the scene lacks is replaced by "
+                 "the present object most likely to afford its roles (thesis 4.3; docs/replacement.md); exit 2 when none "
+                 "can")
+      ->type_name("SCENE");
+  app.add_option("--affordances", replace_options.affordances,
+                 "--in: the campaign evidence (affordances.json of lamrun bench; repeatable), instead of the library's "
+                 "affordances/ROBOT.json")
+      ->type_name("FILE")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->needs("--in");
   add_library(app);
   add_quiet(app);
   add_run(app);
@@ -357,6 +372,7 @@ int main(int argc, char** argv) {
       return 2;
     }
     run_options.seed_given = app.count("--seed") > 0;
+    if (!replace_options.scene.empty()) return run_in_scene(run_file, run_task, replace_options, common, run_options);
     return run(run_file, run_task, common, run_options);
   } catch (const std::exception& e) {
     std::cerr << "lamrun: internal error: " << e.what() << "\n";

@@ -1,0 +1,200 @@
+// lamrun FILE.act [TASK] --in SCENE: a task written for one scene run in another, each object it
+// names that the scene lacks replaced by the present object most likely to afford the same roles
+// in the same actions (thesis 4.3, ROAR; docs/replacement.md).
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <set>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "lam/core/did_you_mean.hpp"
+#include "lam/core/object_repository.hpp"
+
+namespace lam::tools {
+
+namespace {
+
+/// The evidence of an affordances.json (lamrun bench writes them; actions/affordances/ has the
+/// library's, per robot). Throws std::runtime_error naming the path and the element.
+std::vector<AffordanceEvidence> read_affordances(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(fmt::format("{}: cannot read the file", path.string()));
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(fmt::format("{}: not JSON: {}", path.string(), e.what()));
+  }
+  if (!j.is_array()) throw std::runtime_error(fmt::format("{}: expected a list of affordances", path.string()));
+  std::vector<AffordanceEvidence> out;
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    const nlohmann::json& r = j[i];
+    try {
+      out.push_back({r.at("class").get<std::string>(), r.at("action").get<std::string>(), r.at("role").get<std::string>(),
+                     r.at("successes").get<int>(), r.at("trials").get<int>()});
+    } catch (const nlohmann::json::exception& e) {
+      throw std::runtime_error(fmt::format("{}: entry {}: {}", path.string(), i + 1, e.what()));
+    }
+    if (out.back().successes < 0 || out.back().trials < out.back().successes)
+      throw std::runtime_error(fmt::format("{}: entry {}: successes must be between 0 and trials", path.string(), i + 1));
+  }
+  return out;
+}
+
+/// The robot's evidence shipped with the library: affordances/ROBOT.json along the library path.
+std::optional<std::filesystem::path> library_affordances(const CommonOptions& common, const std::string& robot) {
+  std::vector<std::filesystem::path> path = common.act_path;
+  for (const auto& p : dsl::LoadOptions::default_act_path()) path.push_back(p);
+  for (const auto& dir : path) {
+    const std::filesystem::path f = dir / "affordances" / (robot + ".json");
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(f, ec)) return f;
+  }
+  return std::nullopt;
+}
+
+std::string uses_text(const std::vector<ObjectUse>& uses) {
+  std::vector<std::string> out;
+  for (const ObjectUse& u : uses) out.push_back(fmt::format("{} as {}", u.action, u.role));
+  return fmt::format("{}", fmt::join(out, ", "));
+}
+
+std::string invocation_text(const Invocation& inv, const std::map<std::string, std::string>& replaced) {
+  std::vector<std::string> args;
+  for (const auto& [role, object] : inv.roles) {
+    const auto it = replaced.find(object);
+    args.push_back(fmt::format("{} = {}", role_name(role), it == replaced.end() ? object : it->second));
+  }
+  for (const auto& [name, value] : inv.params) args.push_back(fmt::format("{} = {}", name, to_string(value)));
+  return fmt::format("{}({})", inv.action, fmt::join(args, ", "));
+}
+
+}  // namespace
+
+int run_in_scene(const std::filesystem::path& file, const std::string& task_name, const ReplaceOptions& options,
+                 const CommonOptions& common, const RunOptions& run_options) {
+  PluginRegistry registry;
+  registry.load_from(PluginRegistry::search_path(common.plugin_path));
+  const std::optional<dsl::LoadResult> loaded = load_to_run(file, common, registry);
+  if (!loaded) return 2;
+  const dsl::Program& program = loaded->program;
+  const Task* task = !task_name.empty() ? program.find_task(task_name)
+                     : program.tasks.size() == 1 ? &program.tasks.front() : nullptr;
+  if (!task) {
+    std::vector<std::string> names;
+    for (const Task& t : program.tasks) names.push_back(t.name);
+    std::cerr << (task_name.empty() ? fmt::format("lamrun: {} has {} tasks; name the one to run in scene {}\n", file.string(),
+                                                  program.tasks.size(), options.scene)
+                                    : fmt::format("lamrun: {} has no task '{}'{}\n", file.string(), task_name,
+                                                  did_you_mean(task_name, names)));
+    return 2;
+  }
+  const auto target = program.scenes.find(options.scene);
+  if (target == program.scenes.end()) {
+    std::vector<std::string> names;
+    for (const auto& [n, s] : program.scenes) names.push_back(n);
+    std::cerr << fmt::format("lamrun: --in: {} declares no scene '{}'{}\n", file.string(), options.scene,
+                             did_you_mean(options.scene, names));
+    return 2;
+  }
+  const Scene& from = program.scenes.at(task->scene);
+  const Scene& to = target->second;
+  if (!task->faults.empty()) {
+    std::cerr << fmt::format("lamrun: --in: task {} has faults, which name the objects of scene {}; run it without them\n",
+                             task->name, from.name);
+    return 2;
+  }
+  const std::string robot = !common.robot.empty() ? common.robot : to.robot.value_or(from.robot.value_or(""));
+
+  // The evidence: the files given, else the library's for the robot.
+  std::vector<AffordanceEvidence> evidence;
+  std::vector<std::filesystem::path> files = options.affordances;
+  if (files.empty())
+    if (auto shipped = library_affordances(common, robot)) files.push_back(*shipped);
+  try {
+    for (const auto& f : files) {
+      std::vector<AffordanceEvidence> more = read_affordances(f);
+      evidence.insert(evidence.end(), more.begin(), more.end());
+    }
+  } catch (const std::runtime_error& e) {
+    std::cerr << "lamrun: --affordances: " << e.what() << "\n";
+    return 2;
+  }
+  const ObjectRepository repository(program.classes, evidence);
+
+  // What the task names, in order, and the roles each takes.
+  std::vector<std::string> named;
+  std::map<std::string, std::vector<ObjectUse>> uses;
+  for (const Invocation& inv : task->invocations)
+    for (const auto& [role, object] : inv.roles) {
+      if (object == "table") continue;
+      if (!uses.count(object)) named.push_back(object);
+      const ObjectUse use{inv.action, std::string(role_name(role))};
+      if (std::find(uses[object].begin(), uses[object].end(), use) == uses[object].end()) uses[object].push_back(use);
+    }
+  std::set<std::string> taken(named.begin(), named.end());
+  std::map<std::string, std::string> replaced;
+  for (const std::string& object : named) {
+    if (to.find(object)) continue;
+    const SceneObject* was = from.find(object);
+    const std::string cls = was ? was->cls : object;
+    std::vector<std::pair<std::string, std::string>> present;
+    for (const SceneObject& o : to.objects)
+      if (!taken.count(o.name) && o.name != "table") present.emplace_back(o.name, o.cls);
+    const std::vector<ReplacementCandidate> ranked = repository.rank(cls, uses[object], present);
+    const auto judged = [&](const ReplacementCandidate& c) {
+      std::string out;
+      for (const UseJudgement& j : c.uses)
+        out += fmt::format("\n    {} as {}: {}{}", j.use.action, j.use.role, j.acceptable ? "" : "NOT acceptable: ", j.basis);
+      return out;
+    };
+    if (ranked.empty() || !ranked.front().acceptable) {
+      std::string why;
+      for (const ReplacementCandidate& c : ranked) why += fmt::format("\n  {} ({}):{}", c.object, c.cls, judged(c));
+      std::cerr << fmt::format("lamrun: --in {}: no object there can take the place of {} ({}, in {}){}\n", to.name, object, cls,
+                               uses_text(uses[object]), ranked.empty() ? std::string(": the scene has no object the task does not use already") : why);
+      return 2;
+    }
+    const ReplacementCandidate& best = ranked.front();
+    replaced[object] = best.object;
+    taken.insert(best.object);
+    if (!common.quiet) {
+      std::cout << fmt::format("{} ({}) is not in scene {}: {} ({}) takes its place, likelihood {:.2f}{}\n", object, cls, to.name,
+                               best.object, best.cls, best.likelihood, judged(best));
+      for (std::size_t i = 1; i < ranked.size(); ++i)
+        std::cout << fmt::format("  not {} ({}): {} {:.2f}\n", ranked[i].object, ranked[i].cls,
+                                 ranked[i].acceptable ? "less likely," : "not acceptable,", ranked[i].likelihood);
+    }
+  }
+
+  // The task rewritten for the scene, kept beside the run's outputs, and run as any task.
+  const std::string new_task = fmt::format("{}_in_{}", task->name, to.name);
+  const std::filesystem::path out = !run_options.out.empty() ? std::filesystem::path(run_options.out)
+                                                             : std::filesystem::path("lam-out") / (new_task + "-" + timestamp());
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  const std::filesystem::path rewritten = out / "replaced.act";
+  {
+    std::ofstream f(rewritten);
+    f << fmt::format("# Task {} of {} rewritten by lamrun --in {} (thesis 4.3; docs/replacement.md)\n", task->name,
+                     file.string(), to.name);
+    for (const auto& [was, now] : replaced) f << fmt::format("#   {} in place of {}\n", now, was);
+    f << fmt::format("import \"{}\"\n\ntask {} in {} {{\n", std::filesystem::absolute(file).string(), new_task, to.name);
+    for (const Invocation& inv : task->invocations) f << "  " << invocation_text(inv, replaced) << "\n";
+    f << "}\n";
+    if (!f) {
+      std::cerr << fmt::format("lamrun: cannot write {}\n", rewritten.string());
+      return 2;
+    }
+  }
+  if (!common.quiet) std::cout << fmt::format("wrote {} (task {})\n\n", rewritten.string(), new_task);
+  RunOptions in_scene = run_options;
+  in_scene.out = out.string();
+  return run(rewritten, new_task, common, in_scene);
+}
+
+}  // namespace lam::tools
