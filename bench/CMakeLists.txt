@@ -20,3 +20,7 @@ target_compile_definitions(sim_bench PRIVATE LAM_SOURCE_DIR="${PROJECT_SOURCE_DI
 add_executable(compile_bench compile_bench.cpp)
 target_link_libraries(compile_bench PRIVATE lam::compile lam::adt lam::dsl lam::core benchmark::benchmark fmt::fmt lam_warnings)
 target_compile_definitions(compile_bench PRIVATE LAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(planner_bench planner_bench.cpp)
+target_link_libraries(planner_bench PRIVATE lam::dsl lam::core benchmark::benchmark lam_warnings)
+target_compile_definitions(planner_bench PRIVATE LAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

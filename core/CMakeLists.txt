@@ -18,6 +18,7 @@ add_library(lam_core
   src/ontology.cpp
   src/pddl.cpp
   src/plan_execution.cpp
+  src/plan_search.cpp
   src/planner.cpp
   src/precondition_learning.cpp
   src/planning.cpp

@@ -22,6 +22,7 @@ lam_test_program(core_tests
   core/pddl_test.cpp
   core/object_repository_test.cpp
   core/plan_execution_test.cpp
+  core/plan_search_test.cpp
   core/planner_test.cpp
   core/precondition_learning_test.cpp
   core/planning_test.cpp

@@ -24,16 +24,16 @@ class Executor {
       if (static_cast<int>(out_.steps.size()) >= settings_.max_steps)
         return give_up(fmt::format("{} steps executed and the goal does not hold", out_.steps.size()));
       problem_.initial = state_;
-      const std::vector<std::vector<PlanStep>> plans = shortest_plans(problem_, settings_.max_length, 1);
-      if (plans.empty()) {
+      const std::optional<std::vector<PlanStep>> plan = shortest_plan(problem_, settings_.max_length);
+      if (!plan) {
         const std::string why = fmt::format("no plan of at most {} actions reaches the goal", settings_.max_length);
         if (!ask_teacher(why)) return give_up(why);
         if (too_many_failures()) return give_up(failures_reason());
         continue;
       }
-      out_.plans.push_back(plans.front());
-      if (hooks_.on_plan) hooks_.on_plan(plans.front());
-      for (const PlanStep& step : plans.front()) {
+      out_.plans.push_back(*plan);
+      if (hooks_.on_plan) hooks_.on_plan(*plan);
+      for (const PlanStep& step : *plan) {
         const PlannerAction* action = find_action(problem_, step.action);
         const std::optional<RelationalState> expected = action ? apply(problem_, state_, *action, step) : std::nullopt;
         if (!expected) break;  // the scene changed under the plan: plan again

@@ -88,7 +88,8 @@ bool holds(const PlanningProblem& problem, const RelationalState& state, const L
   });
 }
 
-/// Every binding of the action's parameters to distinct objects the problem allows.
+}  // namespace
+
 std::vector<PlanStep> groundings(const PlanningProblem& problem, const PlannerAction& action) {
   std::vector<PlanStep> out;
   PlanStep step{action.id, {}};
@@ -112,8 +113,6 @@ std::vector<PlanStep> groundings(const PlanningProblem& problem, const PlannerAc
   bind(0);
   return out;
 }
-
-}  // namespace
 
 std::optional<RelationalState> apply(const PlanningProblem& problem, const RelationalState& state, const PlannerAction& action,
                                      const PlanStep& step) {

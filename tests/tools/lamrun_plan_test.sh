@@ -17,7 +17,7 @@ only="--actions put_on_top,take_down"
 expect plan_figure_4_5  0 "^1 put_on_top\(main = green, primary = table, secondary = box1\)" -- "$lamrun" plan $apples apples_swapped $only
 expect plan_second_step 0 "^2 take_down\(main = red, primary = box1, secondary = table\)" -- "$lamrun" plan $apples apples_swapped $only
 expect plan_every_action 0 "^2 take_down\(main = red, primary = box1, secondary = table\)" -- "$lamrun" plan $apples apples_swapped
-expect plan_actions_order 0 "^1 put_on_top\(main = green, primary = table, secondary = box1\)" -- "$lamrun" plan examples/chained.act apples_swapped --actions take_down,put_on_top --max-length 2
+expect plan_actions_order 0 "^1 take_down\(main = red, primary = box1, secondary = table\)" -- "$lamrun" plan examples/chained.act apples_swapped --actions take_down,put_on_top --max-length 2
 expect plan_unknown_goal 2 "has no goal 'apples_swaped' \(did you mean 'apples_swapped'\?\)" -- "$lamrun" plan examples/chained.act apples_swaped
 expect plan_unknown_action 2 "--actions: no action 'put_ontop' \(did you mean 'put_on_top'\?\)" -- "$lamrun" plan examples/chained.act apples_swapped --actions put_ontop
 printf 'import "std.act"\nscene s { robot lwr_sdh\n  object box1 : box at (0.55, 0.10)\n  object red : red_apple at (0.55, 0.10, 0.14) }\ngoal odd in s { touching(red, box1); !touching(box1, red) }\ngoal done in s { touching(red, box1) }\ngoal red_on_table in s { touching(red, table); !touching(red, box1) }\n' > "$tmp/goals.act"

@@ -131,16 +131,16 @@ int plan(const std::filesystem::path& file, const std::string& goal_name, const 
     context.problem = std::move(problem);
     return run_plan(context, registry, options, common, run_options);
   }
-  const std::vector<std::vector<PlanStep>> plans = shortest_plans(problem, options.max_length, 1);
-  if (plans.empty()) {
+  const std::optional<std::vector<PlanStep>> plan = shortest_plan(problem, options.max_length);
+  if (!plan) {
     std::cerr << fmt::format("lamrun plan: no plan of at most {} actions reaches goal {} from scene {} (with {})\n",
                              options.max_length, goal->name, scene.name,
                              options.actions.empty() ? std::string("every action of the ontology") : fmt::format("{}", fmt::join(options.actions, ",")));
     return 2;
   }
-  if (plans.front().empty() && !common.quiet) std::cerr << fmt::format("goal {} holds already\n", goal->name);
+  if (plan->empty() && !common.quiet) std::cerr << fmt::format("goal {} holds already\n", goal->name);
   int n = 0;
-  for (const PlanStep& step : plans.front()) std::cout << ++n << " " << to_string(step) << "\n";
+  for (const PlanStep& step : *plan) std::cout << ++n << " " << to_string(step) << "\n";
   return 0;
 }
 

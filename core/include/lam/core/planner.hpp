@@ -89,6 +89,24 @@ struct PlanningProblem {
 /// at most `max_length` steps reaches it. A goal that holds already has the one empty plan.
 std::vector<std::vector<PlanStep>> shortest_plans(const PlanningProblem& problem, int max_length, std::size_t most = 1);
 
+/// Every binding of the action's parameters to distinct objects that the problem's typing allows.
+std::vector<PlanStep> groundings(const PlanningProblem& problem, const PlannerAction& action);
+
+/// What a search did, for benchmarks and the docs.
+struct SearchStats {
+  std::size_t steps = 0;     ///< grounded steps compiled
+  std::size_t expanded = 0;  ///< states expanded
+  std::size_t generated = 0; ///< successors generated
+};
+
+/// One shortest plan, fast (plan_search.cpp): A* over the states as bit sets, each grounded step
+/// compiled to the pairs it needs and sets, with an admissible heuristic (the goal pairs still
+/// wrong need at least as many steps as a vertex cover of them takes, over the most one step can
+/// cover) and duplicate detection. Ties go to the deeper state, then to the problem's order of
+/// actions and objects. None when no plan of at most `max_length` steps reaches the goal.
+std::optional<std::vector<PlanStep>> shortest_plan(const PlanningProblem& problem, int max_length,
+                                                   SearchStats* stats = nullptr);
+
 /// The steps whose preconditions hold in the state, in the problem's order of actions and objects.
 std::vector<PlanStep> applicable_steps(const PlanningProblem& problem, const RelationalState& state);
 
