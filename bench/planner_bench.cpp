@@ -33,9 +33,7 @@ lam::PlanningProblem twelve_objects(const std::vector<std::string>& actions) {
   for (int i = 1; i <= 5; ++i) p.goal.push_back({true, "apple" + std::to_string(i), "box" + std::to_string(i)});
   p.goal.push_back({true, "apple6", "apple5"});
   for (int i = 1; i <= 6; ++i) p.goal.push_back({false, "apple" + std::to_string(i), "table"});
-  p.may_bind = [](const std::string& role, const std::string& object) {
-    return !(object == "table" && lam::moved_by_the_hand(role));
-  };
+  p.fixed = {"table"};
   return p;
 }
 

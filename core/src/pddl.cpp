@@ -43,6 +43,22 @@ std::string no_other(const PlannerAction& action, const Literal& l) {
   return out + fmt::format(" {})))", atom("?o", of, false));
 }
 
+/// The (action, role) pairs that typing keeps some movable object out of: each gets a static
+/// predicate `allowed-ACTION-ROLE`, true in the problem for the objects that may take it.
+std::vector<std::pair<const PlannerAction*, std::string>> restricted(const PlanningProblem& problem) {
+  std::vector<std::pair<const PlannerAction*, std::string>> out;
+  if (!problem.may_bind) return out;
+  for (const PlannerAction& a : problem.actions)
+    for (const std::string& role : a.parameters)
+      if (std::any_of(problem.objects.begin(), problem.objects.end(), [&](const std::string& o) {
+            return o != problem.hand && !problem.may_bind(a.id, role, o);
+          }))
+        out.emplace_back(&a, role);
+  return out;
+}
+
+std::string allowed(const PlannerAction& a, const std::string& role) { return fmt::format("allowed-{}-{}", a.id, role); }
+
 }  // namespace
 
 std::string pddl_domain(const PlanningProblem& problem, const std::string& name) {
@@ -54,8 +70,11 @@ std::string pddl_domain(const PlanningProblem& problem, const std::string& name)
       "  (:requirements :strips :typing :equality :negative-preconditions{})\n"
       "  (:types movable fixed - thing thing hand - object)\n"
       "  (:constants hand - hand)\n"
-      "  (:predicates (touching ?a - object ?b - object){})\n",
+      "  (:predicates (touching ?a - object ?b - object){}",
       name, other ? " :disjunctive-preconditions :universal-preconditions" : "", other ? " (has-room ?x - object)" : "");
+  const auto typed = restricted(problem);
+  for (const auto& [a, role] : typed) out += fmt::format(" ({} ?x - object)", allowed(*a, role));
+  out += ")\n";
   for (const PlannerAction& a : problem.actions) {
     out += fmt::format("  (:action {}\n    :parameters (", a.id);
     for (std::size_t i = 0; i < a.parameters.size(); ++i)
@@ -64,6 +83,8 @@ std::string pddl_domain(const PlanningProblem& problem, const std::string& name)
     for (std::size_t i = 0; i < a.parameters.size(); ++i)
       for (std::size_t j = i + 1; j < a.parameters.size(); ++j)
         out += fmt::format(" (not (= ?{} ?{}))", a.parameters[i], a.parameters[j]);
+    for (const auto& [t, role] : typed)
+      if (t == &a) out += fmt::format(" ({} ?{})", allowed(a, role), role);
     for (const Literal& l : a.preconditions)
       out += " " + (l.a == kOtherObject || l.b == kOtherObject ? no_other(a, l) : literal(l, false));
     out += ")\n    :effect (and";
@@ -81,6 +102,9 @@ std::string pddl_problem(const PlanningProblem& problem, const std::string& name
   if (uses_other(problem))
     for (const std::string& o : problem.objects)
       if (o != problem.hand && !problem.movable(o)) out += fmt::format(" (has-room {})", o);
+  for (const auto& [a, role] : restricted(problem))
+    for (const std::string& o : problem.objects)
+      if (o != problem.hand && problem.may_bind(a->id, role, o)) out += fmt::format(" ({} {})", allowed(*a, role), o);
   const auto pddl_name = [&](const std::string& o) { return o == problem.hand ? std::string("hand") : o; };
   for (const auto& [a, b] : problem.initial.pairs()) out += " " + atom(pddl_name(a), pddl_name(b), true) + " " + atom(pddl_name(b), pddl_name(a), true);
   out += ")\n  (:goal (and";

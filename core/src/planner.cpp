@@ -23,7 +23,7 @@ bool RelationalState::touching(const std::string& a, const std::string& b) const
 bool moved_by_the_hand(const std::string& role) { return role == "main" || role == "tool" || role == "load"; }
 
 bool PlanningProblem::movable(const std::string& object) const {
-  return object != hand && (!may_bind || may_bind("main", object));
+  return object != hand && !fixed.count(object);
 }
 
 PlannerAction planner_action(const ActionDef& action) {
@@ -101,10 +101,14 @@ std::vector<PlanStep> groundings(const PlanningProblem& problem, const PlannerAc
     }
     for (std::size_t i = 0; i < problem.objects.size(); ++i) {
       const std::string& o = problem.objects[i];
-      if (used[i] || o == problem.hand || (problem.may_bind && !problem.may_bind(action.parameters[k], o))) continue;
-      if (!problem.movable(o) && std::count(action.supported.begin(), action.supported.end(), action.parameters[k])) continue;
+      const std::string& role = action.parameters[k];
+      if (used[i] || o == problem.hand) continue;
+      if (!problem.movable(o) &&
+          (moved_by_the_hand(role) || std::count(action.supported.begin(), action.supported.end(), role)))
+        continue;
+      if (problem.may_bind && !problem.may_bind(action.id, role, o)) continue;
       used[i] = true;
-      step.bindings.emplace_back(action.parameters[k], o);
+      step.bindings.emplace_back(role, o);
       bind(k + 1);
       step.bindings.pop_back();
       used[i] = false;

@@ -107,7 +107,7 @@ inline PlanningProblem apples_and_box() {
   p.initial.set("apple_green", "table", true);
   p.initial.set("box", "table", true);
   p.goal = {{true, "apple_green", "box"}, {false, "apple_red", "box"}, {true, "apple_red", "table"}, {false, "apple_green", "table"}};
-  p.may_bind = [](const std::string& role, const std::string& object) { return !(role == "main" && object == "table"); };
+  p.fixed = {"table"};
   return p;
 }
 

@@ -189,6 +189,22 @@ TEST_P(Pddl, TheProblemReadsBackAsTheSameObjectsStateAndGoal) {
   EXPECT_EQ(facts(section(problem, ":goal")->list.at(1), false), facts(p.goal));
 }
 
+TEST(PddlTyping, AnObjectKeptOutOfARoleIsSoInThePddl) {
+  // Typing keeps the box out of put_on_top's secondary: a static predicate says who may be it.
+  PlanningProblem p = test::apples_and_box();
+  p.may_bind = [](const std::string& action, const std::string& role, const std::string& object) {
+    return !(action == "put_on_top" && role == "secondary" && object == "box");
+  };
+  const std::string domain = pddl_domain(p, "lam"), problem = pddl_problem(p, "apples", "lam");
+  EXPECT_NE(domain.find("(allowed-put_on_top-secondary ?x - object)"), std::string::npos) << domain;
+  EXPECT_NE(domain.find("(allowed-put_on_top-secondary ?secondary)"), std::string::npos) << domain;
+  EXPECT_EQ(domain.find("allowed-take_down"), std::string::npos) << "only what typing restricts";
+  EXPECT_NE(problem.find("(allowed-put_on_top-secondary apple_red)"), std::string::npos) << problem;
+  EXPECT_EQ(problem.find("(allowed-put_on_top-secondary box)"), std::string::npos) << problem;
+  EXPECT_NO_THROW(read(domain));
+  EXPECT_NO_THROW(read(problem));
+}
+
 TEST(PddlReader, RefusesWhatIsNotOneExpression) {
   EXPECT_THROW(read("(define (domain lam)"), std::runtime_error);
   EXPECT_THROW(read("(a))"), std::runtime_error);

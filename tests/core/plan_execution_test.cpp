@@ -103,9 +103,7 @@ TEST(PlanExecution, ItGivesUpAfterTooManyFailuresOrWithoutAPlan) {
 
   PlanningProblem unreachable = put_first();
   unreachable.goal = {{true, "box", "apple_green"}, {false, "box", "table"}};
-  unreachable.may_bind = [](const std::string& role, const std::string& object) {
-    return !(role == "main" && (object == "table" || object == "box"));
-  };
+  unreachable.fixed = {"table", "box"};
   const PlanExecution none = execute_plans(unreachable, world.hooks(), {3, 3, 20});
   EXPECT_FALSE(none.reached);
   EXPECT_EQ(none.reason, "no plan of at most 3 actions reaches the goal");

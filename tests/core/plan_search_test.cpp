@@ -35,9 +35,7 @@ TEST(PlanSearch, FindsAShortestPlanOfFigure4_5) {
   EXPECT_GT(stats.steps, 0u);
   PlanningProblem none = p;
   none.goal = {{true, "box", "apple_green"}, {false, "box", "table"}};
-  none.may_bind = [](const std::string& role, const std::string& object) {
-    return !(role == "main" && (object == "table" || object == "box"));
-  };
+  none.fixed = {"table", "box"};
   EXPECT_FALSE(shortest_plan(none, 4).has_value());
   PlanningProblem done = p;
   done.goal = {{true, "apple_red", "box"}};
@@ -69,7 +67,7 @@ TEST(PlanSearch, HasTheBreadthFirstLengthOnProblemsDrawnAtRandom) {
     const int movables = 3 + trial % 3;
     for (int i = 0; i < movables; ++i) p.objects.push_back("o" + std::to_string(i));
     p.objects.push_back("table");
-    p.may_bind = [](const std::string& role, const std::string& object) { return !(role == "main" && object == "table"); };
+    p.fixed = {"table"};
     // Each object rests on the table or on one before it: stacks, as a scene has them.
     for (int i = 0; i < movables; ++i) {
       const int under = std::uniform_int_distribution<int>(-1, i - 1)(rng);

@@ -68,7 +68,7 @@ TEST(Planner, PlansAreShortestAndAGoalThatHoldsNeedsNone) {
   p.actions = {planner_action(test::put_on_top())};
   p.objects = {"apple", "box", "cube", "table"};
   for (const char* o : {"apple", "box", "cube"}) p.initial.set(o, "table", true);
-  p.may_bind = [](const std::string& role, const std::string& object) { return !(role == "main" && object == "table"); };
+  p.fixed = {"table"};
   p.goal = {t("cube", "box"), t("apple", "cube"), n("apple", "table")};
   const auto plans = shortest_plans(p, 5, 100);
   ASSERT_FALSE(plans.empty());
@@ -94,9 +94,7 @@ TEST(Planner, PlansAreShortestAndAGoalThatHoldsNeedsNone) {
 TEST(Planner, AGoalNoPlanReachesGivesNoPlan) {
   PlanningProblem p = test::apples_and_box();
   p.goal = {t("box", "apple_green"), n("box", "table")};  // the box moves only as main, and it may not
-  p.may_bind = [](const std::string& role, const std::string& object) {
-    return !(role == "main" && (object == "table" || object == "box"));
-  };
+  p.fixed = {"table", "box"};
   EXPECT_TRUE(shortest_plans(p, 4).empty());
 }
 
@@ -105,11 +103,11 @@ TEST(Planner, TypingKeepsTheTableWhereItIs) {
   // puts the table on the red apple; typed, the apple comes down and the box goes elsewhere.
   PlanningProblem p = test::apples_and_box();
   p.goal = {t("table", "apple_red"), n("table", "box")};
-  p.may_bind = nullptr;
+  p.fixed.clear();
   const auto untyped = shortest_plans(p, 3);
   ASSERT_EQ(untyped.size(), 1u);
   EXPECT_THAT(printed(untyped[0]), ElementsAre("put_on_top(main = table, primary = box, secondary = apple_red)"));
-  p.may_bind = test::apples_and_box().may_bind;
+  p.fixed = {"table"};
   const auto typed = shortest_plans(p, 3, 100);
   ASSERT_FALSE(typed.empty());
   for (const auto& plan : typed) {

@@ -31,6 +31,13 @@ expect plan_pddl        0 "wrote $tmp/pddl/domain.pddl and $tmp/pddl/problem.pdd
 expect plan_pddl_domain 0 "^  \(:action take_down$" -- cat "$tmp/pddl/domain.pddl"
 expect plan_pddl_problem 0 "\(:init .*\(touching box1 red\) \(touching red box1\)" -- cat "$tmp/pddl/problem.pddl"
 
+# Typing from the classes and the campaigns: no apple is a tool (they are not long), and none is
+# cut (the campaigns never saw one cut); the PDDL says so with static predicates.
+expect plan_typing_pddl 0 "\(allowed-cut-tool \?tool\)" -- bash -c "'$lamrun' plan $apples apples_swapped --pddl '$tmp/typed' > /dev/null && cat '$tmp/typed/domain.pddl'"
+expect plan_typing_no_apple_tool 0 "^0$" -- bash -c "grep -c 'allowed-cut-tool green\|allowed-cut-tool red' '$tmp/typed/problem.pddl' || true"
+printf '[{"class": "box"}]\n' > "$tmp/bad_affordances.json"
+expect plan_bad_affordances 2 "bad_affordances.json: entry 1" -- "$lamrun" plan $apples apples_swapped --affordances "$tmp/bad_affordances.json"
+
 # --run, no teacher: the failed step is planned around, and its precondition learned.
 expect run_fails_first  1 "step 1: put_on_top\(main = green, primary = table, secondary = box1\)
   failed: .*relation 'main, secondary' is N, column 4 expects T" -- "$lamrun" plan $apples apples_swapped $only --run --out "$tmp/run1" --learn "$tmp/learned.act"

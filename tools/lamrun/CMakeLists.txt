@@ -39,7 +39,7 @@ target_link_libraries(lamrun_replay PUBLIC lam::core nlohmann_json::nlohmann_jso
 # lamrun view's HTTP server: cpp-httplib, from Debian (libcpp-httplib-dev).
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(Threads REQUIRED)
-add_executable(lamrun main.cpp adt.cpp commands.cpp compile.cpp plan.cpp plan_run.cpp put_back.cpp replace.cpp run.cpp run_outputs.cpp view.cpp bench.cpp learn.cpp demonstrate.cpp bag_recording.cpp)
+add_executable(lamrun main.cpp adt.cpp affordances.cpp commands.cpp compile.cpp plan.cpp plan_run.cpp put_back.cpp replace.cpp run.cpp run_outputs.cpp view.cpp bench.cpp learn.cpp demonstrate.cpp bag_recording.cpp)
 target_link_libraries(lamrun PRIVATE lamrun_plots lamrun_replay lam::adt lam::compile lam::demonstrator lam::learning lam::dsl lam::core CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
                       PkgConfig::HTTPLIB Threads::Threads lam_warnings)
 target_compile_definitions(lamrun PRIVATE LAM_VERSION="${PROJECT_VERSION}" LAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -78,6 +78,7 @@ struct PlanOptions {
   int max_failures = 3;        ///< --max-failures: failed steps before --run gives up
   std::string teacher;         ///< --teacher FILE (invocations one a line, or an .act file's own task) or - (the terminal)
   std::filesystem::path learn; ///< --learn FILE: the preconditions learned, appended as `pre ACTION { … }`
+  std::vector<std::filesystem::path> affordances;  ///< --affordances: the campaign evidence typing reads
 };
 int plan(const std::filesystem::path& file, const std::string& goal, const PlanOptions& options, const CommonOptions& common,
          const RunOptions& run_options);

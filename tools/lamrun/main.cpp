@@ -110,6 +110,13 @@ int main(int argc, char** argv) {
                        "also write the domain and the problem as PDDL (STRIPS with typing, equality and negative "
                        "preconditions) to DIR/domain.pddl and DIR/problem.pddl, for an external planner")
       ->type_name("DIR");
+  plan_cmd->add_option("--affordances", plan_options.affordances,
+                       "the campaign evidence typing reads (affordances.json of lamrun bench; repeatable), instead of "
+                       "the library's affordances/ROBOT.json: a class that never afforded a role of an action is not bound to it")
+      ->type_name("FILE")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   CLI::Option* plan_run = plan_cmd->add_flag("--run", plan_options.run,
                      "execute the plan in the simulation, a step at a time; after a failed step, put back what the "
                      "hand holds and plan again from the relations perceived, without that step from that state");

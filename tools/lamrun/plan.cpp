@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "affordances.hpp"
 #include "commands.hpp"
 #include "plan_run.hpp"
 #include "lam/core/backend.hpp"
@@ -17,6 +18,11 @@
 #include "lam/core/rules.hpp"
 
 namespace lam::tools {
+
+namespace {
+/// Campaign trials that must all have failed before a class is kept out of a role.
+constexpr int kTypingTrials = 3;
+}  // namespace
 
 RelationalState perceived_relations(Perception& perception, const std::vector<std::string>& objects, double d81,
                                     const std::string& hand, const std::string& held) {
@@ -108,10 +114,22 @@ int plan(const std::filesystem::path& file, const std::string& goal_name, const 
       }
     }
   problem.goal = goal->literals;
-  problem.may_bind = [&](const std::string& role, const std::string& object) {
-    const SceneObject* so = scene.find(object);
-    const bool table = object == "table" || (so && program.classes.is_a(so->cls, "table"));
-    return !(table && moved_by_the_hand(role));
+  // Typing (docs/planning.md): the table is fixed; a tool is a long object (a knife, a spoon);
+  // a class the campaigns tried in a role of an action and never saw succeed is not bound to it.
+  const auto class_of = [&](const std::string& object) {
+    const SceneObject* so = scene.find(object.substr(0, object.find('.')));  // a cut piece is of its object's class
+    return so ? so->cls : object;
+  };
+  for (const std::string& o : problem.objects)
+    if (o == "table" || program.classes.is_a(class_of(o), "table")) problem.fixed.insert(o);
+  const std::optional<std::vector<AffordanceEvidence>> evidence = campaign_evidence(options.affordances, common, robot_name);
+  if (!evidence) return 2;
+  const ObjectRepository repository(program.classes, *evidence);
+  problem.may_bind = [&](const std::string& action, const std::string& role, const std::string& object) {
+    const std::string cls = class_of(object);
+    if (role == "tool" && !repository.facts(cls).elongated()) return false;
+    const AffordanceEvidence* e = repository.evidence(cls, {action, role});
+    return !(e && e->trials >= kTypingTrials && e->successes == 0);
   };
 
   if (!options.pddl.empty()) {

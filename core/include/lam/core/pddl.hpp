@@ -12,7 +12,9 @@ namespace lam {
 /// parameters whose support the action names, `fixed` for the rest, the constant `hand`, the predicate `touching`, and one action per operator. Touching is
 /// symmetric, so every effect is written both ways round; the parameters are distinct. A
 /// precondition over `other` (planner.hpp) becomes `(or (has-room ?r) (forall (?o - movable)
-/// (or (= ?o ?p)… (not (touching ?o ?r)))))`, with the requirements that needs.
+/// (or (= ?o ?p)… (not (touching ?o ?r)))))`, with the requirements that needs. Where typing
+/// (`may_bind`) keeps an object out of a role of an action, a static predicate
+/// `allowed-ACTION-ROLE` in the action's precondition says which may take it.
 std::string pddl_domain(const PlanningProblem& problem, const std::string& name);
 
 /// The problem: the objects with their types, the touching pairs of the initial state (both

@@ -71,16 +71,19 @@ struct PlanningProblem {
   std::string hand = "hand";         ///< the object the manipulator role stands for
   RelationalState initial;
   std::vector<Literal> goal;  ///< over objects (and the hand)
-  /// Whether an object may take a role (typing: the table is moved by no action); all may
-  /// when unset.
-  std::function<bool(const std::string& role, const std::string& object)> may_bind;
+  /// Objects the hand never moves (the table): never bound to main, tool or load, nor to a role
+  /// whose support the action names (PlannerAction::supported).
+  std::set<std::string> fixed;
+  /// Typing beyond that: whether an object may take a role of an action (lamrun plan asks the
+  /// classes and the campaigns). All may when unset.
+  std::function<bool(const std::string& action, const std::string& role, const std::string& object)> may_bind;
   /// Transitions that failed when they were executed: the state a step was tried in and the one
   /// it was to lead to. The search plans no step, of any action, from the one to the other again
   /// (plan_execution.hpp): what failed is getting there, and another action binding the same
   /// objects to the same end meets the same obstacle.
   std::set<std::pair<RelationalState, RelationalState>> failed;
 
-  /// Whether the hand could move the object (it may be bound to main): what `other` ranges over.
+  /// Whether the hand could move the object (it is not fixed): what `other` ranges over.
   bool movable(const std::string& object) const;
 };
 
