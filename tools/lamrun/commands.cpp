@@ -106,6 +106,23 @@ std::string timestamp() {
   return buf;
 }
 
+const Task* task_to_run(const dsl::Program& program, const std::filesystem::path& file, const std::string& task_name) {
+  if (!task_name.empty()) {
+    if (const Task* task = program.find_task(task_name)) return task;
+    std::vector<std::string> names;
+    for (const Task& t : program.tasks) names.push_back(t.name);
+    std::cerr << fmt::format("lamrun: {} has no task '{}'{}\n", file.string(), task_name, did_you_mean(task_name, names));
+    return nullptr;
+  }
+  if (program.tasks.size() == 1) return &program.tasks.front();
+  if (program.tasks.empty())
+    std::cerr << fmt::format("lamrun: {} has no task; write one (task NAME in SCENE {{ ... }}, docs/dsl.md)\n", file.string());
+  else
+    std::cerr << fmt::format("lamrun: {} has {} tasks; name the one to run: lamrun {} TASK\n", file.string(),
+                             program.tasks.size(), file.string());
+  return nullptr;
+}
+
 std::optional<dsl::LoadResult> load_to_run(const std::filesystem::path& file, const CommonOptions& options,
                                            const PluginRegistry& plugins) {
   dsl::LoadResult loaded = dsl::load_files({file}, load_options(options, false, plugins));

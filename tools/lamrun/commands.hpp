@@ -32,6 +32,10 @@ std::string timestamp();
 std::optional<dsl::LoadResult> load_to_run(const std::filesystem::path& file, const CommonOptions& options,
                                            const PluginRegistry& plugins);
 
+/// The task a run of `file` runs: the one named, else the file's only one; null, with the reason
+/// printed (no such task, with a suggestion; none; several), otherwise.
+const Task* task_to_run(const dsl::Program& program, const std::filesystem::path& file, const std::string& task_name);
+
 int check(const std::vector<std::filesystem::path>& files, const CommonOptions& options);
 int list(const std::vector<std::filesystem::path>& files, const CommonOptions& options);
 /// lamrun show ACTION: the action in words, or with `json` as one JSON object (docs/learning.md).

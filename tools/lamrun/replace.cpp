@@ -43,17 +43,8 @@ int run_in_scene(const std::filesystem::path& file, const std::string& task_name
   const std::optional<dsl::LoadResult> loaded = load_to_run(file, common, registry);
   if (!loaded) return 2;
   const dsl::Program& program = loaded->program;
-  const Task* task = !task_name.empty() ? program.find_task(task_name)
-                     : program.tasks.size() == 1 ? &program.tasks.front() : nullptr;
-  if (!task) {
-    std::vector<std::string> names;
-    for (const Task& t : program.tasks) names.push_back(t.name);
-    std::cerr << (task_name.empty() ? fmt::format("lamrun: {} has {} tasks; name the one to run in scene {}\n", file.string(),
-                                                  program.tasks.size(), options.scene)
-                                    : fmt::format("lamrun: {} has no task '{}'{}\n", file.string(), task_name,
-                                                  did_you_mean(task_name, names)));
-    return 2;
-  }
+  const Task* task = task_to_run(program, file, task_name);
+  if (!task) return 2;
   const auto target = program.scenes.find(options.scene);
   if (target == program.scenes.end()) {
     std::vector<std::string> names;

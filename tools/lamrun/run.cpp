@@ -35,26 +35,8 @@ int run(const std::filesystem::path& file, const std::string& task_name, const C
   if (!loaded) return 2;
   const dsl::Program& program = loaded->program;
 
-  const Task* task = nullptr;
-  if (!task_name.empty()) {
-    task = program.find_task(task_name);
-    if (!task) {
-      std::vector<std::string> names;
-      for (const Task& t : program.tasks) names.push_back(t.name);
-      std::cerr << fmt::format("lamrun: {} has no task '{}'{}\n", file.string(), task_name, did_you_mean(task_name, names));
-      return 2;
-    }
-  } else if (program.tasks.size() == 1) {
-    task = &program.tasks.front();
-  } else if (program.tasks.empty()) {
-    std::cerr << fmt::format("lamrun: {} has no task; write one (task NAME in SCENE {{ ... }}, docs/dsl.md)\n",
-                             file.string());
-    return 2;
-  } else {
-    std::cerr << fmt::format("lamrun: {} has {} tasks; name the one to run: lamrun {} TASK\n", file.string(),
-                             program.tasks.size(), file.string());
-    return 2;
-  }
+  const Task* task = task_to_run(program, file, task_name);
+  if (!task) return 2;
   const Scene& scene = program.scenes.at(task->scene);
   std::string robot_name = !options.robot.empty() ? options.robot : scene.robot.value_or("");
   if (hooks.robot) {
