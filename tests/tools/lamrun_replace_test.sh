@@ -24,6 +24,9 @@ expect salad_cut_banana 0 '"main": "banana1"' -- cat "$tmp/salad/report.json"
 expect stir_with_spoon  0 "unload_and_stir: success" -- "$lamrun" $stir --out "$tmp/spoon"
 expect stir_knife       0 "spoon1 \(orange_spoon\) is not in scene without_spoon: knife1 \(yellow_knife\) takes its place.*not bottle1 \(glass_bottle\): not acceptable.*unload_and_stir_in_without_spoon: success" -- bash -c "'$lamrun' $stir --in without_spoon --out '$tmp/knife' | tr '\n' ' '; exit \${PIPESTATUS[0]}"
 expect stir_knife_adt   0 "" -- test -s "$tmp/knife/adt/02_stir.xml"
+# The repository learns: the run leaves how the knife fared, and passed back it is evidence.
+expect stir_knife_learned 0 '"class": "yellow_knife"' -- cat "$tmp/knife/affordances.json"
+expect stir_knife_evidence 0 "stir as tool: afforded stir as tool in 1 of 1 campaign trials" -- "$lamrun" $stir --in without_spoon --backend kinematic --affordances "$tmp/knife/affordances.json" --out "$tmp/knife_k"
 expect no_replacement   2 "no object there can take the place of cucumber1 \(cucumber, in put_on_top as main, cut as main, unload as load\)" -- "$lamrun" $salad salad --in kitchen_with_a_jar --out "$tmp/none"
 expect no_replacement_why 2 "jar1 \(jar\):.*cut as main: NOT acceptable: class similarity" -- bash -c "'$lamrun' $salad salad --in kitchen_with_a_jar 2>&1 | tr '\n' ' '; exit \${PIPESTATUS[0]}"
 expect unknown_scene    2 "declares no scene 'kitchen_without_cucumbr' \(did you mean 'kitchen_without_cucumber'\?\)" -- "$lamrun" $salad salad --in kitchen_without_cucumbr

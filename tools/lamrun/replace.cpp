@@ -8,6 +8,7 @@
 #include <set>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "affordances.hpp"
 #include "commands.hpp"
@@ -134,7 +135,26 @@ int run_in_scene(const std::filesystem::path& file, const std::string& task_name
   if (!common.quiet) std::cout << fmt::format("wrote {} (task {})\n\n", rewritten.string(), new_task);
   RunOptions in_scene = run_options;
   in_scene.out = out.string();
-  return run(rewritten, new_task, common, in_scene);
+  // The repository learns (thesis Figure 4.7): how each replacement fared in its uses, as
+  // campaign evidence to pass back with --affordances.
+  RunHooks hooks;
+  hooks.on_end = [&](const Trace&, const TaskResult& result, const std::filesystem::path& dir) {
+    nlohmann::json evidence = nlohmann::json::array();
+    for (const ActionResult& a : result.actions) {
+      if (a.outcome == "not_run") continue;
+      for (const auto& [role, object] : a.bindings) {
+        const auto it = std::find_if(replaced.begin(), replaced.end(), [&](const auto& r) { return r.second == object; });
+        if (it == replaced.end()) continue;
+        const SceneObject* so = to.find(object);
+        nlohmann::json failures = nlohmann::json::array();
+        if (a.outcome != "success") failures.push_back({{"cause", a.reason}, {"trials", 1}, {"kind", "random"}});
+        evidence.push_back({{"class", so ? so->cls : object}, {"action", a.action}, {"role", role},
+                            {"successes", a.outcome == "success" ? 1 : 0}, {"trials", 1}, {"failures", failures}});
+      }
+    }
+    std::ofstream(dir / "affordances.json") << evidence.dump(1) << "\n";
+  };
+  return run(rewritten, new_task, common, in_scene, hooks);
 }
 
 }  // namespace lam::tools
