@@ -97,7 +97,7 @@ int main(int argc, char** argv) {
       "plan",
       "the shortest plan from a goal's scene, as perception sees it, to the goal: the actions as planning operators "
       "(thesis 4.2; docs/planning.md), printed one numbered invocation a line. Exit 0 a plan (or the goal holds "
-      "already), 2 bad input or no plan; with --run, 0 the goal reached, 1 not reached");
+      "already), 2 bad input or no plan; with --run, 0 every step succeeded and the goal holds, 1 otherwise");
   plan_cmd->add_option("file", plan_file, "the .act file with the goal block")->required()->type_name("FILE.act");
   plan_cmd->add_option("goal", plan_goal, "the goal: goal NAME in SCENE { touching(a, b) ... }")->required()->type_name("GOAL");
   plan_cmd->add_option("--actions", plan_options.actions, "the actions to plan with, by id (default: every action)")
@@ -119,7 +119,7 @@ int main(int argc, char** argv) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   CLI::Option* plan_run = plan_cmd->add_flag("--run", plan_options.run,
                      "execute the plan in the simulation, a step at a time; after a failed step, put back what the "
-                     "hand holds and plan again from the relations perceived, without that step from that state");
+                     "hand holds and plan again from the relations perceived, without the transition that failed");
   plan_cmd->add_option("--max-failures", plan_options.max_failures, "--run: failed steps before it gives up")
       ->capture_default_str()
       ->check(CLI::PositiveNumber)
@@ -140,11 +140,11 @@ int main(int argc, char** argv) {
       ->type_name("DIR")
       ->needs(plan_run);
   plan_cmd->add_flag("--png", run_options.png, "--run: also render the plots to PNG")->needs(plan_run);
-  plan_cmd->add_option("--backend", run_options.backend, "the world whose perception gives the scene's relations "
+  plan_cmd->add_option("--backend", run_options.backend, "the world whose perception gives the scene's relations (and that --run acts in) "
                                                          "(default: ode)")->type_name("NAME");
   plan_cmd->add_option("--seed", run_options.seed, "random seed of that world (default: the scene's seed, else 1)")
       ->type_name("UINT");
-  add_robot(*plan_cmd, "the robot whose thresholds judge touching, whatever the scene names");
+  add_robot(*plan_cmd, "the robot whose thresholds judge touching (and that acts, with --run), whatever the scene names");
 
   std::vector<std::filesystem::path> check_files;
   auto* check_cmd = app.add_subcommand("check", "parse and validate .act files; exit 1 on any error");
