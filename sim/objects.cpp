@@ -139,17 +139,12 @@ bool World::in_vessel(int vessel, int object) const {
   const Object& o = objects[object];
   if (!o.body || !v.vessel) return false;
   const bool was = in_vessel_.count({vessel, object}) > 0;
-  // Its centre in the vessel, or, for a long object, its lower end well in (kDipInVessel under
-  // the rim): a knife dipped into a bowl to stir is in it with its middle still above the rim. A
-  // spoon's head, its centre, is in first; an end only grazing the rim is not.
+  // Its centre in the vessel, or, for a long object without a handle, its lower end: a knife
+  // dipped into a bowl to stir is in it with its middle still above the rim. What has a handle
+  // has its working end where its centre is (a spoon's head), which goes in as it does.
   const double margin = was ? kLeaveVessel : 0.0;
-  const auto dipped = [&] {
-    if (!o.elongated) return false;
-    const Eigen::Vector3d end = lowest_point(o);
-    const double depth = v.half.z() - (body_pose(v.body).inverse() * end).z();
-    return inside(v, end, margin) && (was || depth >= kDipInVessel);
-  };
-  const bool now = inside(v, vec(dBodyGetPosition(o.body)), margin) || dipped();
+  const bool now = inside(v, vec(dBodyGetPosition(o.body)), margin) ||
+                   (o.elongated && !o.handle && inside(v, lowest_point(o), margin));
   if (now != was) now ? (void)in_vessel_.insert({vessel, object}) : (void)in_vessel_.erase({vessel, object});
   return now;
 }

@@ -57,7 +57,6 @@ inline constexpr double kWristFilter = 0.01;      // s, the force sensor's low-p
 inline constexpr double kForceIntegralLimit = 60.0;  // N the force loop's integral may add to arm_exert: 4 cm of spring
 inline constexpr double kTactileFilter = 0.01;    // s, the pads' low-pass time constant
 inline constexpr double kLeaveVessel = 0.01;      // m beyond a vessel's rim or wall an object in it must go to be out
-inline constexpr double kDipInVessel = 0.03;      // m under a vessel's rim a long object's lower end must go to be in
 inline constexpr double kRollingFriction = 0.01;  // m: rolling torque per newton of normal force
 inline constexpr double kHandleClearance = 0.002;  // m a handle's bottom stands over its box's
 inline constexpr double kBehindVessel = 0.05;     // m vision reports between what is in a vessel and what is outside it
@@ -193,8 +192,8 @@ struct World {
   std::vector<std::pair<Eigen::Vector3d, Eigen::Matrix3d>> pending_offsets_;
   /// Whether a point lies inside a vessel's walls, below its rim; `margin` beyond both.
   bool inside(const Object& vessel, const Eigen::Vector3d& point, double margin = 0.0) const;
-  /// Whether an object is in a vessel, as vision sees it: its centre (or a long object's lower
-  /// end, 3 cm in: a knife dipped in to stir) goes in below the rim and counts as out only once 1 cm beyond
+  /// Whether an object is in a vessel, as vision sees it: its centre (or the lower end of a long
+  /// object without a handle: a knife dipped in to stir) goes in below the rim and counts as out only once 1 cm beyond
   /// it (thesis Table 2.3's touching and leaving thresholds): a spoon that stops just as it dips in
   /// does not flicker in and out.
   bool in_vessel(int vessel, int object) const;
