@@ -139,12 +139,13 @@ bool World::in_vessel(int vessel, int object) const {
   const Object& o = objects[object];
   if (!o.body || !v.vessel) return false;
   const bool was = in_vessel_.count({vessel, object}) > 0;
-  // Its centre in the vessel, or, for a long object without a handle, its lower end: a knife
-  // dipped into a bowl to stir is in it with its middle still above the rim. What has a handle
-  // has its working end where its centre is (a spoon's head), which goes in as it does.
+  // Its centre in the vessel, or, for a long object without a handle that the hand holds, its
+  // lower end: a knife dipped into a bowl to stir is in it with its middle still above the rim.
+  // What has a handle has its working end where its centre is (a spoon's head); what lies loose
+  // (pieces sliding off a board) goes in by its centre.
   const double margin = was ? kLeaveVessel : 0.0;
-  const bool now = inside(v, vec(dBodyGetPosition(o.body)), margin) ||
-                   (o.elongated && !o.handle && inside(v, lowest_point(o), margin));
+  const bool dipped = object == attached && o.elongated && !o.handle && inside(v, lowest_point(o), margin);
+  const bool now = inside(v, vec(dBodyGetPosition(o.body)), margin) || dipped;
   if (now != was) now ? (void)in_vessel_.insert({vessel, object}) : (void)in_vessel_.erase({vessel, object});
   return now;
 }

@@ -192,8 +192,8 @@ struct World {
   std::vector<std::pair<Eigen::Vector3d, Eigen::Matrix3d>> pending_offsets_;
   /// Whether a point lies inside a vessel's walls, below its rim; `margin` beyond both.
   bool inside(const Object& vessel, const Eigen::Vector3d& point, double margin = 0.0) const;
-  /// Whether an object is in a vessel, as vision sees it: its centre (or the lower end of a long
-  /// object without a handle: a knife dipped in to stir) goes in below the rim and counts as out only once 1 cm beyond
+  /// Whether an object is in a vessel, as vision sees it: its centre (or the lower end of a held
+  /// long object without a handle: a knife dipped in to stir) goes in below the rim and counts as out only once 1 cm beyond
   /// it (thesis Table 2.3's touching and leaving thresholds): a spoon that stops just as it dips in
   /// does not flicker in and out.
   bool in_vessel(int vessel, int object) const;

@@ -27,6 +27,29 @@ expect stir_knife_adt   0 "" -- test -s "$tmp/knife/adt/02_stir.xml"
 # The repository learns: the run leaves how the knife fared, and passed back it is evidence.
 expect stir_knife_learned 0 '"class": "yellow_knife"' -- cat "$tmp/knife/affordances.json"
 expect stir_knife_evidence 0 "stir as tool: afforded stir as tool in 1 of 1 campaign trials" -- "$lamrun" $stir --in without_spoon --backend kinematic --affordances "$tmp/knife/affordances.json" --out "$tmp/knife_k"
+# The knife stirs anywhere in the workspace: the board, the bowl and the knife drawn at random
+# (seeded; apart, in reach).
+for seed in 21 22; do
+  python3 - "$seed" "$PWD/$stir" > "$tmp/drawn$seed.act" <<'PY'
+import math, random, sys
+r = random.Random(int(sys.argv[1]))
+far = lambda p, q, d: math.hypot(p[0] - q[0], p[1] - q[1]) > d
+while True:
+    board = (r.uniform(0.60, 0.66), r.uniform(-0.12, 0.12))
+    bowl = (r.uniform(0.40, 0.60), r.uniform(0.25, 0.40) * r.choice([-1, 1]))
+    knife = (r.uniform(0.35, 0.50), r.uniform(-0.30, 0.30))
+    if far(board, bowl, 0.32) and far(board, knife, 0.25) and far(bowl, knife, 0.25) and \
+            max(math.hypot(*p) for p in (board, bowl, knife)) < 0.70:
+        break
+print(f"""import "{sys.argv[2]}"
+scene drawn {{ robot lwr_sdh; noise = 1 mm; seed = {sys.argv[1]}
+  object board1 : cutting_board at ({board[0]:.3f}, {board[1]:.3f})
+  object cucumber1 : cucumber at ({board[0]:.3f}, {board[1]:.3f})
+  object bowl1 : salad_bowl at ({bowl[0]:.3f}, {bowl[1]:.3f})
+  object knife1 : yellow_knife at ({knife[0]:.3f}, {knife[1]:.3f}) }}""")
+PY
+  expect knife_drawn_$seed 0 "unload_and_stir_in_drawn: success" -- "$lamrun" "$tmp/drawn$seed.act" unload_and_stir --in drawn --out "$tmp/drawn$seed"
+done
 expect no_replacement   2 "no object there can take the place of cucumber1 \(cucumber, in put_on_top as main, cut as main, unload as load\)" -- "$lamrun" $salad salad --in kitchen_with_a_jar --out "$tmp/none"
 expect no_replacement_why 2 "jar1 \(jar\):.*cut as main: NOT acceptable: class similarity" -- bash -c "'$lamrun' $salad salad --in kitchen_with_a_jar 2>&1 | tr '\n' ' '; exit \${PIPESTATUS[0]}"
 expect unknown_scene    2 "declares no scene 'kitchen_without_cucumbr' \(did you mean 'kitchen_without_cucumber'\?\)" -- "$lamrun" $salad salad --in kitchen_without_cucumbr
