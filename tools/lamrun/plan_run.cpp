@@ -330,8 +330,9 @@ int run_plan(PlanContext& context, const PluginRegistry& registry, const PlanOpt
 
   const int failed = static_cast<int>(std::count_if(done.steps.begin(), done.steps.end(), [](const ExecutedStep& s) { return !s.success; }));
   if (!common.quiet) {
-    std::cout << fmt::format("\ngoal {}: {} after {} steps ({} failed), {:.1f} s simulated, {:.2f} s wall. Output: {}\n",
-                             context.goal->name, done.reached ? "reached" : "NOT reached", done.steps.size(), failed,
+    std::cout << fmt::format("\ngoal {}: {} after {} step{} ({} failed), {:.1f} s simulated, {:.2f} s wall. Output: {}\n",
+                             context.goal->name, done.reached ? "reached" : "NOT reached", done.steps.size(),
+                             done.steps.size() == 1 ? "" : "s", failed,
                              all.sim_time, wall, out.string());
     if (!done.learned.empty() && !options.learn.empty())
       std::cout << fmt::format("{} precondition{} learned, appended to {}\n", done.learned.size(),
