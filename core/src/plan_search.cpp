@@ -140,10 +140,7 @@ int action_cover(const PlannerAction& a, bool with_hand) {
   std::vector<std::pair<int, int>> edges;
   for (const Literal& l : a.effects) {
     if (!with_hand && (l.a == "manipulator" || l.b == "manipulator")) continue;
-    const bool unchanged = std::any_of(a.preconditions.begin(), a.preconditions.end(), [&](const Literal& pre) {
-      return pre.touching == l.touching && ((pre.a == l.a && pre.b == l.b) || (pre.a == l.b && pre.b == l.a));
-    });
-    if (unchanged) continue;
+    if (has_literal(a.preconditions, l)) continue;  // it changes nothing
     const int x = id.try_emplace(l.a, static_cast<int>(id.size())).first->second;
     const int y = id.try_emplace(l.b, static_cast<int>(id.size())).first->second;
     edges.emplace_back(x, y);
@@ -217,8 +214,7 @@ std::optional<std::vector<PlanStep>> shortest_plan(const PlanningProblem& p, int
     open.pop();
     const Node node = nodes[id];
     if (best_g.at(node.state) < node.g) continue;  // reached more cheaply since
-    if (heuristic(node.state) == 0 &&
-        std::all_of(goal.begin(), goal.end(), [&](const Goal& g) { return Pairs::test(node.state, g.pair) == g.touching; })) {
+    if (std::all_of(goal.begin(), goal.end(), [&](const Goal& g) { return Pairs::test(node.state, g.pair) == g.touching; })) {
       std::vector<PlanStep> plan;
       for (int n = id; nodes[n].parent >= 0; n = nodes[n].parent) plan.push_back(steps[nodes[n].step].step);
       std::reverse(plan.begin(), plan.end());

@@ -130,6 +130,12 @@ std::optional<RelationalState> apply(const PlanningProblem& problem, const Relat
   return next;
 }
 
+bool has_literal(const std::vector<Literal>& literals, const Literal& l) {
+  return std::any_of(literals.begin(), literals.end(), [&](const Literal& x) {
+    return x.touching == l.touching && ((x.a == l.a && x.b == l.b) || (x.a == l.b && x.b == l.a));
+  });
+}
+
 bool holds_all(const RelationalState& state, const std::vector<Literal>& literals) {
   return std::all_of(literals.begin(), literals.end(), [&](const Literal& l) { return state.holds(l); });
 }

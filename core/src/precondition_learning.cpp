@@ -35,12 +35,6 @@ std::set<std::pair<std::string, std::string>> lifted(const PlanningProblem& prob
   return out;
 }
 
-bool has(const std::vector<Literal>& literals, const Literal& l) {
-  return std::any_of(literals.begin(), literals.end(), [&](const Literal& x) {
-    return x.touching == l.touching && ((x.a == l.a && x.b == l.b) || (x.a == l.b && x.b == l.a));
-  });
-}
-
 }  // namespace
 
 std::vector<Literal> learned_preconditions(const PlanningProblem& problem, const PlannerAction& action,
@@ -48,7 +42,7 @@ std::vector<Literal> learned_preconditions(const PlanningProblem& problem, const
   const auto at_failure = lifted(problem, failed), at_success = lifted(problem, succeeded);
   std::vector<Literal> out;
   const auto add = [&](const Literal& l) {
-    if (!has(action.preconditions, l) && !has(out, l)) out.push_back(l);
+    if (!has_literal(action.preconditions, l) && !has_literal(out, l)) out.push_back(l);
   };
   for (const auto& [a, b] : at_failure)
     if (!at_success.count({a, b})) add({false, a, b});

@@ -116,6 +116,9 @@ std::vector<PlanStep> applicable_steps(const PlanningProblem& problem, const Rel
 /// The problem's action of that id, or null.
 const PlannerAction* find_action(const PlanningProblem& problem, const std::string& id);
 
+/// Whether the list has the literal, its two sides either way round (touching is symmetric).
+bool has_literal(const std::vector<Literal>& literals, const Literal& literal);
+
 /// Whether every literal holds in the state.
 bool holds_all(const RelationalState& state, const std::vector<Literal>& literals);
 
