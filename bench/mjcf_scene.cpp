@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "lam/core/object_model.hpp"
 #include "robot_model.hpp"
 
 namespace lam::bench {
@@ -127,8 +128,7 @@ MjcfScene mjcf_scene(const RobotDecl& robot, const Scene& scene, const ClassLibr
     }
     const std::string root = body.name.substr(0, body.name.find('.'));
     const SceneObject* o = scene.find(root);
-    const Value* m = o ? object_property(*o, classes, "mass") : nullptr;
-    const double mass = (m && m->quantity() ? m->quantity()->value : 0.1) / bodies_of[root];
+    const double mass = (o ? object_model(*o, classes).mass : ObjectModel::kDefaultMass) / bodies_of[root];
     x += fmt::format("<body name=\"b{}_{}\" pos=\"{}\" quat=\"{}\"><freejoint/>", n++, body.name, vec(pose.position),
                      quat(pose.orientation));
     for (const ViewShape& s : body.shapes) x += geom(s, mass / static_cast<double>(body.shapes.size()), kObject);

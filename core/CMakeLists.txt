@@ -14,6 +14,8 @@ add_library(lam_core
   src/motion/force_control.cpp
   src/motion/periodic.cpp
   src/object_class.cpp
+  src/object_model.cpp
+  src/object_shape.cpp
   src/object_repository.cpp
   src/ontology.cpp
   src/pddl.cpp

@@ -22,11 +22,7 @@ constexpr double kBondFilter = 0.05;
 void World::join_parts() {
   for (std::size_t i = 0; i < objects.size(); ++i) {
     Object& part = objects[i];
-    const Value* force = object_property(part.spec, *classes, "break_force");
-    if (!force || !force->quantity()) continue;
-    if (!part.solid())
-      throw std::invalid_argument(fmt::format("object {}: break_force needs a solid object, not a liquid", part.name));
-    const Value* torque = object_property(part.spec, *classes, "break_torque");
+    if (!part.model.break_force || !part.solid()) continue;
     std::size_t joined = 0;
     for (std::size_t j = 0; j < objects.size(); ++j) {
       const Object& whole = objects[j];
@@ -34,12 +30,11 @@ void World::join_parts() {
       if (distance(static_cast<int>(i), static_cast<int>(j)) > kJoinGap) continue;
       ++joined;
       // Two parts against each other are joined once, with the first one's thresholds.
-      const Value* other = object_property(whole.spec, *classes, "break_force");
-      if (other && other->quantity() && j < i) continue;
+      if (whole.model.break_force && j < i) continue;
       Bond b;
       b.part = static_cast<int>(i);
       b.whole = static_cast<int>(j);
-      b.break_force = force->quantity()->value;
+      b.break_force = *part.model.break_force;
       // Where the part meets the whole: the middle of its face towards the whole's centre.
       const Eigen::Isometry3d pose = body_pose(part.body);
       const Eigen::Vector3d toward = pose.linear().transpose() * (body_pose(whole.body).translation() - pose.translation());
@@ -49,7 +44,7 @@ void World::join_parts() {
       b.face[axis] = std::copysign(part.half[axis], toward[axis]);
       // Absent, the torque that breaks it is the break force at the part's centre, levered about
       // the face: it snaps as readily bent as pulled.
-      b.break_torque = torque && torque->quantity() ? torque->quantity()->value : b.break_force * part.half[axis];
+      b.break_torque = part.model.break_torque.value_or(b.break_force * part.half[axis]);
       bonds.push_back(b);
     }
     if (joined == 0)

@@ -10,13 +10,13 @@
 namespace lam::sim {
 
 void World::cut() {
-  if (attached < 0 || !objects[attached].blade) return;
+  if (attached < 0 || !objects[attached].model.blade) return;
   std::map<int, std::pair<double, Eigen::Vector3d>> pressed;  // object → (force, force-weighted point)
   for (const Contact& c : contacts) {
     const GeomInfo* blade = c.a->object == attached ? c.a : c.b->object == attached ? c.b : nullptr;
     const GeomInfo* other = blade == c.a ? c.b : c.a;
     if (!blade || other->object < 0 || other->object == attached) continue;
-    if (objects[other->object].cut_resistance <= 0.0) continue;
+    if (objects[other->object].model.cut_resistance.value_or(0.0) <= 0.0) continue;
     const double f = std::abs(c.force_on_a().dot(c.normal));
     // (Eigen leaves a default-made vector unset: start the sum at zero.)
     auto& [force, point] = pressed.try_emplace(other->object, 0.0, Eigen::Vector3d::Zero()).first->second;
@@ -46,7 +46,7 @@ void World::cut() {
     o.saw_force += a * (fp.first - o.saw_force);
     o.saw_velocity += a * (v - o.saw_velocity);
     const double thickness = 2 * o.half.z();
-    o.cut_depth += o.saw_force * o.saw_velocity.norm() * kStep / (o.cut_resistance * thickness);
+    o.cut_depth += o.saw_force * o.saw_velocity.norm() * kStep / (*o.model.cut_resistance * thickness);
     if (o.cut_depth >= thickness) split(index);
   }
 }
@@ -74,7 +74,7 @@ void World::split(int index) {
   if (a.to - a.from < b.to - b.from) std::swap(a, b);  // a: the larger, keeps the name
   const SceneObject spec = o.spec;
   const std::string root = o.root;
-  const double mass = o.mass, length = 2 * half;
+  const double mass = o.model.mass, length = 2 * half;
   for (dGeomID g : o.geoms) dGeomDestroy(g);
   dBodyDestroy(o.body);
   o.geoms.clear();

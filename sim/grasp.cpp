@@ -21,7 +21,7 @@ void World::update_attachment() {
     }
     // The fingers opened: let go. More load than friction at the pads holds: it slips.
     slack_time = pressed < kReleaseForce ? slack_time + kStep : 0.0;
-    const double mu = std::sqrt(kPadFriction * objects[attached].friction);
+    const double mu = std::sqrt(kPadFriction * objects[attached].model.friction);
     slip_time = carried.norm() > mu * pressed ? slip_time + kStep : 0.0;
     if (slack_time > 0.03 || slip_time > 0.05) detach();
     return;

@@ -9,19 +9,15 @@
 
 namespace lam::sim {
 
-void World::add_liquid(const SceneObject& o, const ClassLibrary& classes, const Eigen::Vector3d& at, int count) {
-  const Value* shape = object_property(o, classes, "shape");
-  if (!shape || !shape->call() || shape->call()->name != "sphere")
-    throw std::invalid_argument(fmt::format("object {}: a class with particles needs shape = sphere(radius = …)", o.name));
-  const double r = number(*shape->call(), "radius");
-  const Value* m = object_property(o, classes, "mass");
-  const double mass = m && m->quantity() ? m->quantity()->value : 0.01;
+void World::add_liquid(const SceneObject& o, const ClassLibrary& classes, const Eigen::Vector3d& at) {
   Object parent;
   parent.name = o.name;
   parent.cls = o.cls;
+  parent.model = object_model(o, classes);
   parent.spec = o;
   parent.root = o.name;
-  parent.mass = mass;
+  const double r = parent.model.shape.radius, mass = parent.model.mass;
+  const int count = parent.model.particles;
   parent.half = Eigen::Vector3d::Constant(r);
   const int index = static_cast<int>(objects.size());
   objects.push_back(std::move(parent));

@@ -14,24 +14,20 @@ int World::add_object(const SceneObject& o, const ClassLibrary& classes, const E
   Object ob;
   ob.name = o.name;
   ob.cls = o.cls;
-  const Value* shape = object_property(o, classes, "shape");
-  if (!shape || !shape->call()) throw std::invalid_argument(fmt::format("object {}: its class {} has no shape", o.name, o.cls));
-  const Value* f = object_property(o, classes, "friction");
-  ob.friction = f && f->quantity() ? f->quantity()->value : 0.5;
-  const Value* m = object_property(o, classes, "mass");
-  const double mass = m && m->quantity() ? m->quantity()->value : 0.1;
+  ob.model = object_model(o, classes);
   ob.spec = o;
   ob.root = o.name;
-  ob.mass = mass;
-  ob.blade = classes.is_a(o.cls, "knife");
-  if (const Value* r = object_property(o, classes, "cut_resistance"); r && r->quantity()) ob.cut_resistance = r->quantity()->value;
+  const ObjectShape& shape = ob.model.shape;
+  const double mass = ob.model.mass;
+  ob.half = shape.half_extents();
+  ob.elongated = shape.elongated();
+  ob.handle = shape.handle_centre();
   const bool is_table = o.name == "table";
   const int index = static_cast<int>(objects.size());
   GeomInfo& info = infos.emplace_back();
   info.kind = is_table ? GeomInfo::Kind::table : GeomInfo::Kind::object;
   info.object = index;
-  info.friction = ob.friction;
-  const Call& s = *shape->call();
+  info.friction = ob.model.friction;
   dMass dm;
   dMassSetZero(&dm);
   auto add = [&](dGeomID g, const Eigen::Vector3d& offset = Eigen::Vector3d::Zero(),
@@ -43,58 +39,47 @@ int World::add_object(const SceneObject& o, const ClassLibrary& classes, const E
     pending_offsets_.push_back({offset, rot});
   };
   pending_offsets_.clear();
-  if (s.name == "box") {
-    const auto& e = s.arg("size")->vector()->elements;
-    ob.half = {e[0].value / 2, e[1].value / 2, e[2].value / 2};
-    ob.elongated = e[0].value > 2.5 * e[1].value;
-    add(dCreateBox(space, e[0].value, e[1].value, e[2].value));
-    dMassSetBoxTotal(&dm, mass, e[0].value, e[1].value, e[2].value);
-    if (const Value* h = s.arg("handle"); h && h->vector()) {
-      // A handle out of the -x end, its bottom 2 mm over the box's (it does not bear on what the
-      // box stands on: fewer contacts); the mass stays the box's.
-      const auto& g = h->vector()->elements;
-      ob.handle = Eigen::Vector3d(-e[0].value / 2 - g[0].value / 2, 0.0, -e[2].value / 2 + g[2].value / 2 + kHandleClearance);
-      add(dCreateBox(space, g[0].value, g[1].value, g[2].value), *ob.handle);
-      ob.elongated = true;  // the handle says which way it lies
+  switch (shape.kind) {
+    case ObjectShape::Kind::box:
+      add(dCreateBox(space, shape.size.x(), shape.size.y(), shape.size.z()));
+      dMassSetBoxTotal(&dm, mass, shape.size.x(), shape.size.y(), shape.size.z());
+      // The handle does not bear on what the box stands on (fewer contacts); the mass stays the box's.
+      if (shape.handle) add(dCreateBox(space, shape.handle->x(), shape.handle->y(), shape.handle->z()), *ob.handle);
+      break;
+    case ObjectShape::Kind::sphere:
+      add(dCreateSphere(space, shape.radius));
+      dMassSetSphereTotal(&dm, mass, shape.radius);
+      break;
+    case ObjectShape::Kind::cylinder:
+      add(dCreateCylinder(space, shape.radius, shape.length));
+      dMassSetCylinderTotal(&dm, mass, 3, shape.radius, shape.length);
+      break;
+    case ObjectShape::Kind::capsule:
+      // Lying along x (docs/dsl.md); ODE's capsule runs along z.
+      ob.capsule_radius = shape.radius;
+      ob.capsule_length = shape.length;
+      add(dCreateCapsule(space, shape.radius, shape.length), Eigen::Vector3d::Zero(),
+          Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix());
+      dMassSetCapsuleTotal(&dm, mass, 1, shape.radius, shape.length);
+      break;
+    case ObjectShape::Kind::vessel: {
+      // A bottom and a ring of sixteen wall boxes standing on it (so that only the bottom meets
+      // what the vessel stands on: fewer contacts).
+      const double r = shape.radius, h = shape.height, w = shape.wall;
+      ob.vessel = true;
+      ob.inner_radius = shape.inner_radius();
+      ob.wall = w;
+      add(dCreateCylinder(space, r, w), Eigen::Vector3d(0, 0, -h / 2 + w / 2));
+      constexpr int kWalls = 16;
+      const double chord = 2 * r * std::tan(M_PI / kWalls) + 1e-4;
+      for (int k = 0; k < kWalls; ++k) {
+        const double a = 2 * M_PI * k / kWalls;
+        add(dCreateBox(space, w, chord, h - w), Eigen::Vector3d((r - w / 2) * std::cos(a), (r - w / 2) * std::sin(a), w / 2),
+            Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix());
+      }
+      dMassSetCylinderTotal(&dm, mass, 3, r, h);
+      break;
     }
-  } else if (s.name == "sphere") {
-    const double r = number(s, "radius");
-    ob.half = Eigen::Vector3d::Constant(r);
-    add(dCreateSphere(space, r));
-    dMassSetSphereTotal(&dm, mass, r);
-  } else if (s.name == "cylinder") {
-    const double r = number(s, "radius"), l = number(s, "length");
-    ob.half = {r, r, l / 2};
-    add(dCreateCylinder(space, r, l));
-    dMassSetCylinderTotal(&dm, mass, 3, r, l);
-  } else if (s.name == "capsule") {
-    // Lying along x (docs/dsl.md); ODE's capsule runs along z.
-    const double r = number(s, "radius"), l = number(s, "length");
-    ob.half = {l / 2 + r, r, r};
-    ob.elongated = true;
-    ob.capsule_radius = r;
-    ob.capsule_length = l;
-    add(dCreateCapsule(space, r, l), Eigen::Vector3d::Zero(), Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix());
-    dMassSetCapsuleTotal(&dm, mass, 1, r, l);
-  } else if (s.name == "vessel") {
-    // A bottom and a ring of sixteen wall boxes standing on it (so that only the bottom meets
-    // what the vessel stands on: fewer contacts).
-    const double r = number(s, "radius"), h = number(s, "height"), w = number(s, "wall");
-    ob.half = {r, r, h / 2};
-    ob.vessel = true;
-    ob.inner_radius = r - w;
-    ob.wall = w;
-    add(dCreateCylinder(space, r, w), Eigen::Vector3d(0, 0, -h / 2 + w / 2));
-    constexpr int kWalls = 16;
-    const double chord = 2 * r * std::tan(M_PI / kWalls) + 1e-4;
-    for (int k = 0; k < kWalls; ++k) {
-      const double a = 2 * M_PI * k / kWalls;
-      add(dCreateBox(space, w, chord, h - w), Eigen::Vector3d((r - w / 2) * std::cos(a), (r - w / 2) * std::sin(a), w / 2),
-          Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix());
-    }
-    dMassSetCylinderTotal(&dm, mass, 3, r, h);
-  } else {
-    throw std::invalid_argument(fmt::format("object {}: the simulation has no shape '{}'", o.name, s.name));
   }
   Eigen::Vector3d position = at;
   if (rest) position.z() = rest_height(ob, at) + ob.half.z() + 5e-4;

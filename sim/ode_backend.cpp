@@ -52,11 +52,7 @@ void OdeBackend::load(const WorldSpec& spec) {
   for (const SceneObject* o : order) {
     const bool rest = o->at.size() == 2;
     const Eigen::Vector3d p(o->at.size() > 0 ? o->at[0] : 0.0, o->at.size() > 1 ? o->at[1] : 0.0, o->at.size() > 2 ? o->at[2] : 0.0);
-    const Value* particles = object_property(*o, *spec.classes, "particles");
-    const double count = particles && particles->quantity() ? particles->quantity()->value : 1.0;
-    if (count < 1.0 || count > 500.0 || count != std::floor(count))
-      throw std::invalid_argument(fmt::format("object {}: particles = {} must be a whole number from 1 to 500", o->name, count));
-    if (count > 1.0) w.add_liquid(*o, *spec.classes, p, static_cast<int>(count));
+    if (object_model(*o, *spec.classes).liquid()) w.add_liquid(*o, *spec.classes, p);
     else w.add_object(*o, *spec.classes, p, rest);
   }
   w.join_parts();

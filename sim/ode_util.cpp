@@ -111,9 +111,4 @@ Eigen::Isometry3d body_pose(dBodyID b) {
   return t;
 }
 
-double number(const Call& c, std::string_view arg) {
-  const Value* v = c.arg(arg);
-  return v && v->quantity() ? v->quantity()->value : 0.0;
-}
-
 }  // namespace lam::sim

@@ -8,7 +8,6 @@
 #include <Eigen/Geometry>
 #include <ode/ode.h>
 
-#include "lam/core/value.hpp"
 
 namespace lam::sim {
 
@@ -43,8 +42,5 @@ void add_joint_force(dJointID j, double force);
 /// What a joint's drive and stops exert on its child, along (or about) its axis: from the joint's
 /// force feedback.
 double joint_effort(dJointID j, const dJointFeedback& f);
-
-/// A numeric argument of a call in SI units, 0 when absent.
-double number(const Call& c, std::string_view arg);
 
 }  // namespace lam::sim

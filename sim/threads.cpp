@@ -71,19 +71,11 @@ bool World::sit_on_thread(Thread& t, double turned) {
 void World::screw_lids_on() {
   for (std::size_t i = 0; i < objects.size(); ++i) {
     const Object& lid = objects[i];
-    const Value* pitch = object_property(lid.spec, *classes, "thread_pitch");
-    const Value* turns = object_property(lid.spec, *classes, "thread_turns");
-    if (!pitch && !turns) continue;
-    if (!pitch || !pitch->quantity() || !turns || !turns->quantity())
-      throw std::invalid_argument(fmt::format("object {}: a thread needs both thread_pitch and thread_turns", lid.name));
-    if (!lid.solid())
-      throw std::invalid_argument(fmt::format("object {}: a thread needs a solid object, not a liquid", lid.name));
-    if (pitch->quantity()->value <= 0.0 || turns->quantity()->value <= 0.0)
-      throw std::invalid_argument(fmt::format("object {}: thread_pitch and thread_turns must be above 0", lid.name));
+    if (!lid.model.thread || !lid.solid()) continue;
     Thread t;
     t.lid = static_cast<int>(i);
-    t.pitch = pitch->quantity()->value;
-    t.turns = turns->quantity()->value;
+    t.pitch = lid.model.thread->pitch;
+    t.turns = lid.model.thread->turns;
     threads.push_back(t);
     sit_on_thread(threads.back(), 0.0);  // a lid that starts centred on a vessel's rim is screwed on tight
   }

@@ -91,8 +91,7 @@ ViewBody OdeBackend::view_body(int id) const {
   const World::Object& o = w.objects[id - groups];
   b.name = o.name;
   b.part = o.liquid >= 0 ? ViewBody::Part::drop : o.body ? ViewBody::Part::object : ViewBody::Part::table;
-  if (const Value* c = w.classes ? object_property(o.spec, *w.classes, "color") : nullptr; c && c->text())
-    b.color = c->text()->text;
+  if (o.model.color) b.color = *o.model.color;
   for (dGeomID g : o.geoms) b.shapes.push_back(shape_of(g));
   return b;
 }

@@ -30,6 +30,7 @@
 #include "arm_controller.hpp"
 #include "lam/core/backend.hpp"
 #include "lam/core/motion/force_control.hpp"
+#include "lam/core/object_model.hpp"
 #include "ode_backend.hpp"
 #include "ode_util.hpp"
 #include "robot_model.hpp"
@@ -58,7 +59,6 @@ inline constexpr double kForceIntegralLimit = 60.0;  // N the force loop's integ
 inline constexpr double kTactileFilter = 0.01;    // s, the pads' low-pass time constant
 inline constexpr double kLeaveVessel = 0.01;      // m beyond a vessel's rim or wall an object in it must go to be out
 inline constexpr double kRollingFriction = 0.01;  // m: rolling torque per newton of normal force
-inline constexpr double kHandleClearance = 0.002;  // m a handle's bottom stands over its box's
 inline constexpr double kBehindVessel = 0.05;     // m vision reports between what is in a vessel and what is outside it
 inline constexpr double kNearGap = 0.05;          // m: bounding boxes nearer than this are looked at shape by shape
 inline constexpr double kSawFilter = 0.05;        // s, the low-pass on the blade's force and stroke speed
@@ -77,21 +77,18 @@ struct World {
     std::string name, cls;
     dBodyID body = nullptr;  ///< nullptr: static (the table)
     std::vector<dGeomID> geoms;
-    double friction = 0.5;
+    ObjectModel model;       ///< its class's properties and the scene's overrides (a cut piece: its own)
     bool elongated = false;
     bool vessel = false;
     double inner_radius = 0.0, wall = 0.0;
     Eigen::Vector3d half = Eigen::Vector3d::Zero();  ///< half extents of the shape's bounding box, body frame
     bool removed = false;
     SceneObject spec;             ///< as the scene declared it (a cut piece: with its own shape and mass)
-    bool blade = false;           ///< a knife
-    double cut_resistance = 0.0;  ///< N/m; 0: not cuttable
     double cut_depth = 0.0;       ///< how far a blade has sunk into it, m
     bool just_cut = false;        ///< cut and still under the blade: no new cut until it leaves
     double saw_force = 0.0;       ///< the blade's normal force on it, low-pass filtered, N
     Eigen::Vector3d saw_velocity = Eigen::Vector3d::Zero();  ///< the blade's speed over it, filtered
     std::string root;             ///< the scene object it was cut from (itself if never cut)
-    double mass = 0.0;
     double capsule_radius = 0.0, capsule_length = 0.0;  ///< for capsules, which can be cut in two
     // A liquid (a class with `particles = N`) is N small bodies: the liquid itself has none, its
     // particles are objects of their own that the world outside the simulation never sees.
@@ -217,9 +214,9 @@ struct World {
   std::optional<std::string> support_of(const std::string& object) const;
 
   // ---- liquids.cpp
-  /// A liquid of `count` particles (the class's shape, the mass split among them), poured in at
+  /// A liquid: its class's `particles` bodies of its shape, the mass split among them, poured in at
   /// (x, y): layer on layer on what is there, inside a vessel whose opening is there.
-  void add_liquid(const SceneObject& o, const ClassLibrary& classes, const Eigen::Vector3d& at, int count);
+  void add_liquid(const SceneObject& o, const ClassLibrary& classes, const Eigen::Vector3d& at);
   /// Where a liquid is, seen from an object: its middle particle's distance (half of it is nearer).
   double liquid_distance(const Object& liquid, int other) const;
   /// The box around a liquid's particles.
@@ -289,8 +286,8 @@ struct World {
     double height() const { return seat + pitch * turned / (2 * M_PI); }
   };
   std::vector<Thread> threads;
-  /// Lids resting centred on a vessel's rim when the scene starts are screwed on tight; throws
-  /// std::invalid_argument naming a lid whose thread is half declared.
+  /// Lids resting centred on a vessel's rim when the scene starts are screwed on tight (a thread
+  /// half declared is refused by object_model, when the object is added).
   void screw_lids_on();
   /// Sets the threads' motors for this step: the slide follows the turn, the turn has friction.
   void drive_threads();

@@ -20,6 +20,7 @@ lam_test_program(core_tests
   core/motion/force_control_test.cpp
   core/motion/periodic_test.cpp
   core/pddl_test.cpp
+  core/object_model_test.cpp
   core/object_repository_test.cpp
   core/plan_execution_test.cpp
   core/plan_search_test.cpp

@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "lam/core/object_model.hpp"
+
 namespace lam::compile {
 namespace {
 
@@ -17,29 +19,10 @@ struct ShapeSize {
 
 std::optional<ShapeSize> shape_size(const std::string& cls, const ClassLibrary& library) {
   if (!library.find(cls)) return std::nullopt;
-  const Value* shape = library.property(cls, "shape");
-  if (!shape || !shape->call()) return std::nullopt;
-  const Call& call = *shape->call();
-  const auto q = [&](std::string_view name) {
-    const Value* v = call.arg(name);
-    return v && v->quantity() ? v->quantity()->value : 0.0;
-  };
-  ShapeSize out{call.name, {}};
-  if (call.name == "box") {
-    const Value* v = call.arg("size");
-    if (!v || !v->vector() || v->vector()->elements.size() != 3) return std::nullopt;
-    for (std::size_t i = 0; i < 3; ++i) out.size[i] = v->vector()->elements[i].value;
-  } else if (call.name == "sphere") {
-    out.size = {2 * q("radius"), 2 * q("radius"), 2 * q("radius")};
-  } else if (call.name == "cylinder") {
-    out.size = {2 * q("radius"), 2 * q("radius"), q("length")};
-  } else if (call.name == "capsule") {
-    out.size = {q("length") + 2 * q("radius"), 2 * q("radius"), 2 * q("radius")};
-  } else if (call.name == "vessel") {
-    out.size = {2 * q("radius"), 2 * q("radius"), q("height")};
-  } else {
-    return std::nullopt;
-  }
+  const std::optional<ObjectShape> shape = class_shape(cls, library);
+  if (!shape) return std::nullopt;
+  const Eigen::Vector3d size = 2.0 * shape->half_extents();
+  ShapeSize out{std::string(shape->name()), {size.x(), size.y(), size.z()}};
   std::sort(out.size.begin(), out.size.end(), std::greater<>());
   return out;
 }

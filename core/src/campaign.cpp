@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "lam/core/object_model.hpp"
+
 namespace lam {
 
 namespace {
@@ -13,11 +15,6 @@ namespace {
 constexpr double kClearance = 0.01;   // m between two objects' footprints on the table
 constexpr double kReachMargin = 0.05;  // m inside the robot's reach
 constexpr int kDraws = 10000;
-
-double number(const Call& c, const char* name) {
-  const Value* v = c.arg(name);
-  return v && v->quantity() ? v->quantity()->value : 0.0;
-}
 
 /// A footprint: centre and radius of the circle around the object's box, its yaw whatever it is.
 struct Footprint {
@@ -31,32 +28,6 @@ std::string object_name(const std::string& cls, std::map<std::string, int>& used
 }
 
 }  // namespace
-
-Eigen::Vector3d shape_half_extents(const Value& shape) {
-  const Call* s = shape.call();
-  if (!s) return Eigen::Vector3d::Constant(0.02);
-  if (s->name == "box") {
-    const auto& e = s->arg("size")->vector()->elements;
-    Eigen::Vector3d half(e[0].value / 2, e[1].value / 2, e[2].value / 2);
-    if (const Value* h = s->arg("handle"); h && h->vector()) half.x() += h->vector()->elements[0].value / 2;
-    return half;
-  }
-  if (s->name == "sphere") return Eigen::Vector3d::Constant(number(*s, "radius"));
-  if (s->name == "cylinder") return {number(*s, "radius"), number(*s, "radius"), number(*s, "length") / 2};
-  if (s->name == "capsule") {
-    const double r = number(*s, "radius");
-    return {number(*s, "length") / 2 + r, r, r};
-  }
-  if (s->name == "vessel") return {number(*s, "radius"), number(*s, "radius"), number(*s, "height") / 2};
-  return Eigen::Vector3d::Constant(0.02);
-}
-
-Eigen::Vector3d shape_box_centre(const Value& shape) {
-  const Call* s = shape.call();
-  const Value* h = s && s->name == "box" ? s->arg("handle") : nullptr;
-  if (!h || !h->vector()) return Eigen::Vector3d::Zero();
-  return {-h->vector()->elements[0].value / 2, 0.0, 0.0};
-}
 
 Trial draw_trial(const Campaign& campaign, std::size_t case_index, int trial, const ClassLibrary& classes,
                  const RobotDecl& robot) {
@@ -78,9 +49,10 @@ Trial draw_trial(const Campaign& campaign, std::size_t case_index, int trial, co
 
   std::vector<Eigen::Vector3d> half(c.objects.size()), centre(c.objects.size(), Eigen::Vector3d::Zero());
   for (std::size_t k = 0; k < c.objects.size(); ++k) {
-    const Value* shape = classes.property(c.objects[k].cls, "shape");
-    half[k] = shape ? shape_half_extents(*shape) : Eigen::Vector3d::Constant(0.02);
-    if (shape) centre[k] = shape_box_centre(*shape);
+    const std::optional<ObjectShape> shape = class_shape(c.objects[k].cls, classes);
+    if (!shape) throw std::invalid_argument(fmt::format("class {} has no shape to draw", c.objects[k].cls));
+    half[k] = shape->bounds_half_extents();
+    centre[k] = shape->bounds_centre();
   }
   // Whole draws until every object fits: objects on the table, then what stands beside them.
   std::map<std::string, int> used;

@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "lam/core/campaign.hpp"
+#include "lam/core/object_model.hpp"
 
 namespace lam {
 
@@ -49,12 +49,12 @@ ClassFacts ObjectRepository::facts(const std::string& cls) const {
     f.category = c->name;
     if (c->parent.empty()) break;
   }
-  if (const Value* shape = classes_.property(cls, "shape"); shape && shape->call()) {
-    f.shape = shape->call()->name;
-    Eigen::Vector3d size = 2.0 * shape_half_extents(*shape);
+  if (const std::optional<ObjectShape> shape = class_shape(cls, classes_)) {
+    f.shape = std::string(shape->name());
+    Eigen::Vector3d size = 2.0 * shape->bounds_half_extents();
     std::sort(size.data(), size.data() + 3, std::greater<>());
     f.size = size;
-    f.open = f.shape == "vessel";
+    f.open = shape->kind == ObjectShape::Kind::vessel;
   }
   if (const Value* mass = classes_.property(cls, "mass"); mass && mass->quantity()) f.mass = mass->quantity()->value;
   if (const Value* grasp = classes_.property(cls, "grasp"); grasp && grasp->symbol()) f.grasp = grasp->symbol()->name;

@@ -6,7 +6,10 @@
 
 #include <fmt/format.h>
 
-#include "lam/core/campaign.hpp"
+#include <optional>
+
+#include "lam/core/object_shape.hpp"
+#include "lam/core/scene.hpp"
 
 namespace lam {
 
@@ -37,26 +40,22 @@ constexpr double kCrestTolerance = 0.01;
 /// Footprints that meet within this are touching, not overlapping (m): side-by-side placements.
 constexpr double kTouching = 0.001;
 
-Footprint footprint(const SceneObject& o, const ClassLibrary& classes) {
+/// nullopt for an object without a shape (lowering refuses it, saying so).
+std::optional<Footprint> footprint(const SceneObject& o, const ClassLibrary& classes) {
   Footprint f;
   f.x = o.at.size() > 0 ? o.at[0] : 0.0;
   f.y = o.at.size() > 1 ? o.at[1] : 0.0;
   f.yaw = o.yaw.value_or(0.0);
-  const Value* shape = object_property(o, classes, "shape");
-  const Eigen::Vector3d half = shape ? shape_half_extents(*shape) : Eigen::Vector3d::Constant(0.02);
-  if (shape) {  // a handle moves the box off the object's position
-    const Eigen::Vector3d c = shape_box_centre(*shape);
-    f.x += c.x() * std::cos(f.yaw) - c.y() * std::sin(f.yaw);
-    f.y += c.x() * std::sin(f.yaw) + c.y() * std::cos(f.yaw);
-  }
-  f.hx = half.x();
-  f.hy = half.y();
-  if (shape && shape->call()) f.flat = shape->call()->name != "sphere" && shape->call()->name != "capsule";
-  if (shape && shape->call() && shape->call()->name == "vessel") {
-    const Value* r = shape->call()->arg("radius");
-    const Value* wall = shape->call()->arg("wall");
-    if (r && r->quantity()) f.inner = r->quantity()->value - (wall && wall->quantity() ? wall->quantity()->value : 0.0);
-  }
+  const Value* value = object_property(o, classes, "shape");
+  if (!value || !value->call()) return std::nullopt;
+  const ObjectShape shape = ObjectShape::from(*value->call());
+  const Eigen::Vector3d c = shape.bounds_centre();  // a handle moves the box off the object's position
+  f.x += c.x() * std::cos(f.yaw) - c.y() * std::sin(f.yaw);
+  f.y += c.x() * std::sin(f.yaw) + c.y() * std::cos(f.yaw);
+  f.hx = shape.bounds_half_extents().x();
+  f.hy = shape.bounds_half_extents().y();
+  f.flat = shape.flat_top();
+  if (shape.kind == ObjectShape::Kind::vessel) f.inner = shape.inner_radius();
   return f;
 }
 
@@ -79,8 +78,9 @@ std::string place(double x, double y) { return fmt::format("({:.2f}, {:.2f})", x
 
 std::string off_table(const Scene& scene, const ClassLibrary& classes, double x, double y) {
   const SceneObject* table = scene.find("table");
-  if (!table || !object_property(*table, classes, "shape")) return {};
-  const Footprint t = footprint(*table, classes);
+  const std::optional<Footprint> table_footprint = table ? footprint(*table, classes) : std::nullopt;
+  if (!table_footprint) return {};
+  const Footprint& t = *table_footprint;
   const Eigen::Vector2d p = t.local(x, y);
   if (std::abs(p.x()) <= t.hx && std::abs(p.y()) <= t.hy) return {};
   return fmt::format("{} is off the table (its top spans x {:.2f} to {:.2f} m, y {:.2f} to {:.2f} m)", place(x, y),
@@ -100,7 +100,9 @@ std::vector<PlacementProblem> check_placements(const Scene& scene, const ClassLi
   std::vector<std::pair<const SceneObject*, Footprint>> below;  // resting objects, in the order they are placed
   for (const SceneObject& o : scene.objects) {
     if (o.name == "table") continue;
-    const Footprint f = footprint(o, classes);
+    const std::optional<Footprint> shaped = footprint(o, classes);
+    if (!shaped) continue;
+    const Footprint& f = *shaped;
     if (std::string why = off_table(scene, classes, f.x, f.y); !why.empty()) {
       out.push_back({o.name, fmt::format("{} at {}", o.name, why)});
       continue;

@@ -112,6 +112,7 @@ std::optional<CampaignCase> Lowerer::case_of(ErrorHandler& h, const ast::Case& k
           h.error(h.where(b.value), fmt::format("unknown class '{}'{}", cls->name, did_you_mean(cls->name, p_.classes.names())));
         continue;
       }
+      if (!buildable(h, h.where(b.value), SceneObject{cls->name + "1", cls->name, {}, std::nullopt, {}})) continue;
       role_object[name] = static_cast<int>(out.objects.size());
       out.objects.push_back({name, cls->name, CaseObject::Placement::table, -1});
       if (b.placement) placed.push_back(&b);

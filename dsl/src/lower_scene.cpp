@@ -5,7 +5,10 @@
 
 #include <filesystem>
 
+#include <fmt/ranges.h>
+
 #include "lam/core/did_you_mean.hpp"
+#include "lam/core/object_model.hpp"
 #include "lam/core/scene_checks.hpp"
 
 namespace lam::dsl::lowering {
@@ -72,11 +75,8 @@ void Lowerer::add_scene(ErrorHandler& h, const ast::Scene& s) {
   }
   if (!scene.find("table") && p_.classes.find("kitchen_table")) {
     // The implicit table: its top face at z = 0 under the robot's workspace.
-    double thickness = 0.04;
-    if (const Value* shape = p_.classes.property("kitchen_table", "shape"); shape && shape->call()) {
-      if (const Value* size = shape->call()->arg("size"); size && size->vector() && size->vector()->elements.size() == 3)
-        thickness = size->vector()->elements[2].value;
-    }
+    const std::optional<ObjectShape> shape = class_shape("kitchen_table", p_.classes);
+    const double thickness = shape ? 2 * shape->half_extents().z() : 0.04;
     scene.objects.push_back({"table", "kitchen_table", {0.5, 0.0, -thickness / 2}, std::nullopt, {}});
   }
   for (const PlacementProblem& problem : check_placements(scene, p_.classes)) {
@@ -123,7 +123,27 @@ void Lowerer::place_object(ErrorHandler& h, const ast::SceneObject& o, Scene& sc
   }
   if (o.properties)
     properties(h, *o.properties, object_property_specs(), shape_signatures(), "an object", obj.overrides);
+  if (!buildable(h, h.where(o.cls), obj)) return;
   scene.objects.push_back(std::move(obj));
+}
+
+bool Lowerer::buildable(ErrorHandler& h, Iterator at, const SceneObject& o) {
+  try {
+    object_model(o, p_.classes);
+    return true;
+  } catch (const std::invalid_argument& e) {
+    std::string why = e.what();
+    if (!object_property(o, p_.classes, "shape")) {
+      std::vector<std::string> shaped;
+      for (const std::string& c : p_.classes.names())
+        if (c != o.cls && p_.classes.is_a(c, o.cls) && p_.classes.property(c, "shape")) shaped.push_back(c);
+      if (!shaped.empty())
+        why += fmt::format(" (a category: take one of its classes, such as {})",
+                           fmt::join(shaped.begin(), shaped.begin() + std::min<std::size_t>(3, shaped.size()), ", "));
+    }
+    h.error(at, why);
+    return false;
+  }
 }
 
 }  // namespace lam::dsl::lowering

@@ -123,6 +123,9 @@ class Lowerer {
   void add_scene(ErrorHandler& h, const ast::Scene& s);
   void scene_object(ErrorHandler& h, const ast::SceneObject& o, Scene& scene);
   void place_object(ErrorHandler& h, const ast::SceneObject& o, Scene& scene);
+  /// Whether a backend can build the object (object_model); otherwise an error at `at` that says
+  /// why, naming the classes that extend a category without a shape.
+  bool buildable(ErrorHandler& h, Iterator at, const SceneObject& o);
 
   // ---- tasks, faults and goals (lower_task.cpp)
   void add_task(ErrorHandler& h, const ast::Task& t);

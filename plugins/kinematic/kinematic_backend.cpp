@@ -1,6 +1,7 @@
 #include "kinematic_backend.hpp"
 
 #include "lam/core/grip.hpp"
+#include "lam/core/object_model.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -22,40 +23,16 @@ constexpr double kFlexionLimit = M_PI / 2;
 
 int kind_index(const HandJoint& j) { return j.kind == HandJoint::Kind::revolute ? 0 : 1; }
 
-double number(const Call& c, std::string_view arg) {
-  const Value* v = c.arg(arg);
-  return v && v->quantity() ? v->quantity()->value : 0.0;
-}
-
-/// The half extents and kind of a class's shape (docs/dsl.md, shapes).
-void shape_into(const Value* shape, Body& b) {
-  if (!shape || !shape->call()) throw std::invalid_argument(fmt::format("object {} has no shape", b.name));
-  const Call& s = *shape->call();
-  if (s.name == "box") {
-    const auto& e = s.arg("size")->vector()->elements;
-    b.half = {e[0].value / 2, e[1].value / 2, e[2].value / 2};
-    b.elongated = e[0].value > 2.5 * e[1].value;
-    if (const Value* h = s.arg("handle"); h && h->vector()) {
-      const auto& g = h->vector()->elements;
-      b.handle_half = {g[0].value / 2, g[1].value / 2, g[2].value / 2};
-      b.handle = Eigen::Vector3d(-b.half.x() - b.handle_half.x(), 0.0, -b.half.z() + b.handle_half.z() + 0.002);
-      b.elongated = true;  // the handle says which way it lies
-    }
-  } else if (s.name == "sphere") {
-    b.half = Eigen::Vector3d::Constant(number(s, "radius"));
-  } else if (s.name == "cylinder") {
-    b.half = {number(s, "radius"), number(s, "radius"), number(s, "length") / 2};
-  } else if (s.name == "capsule") {
-    const double r = number(s, "radius");
-    b.half = {number(s, "length") / 2 + r, r, r};
-    b.elongated = true;
-  } else if (s.name == "vessel") {
-    b.half = {number(s, "radius"), number(s, "radius"), number(s, "height") / 2};
-    b.open_top = true;
-    b.wall = number(s, "wall");
-  } else {
-    throw std::invalid_argument(fmt::format("object {}: the kinematic backend has no shape '{}'", b.name, s.name));
+/// The body's geometry from its shape (docs/dsl.md, shapes).
+void shape_into(const ObjectShape& shape, Body& b) {
+  b.half = shape.half_extents();
+  b.elongated = shape.elongated();
+  if (shape.handle) {
+    b.handle_half = *shape.handle / 2;
+    b.handle = shape.handle_centre();
   }
+  b.open_top = shape.kind == ObjectShape::Kind::vessel;
+  b.wall = shape.wall;
 }
 
 bool overlaps_xy(const Eigen::Vector3d& ca, const Eigen::Vector3d& ha, const Eigen::Vector3d& cb,
@@ -167,18 +144,17 @@ void KinematicBackend::load(const WorldSpec& spec) {
     b.name = o->name;
     b.cls = o->cls;
     b.yaw = o->yaw.value_or(0.0);
-    const Value* shape = object_property(*o, *spec.classes, "shape");
-    shape_into(shape, b);
-    b.blade = spec.classes->is_a(b.cls, "knife");
-    if (const Value* r = object_property(*o, *spec.classes, "cut_resistance"); r && r->quantity())
-      b.cut_resistance = r->quantity()->value;
+    const ObjectModel model = object_model(*o, *spec.classes);
+    shape_into(model.shape, b);
+    b.blade = model.blade;
+    b.cut_resistance = model.cut_resistance.value_or(0.0);
     b.position = {o->at[0], o->at[1], o->at.size() == 3 ? o->at[2] : 0.0};
     if (o->at.size() == 2) {
       b.position.z() = 10.0;  // from above, onto whatever is there
       const double surface = surface_below(b.position, b.box(), b.name);
       b.position.z() = (surface > -1e8 ? surface : 0.0) + b.half.z();
     }
-    if (const Value* c = object_property(*o, *spec.classes, "color"); c && c->text()) b.color = c->text()->text;
+    if (model.color) b.color = *model.color;
     b.view_id = next_view_id_++;
     view_bodies_[b.view_id] = b;
     bodies_.push_back(b);

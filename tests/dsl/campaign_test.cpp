@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "lam/core/campaign.hpp"
+#include "lam/core/object_model.hpp"
 #include "lam/core/scene_checks.hpp"
 #include "lam/core/task_runner.hpp"
 #include "lam/dsl/load.hpp"
@@ -94,7 +95,7 @@ TEST(Campaign, DrawnPosesKeepApartStayInReachAndFollowTheirPlacements) {
         EXPECT_GE(*objects[i].yaw, c.yaw_min - 1e-12);
         EXPECT_LE(*objects[i].yaw, c.yaw_max + 1e-12);
         const CaseObject& o = cs.objects[i];
-        const Eigen::Vector3d hi = shape_half_extents(*classes.property(o.cls, "shape"));
+        const Eigen::Vector3d hi = class_shape(o.cls, classes)->bounds_half_extents();
         if (o.placement == CaseObject::Placement::table || o.placement == CaseObject::Placement::beside) {
           // In the region, what stands beside another too (a banana end to end with a cucumber
           // drawn near the region's edge would lie 20 cm from the robot's base).
@@ -107,7 +108,7 @@ TEST(Campaign, DrawnPosesKeepApartStayInReachAndFollowTheirPlacements) {
           EXPECT_EQ(p, objects[o.target].at) << "stacked on its target";
         } else if (o.placement == CaseObject::Placement::beside) {
           // Beside: face to face with its target along one of the target's axes.
-          const Eigen::Vector3d ht = shape_half_extents(*classes.property(cs.objects[o.target].cls, "shape"));
+          const Eigen::Vector3d ht = class_shape(cs.objects[o.target].cls, classes)->bounds_half_extents();
           const double d = std::hypot(p[0] - objects[o.target].at[0], p[1] - objects[o.target].at[1]);
           EXPECT_TRUE(std::abs(d - (hi.x() + ht.x())) < 1e-9 || std::abs(d - (hi.y() + ht.y())) < 1e-9) << d;
         }
@@ -115,13 +116,13 @@ TEST(Campaign, DrawnPosesKeepApartStayInReachAndFollowTheirPlacements) {
         // the circles round their boxes, handles included (a spoon's handle reaches 14.5 cm
         // from its head).
         auto middle = [&](std::size_t n) {
-          const Eigen::Vector3d off = shape_box_centre(*classes.property(cs.objects[n].cls, "shape"));
+          const Eigen::Vector3d off = class_shape(cs.objects[n].cls, classes)->bounds_centre();
           const double yaw = *objects[n].yaw;
           return Eigen::Vector2d(objects[n].at[0] + off.x() * std::cos(yaw), objects[n].at[1] + off.x() * std::sin(yaw));
         };
         for (std::size_t j = 0; j < i; ++j) {
           if (o.placement != CaseObject::Placement::table || cs.objects[j].placement != CaseObject::Placement::table) continue;
-          const Eigen::Vector3d hj = shape_half_extents(*classes.property(cs.objects[j].cls, "shape"));
+          const Eigen::Vector3d hj = class_shape(cs.objects[j].cls, classes)->bounds_half_extents();
           const double d = (middle(i) - middle(j)).norm();
           EXPECT_GE(d, std::hypot(hi.x(), hi.y()) + std::hypot(hj.x(), hj.y()) + 0.01 - 1e-9);
         }

@@ -1,5 +1,6 @@
 #include "action_context.hpp"
 
+#include "lam/core/object_model.hpp"
 #include "relation_monitor.hpp"
 
 namespace lam::run {
@@ -80,8 +81,7 @@ std::string ActionContext::default_preshape() const {
   auto it = b_.objects.find(b_.action.handled());
   if (it == b_.objects.end()) return "power";
   const SceneObject* o = b_.scene.find(it->second);
-  const Value* grasp = o ? object_property(*o, b_.classes, "grasp") : nullptr;
-  return grasp && grasp->symbol() ? grasp->symbol()->name : "power";
+  return o ? object_model(*o, b_.classes).grasp.value_or("power") : "power";
 }
 
 std::optional<DeclaredFrame> ActionContext::declared_frame(Role role) const {
@@ -90,11 +90,7 @@ std::optional<DeclaredFrame> ActionContext::declared_frame(Role role) const {
   // A cut piece (NAME.1) is of its object's class.
   const std::string& name = it->second;
   const SceneObject* o = b_.scene.find(name.substr(0, name.find('.')));
-  const Value* frame = o ? object_property(*o, b_.classes, "frame") : nullptr;
-  const Value* at = frame && frame->call() ? frame->call()->arg("at") : nullptr;
-  if (!at || !at->vector() || at->vector()->elements.size() != 3) return std::nullopt;
-  const auto& e = at->vector()->elements;
-  return DeclaredFrame{frame->call()->name, Eigen::Vector3d(e[0].value, e[1].value, e[2].value)};
+  return o ? object_model(*o, b_.classes).frame : std::nullopt;
 }
 
 std::optional<PrimitiveContext::Held> ActionContext::held() const {

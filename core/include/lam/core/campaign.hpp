@@ -60,12 +60,6 @@ struct Trial {
   std::optional<std::pair<double, double>> goal;  ///< the drawn free goal
 };
 
-/// The half sizes of the box around a class's shape, its handle included (m).
-Eigen::Vector3d shape_half_extents(const Value& shape);
-/// Where the middle of that box is, in the object's own axes, from the object's position (its
-/// centre, or a spoon's head: the handle comes out of the head's -x end), m.
-Eigen::Vector3d shape_box_centre(const Value& shape);
-
 /// Draws trial `trial` (1-based) of a case: every table object uniformly in the region with a
 /// yaw in the range, none within 1 cm of another's footprint and each within the robot's
 /// reach; stacked and side-by-side objects relative to their targets. Throws
