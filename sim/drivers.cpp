@@ -14,7 +14,13 @@ class OdeArm final : public ArmDriver {
   explicit OdeArm(World& w) : w_(w) {}
   motion::Pose pose() const override { return w_.tcp; }
   Eigen::Vector3d velocity() const override { return w_.tcp_velocity; }
-  void command_pose(const motion::Pose& desired) override { w_.desired = desired; }
+  void command_pose(const motion::Pose& desired) override {
+    // A motion stopped where the hand is, or one that starts there, moves the reference by the
+    // tracking error at once: what the force loop's integral had built against the old
+    // reference's spring no longer applies, and kept it would pull the hand off what it presses.
+    if ((desired.position - w_.desired.position).norm() > kReferenceJump) w_.force_control->reset();
+    w_.desired = desired;
+  }
   void command_force(const Eigen::Vector3d& force) override { w_.force_cmd = force; }
   Eigen::Vector3d external_force() const override { return w_.wrist; }
 

@@ -55,6 +55,7 @@ inline constexpr double kReleaseForce = 0.05;     // N on all pads below which t
 inline constexpr double kHoldSqueeze[2] = {0.15, 0.01};  // rad, m
 inline constexpr double kHoldSpeed[2] = {0.2, 0.02};      // rad/s, m/s
 inline constexpr double kWristFilter = 0.01;      // s, the force sensor's low-pass time constant
+inline constexpr double kReferenceJump = 0.002;  // m the pose reference moves in one step only when it jumps
 inline constexpr double kForceIntegralLimit = 60.0;  // N the force loop's integral may add to arm_exert: 4 cm of spring
 inline constexpr double kTactileFilter = 0.01;    // s, the pads' low-pass time constant
 inline constexpr double kLeaveVessel = 0.01;      // m beyond a vessel's rim or wall an object in it must go to be out

@@ -109,6 +109,32 @@ TEST(OdeSensors, ContactZRisesWhenTheHandTouchesTheTable) {
   EXPECT_TRUE(contact_z->read(b.arm(), b.hand()));
 }
 
+TEST(OdeArm, APressingHandHeldWhereItIsKeepsPressing) {
+  // The hand presses on the table with 8 N while its reference lies 3 cm under the surface (a
+  // move that the table stopped): the force loop's integral takes most of the spring's 45 N off
+  // again. Then the reference jumps to where the hand is, as when a motion is stopped or the next
+  // one starts there: the hand must go on pressing with about 8 N, not be pulled off.
+  auto w = world("");
+  sim::OdeBackend& b = w->backend;
+  run(b, 1.0);
+  motion::Pose down = b.arm().pose();
+  down.position = {0.45, 0.0, 0.0};  // the straight fingers reach 3.5 cm past the grasp centre
+  move_to(b, down, 3.0, 0.5);
+  b.arm().command_force({0.0, 0.0, -8.0});
+  down.position.z() = b.arm().pose().position.z() - 0.03;
+  b.arm().command_pose(down);
+  run(b, 3.0);
+  ASSERT_NEAR(b.arm().external_force().z(), 8.0, 1.5) << "the loop presses with F_des";
+  b.arm().command_pose(b.arm().pose());
+  double least = 1e9;
+  for (int k = 0; k < 500; ++k) {
+    b.step(sim::OdeBackend::kStep);
+    least = std::min(least, b.arm().external_force().z());
+  }
+  EXPECT_GT(least, 5.0) << "the hand let go of the table";
+  EXPECT_NEAR(b.arm().external_force().z(), 8.0, 1.5);
+}
+
 TEST(OdeSensors, GraspedRisesWhenTheHandClosesOnAnApple) {
   auto w = world("object a : red_apple at (0.5, 0.0)");
   const auto grasped = sensor(*w, "grasped");
