@@ -18,9 +18,43 @@ Eigen::Quaterniond turned(const Eigen::Quaterniond& hand, double angle) {
   return Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ())) * hand;
 }
 
+namespace {
+
+/// The line from what the hand brings to the target, and how far along it the hand goes: until
+/// their boxes meet (a box reaches along a horizontal direction its half widths projected on it).
+struct BringLine {
+  Eigen::Vector3d dir;
+  double travel = 0.0;
+};
+
+std::optional<BringLine> bring_line(const PerceivedObject& brought, const PerceivedObject& target) {
+  Eigen::Vector3d line = target.position - brought.position;
+  line.z() = 0.0;
+  const double apart = line.norm();
+  if (apart < 1e-6) return std::nullopt;
+  const Eigen::Vector3d dir = line / apart;
+  const auto reach = [&](const PerceivedObject& o) { return std::abs(dir.x()) * o.extent.x() + std::abs(dir.y()) * o.extent.y(); };
+  return BringLine{dir, std::max(0.0, apart - reach(brought) - reach(target))};
+}
+
+}  // namespace
+
 ResolvedGoal resolve_goal(const GoalRequest& r) {
   ResolvedGoal out;
   using Target = GoalRequest::Target;
+  if (r.bring && (r.target != Target::object || !r.object)) {
+    out.error = fmt::format("arm_move({}, bring = {}): bring needs an object to bring it to", r.target_name, r.bring->name);
+    return out;
+  }
+  std::optional<BringLine> brought;
+  if (r.bring) {
+    brought = bring_line(*r.bring, *r.object);
+    if (!brought) {
+      out.error = fmt::format("arm_move({}, bring = {}): {} is where {} is", r.target_name, r.bring->name, r.bring->name,
+                              r.object->name);
+      return out;
+    }
+  }
   // With an object in the hand, the target says where that object goes, wherever in the hand it
   // sits — unless the target is that object itself, not taken back where it was.
   // Aiming the tool centre point itself, it is the hand's point that goes there, held or not.
@@ -31,8 +65,9 @@ ResolvedGoal resolve_goal(const GoalRequest& r) {
   if (r.target == Target::object) {
     point = r.object->position;
     top = r.object->top;
-    // (Not for what the hand holds, taken back to where it was: the grip keeps its turn.)
-    if (!(r.in_hand && r.target_in_hand)) yaw = r.object->yaw;
+    // (Not for what the hand holds, taken back to where it was: the grip keeps its turn; nor for
+    // a target the hand brings something to.)
+    if (!(r.in_hand && r.target_in_hand) && !r.bring) yaw = r.object->yaw;
   }
   // Which point of the held object goes to the target (its lowest onto a `top` surface): the
   // hand aims its centre that high above the target point.
@@ -89,6 +124,12 @@ ResolvedGoal resolve_goal(const GoalRequest& r) {
   if (r.in_hand && r.initial && r.target_in_hand) goal.orientation = r.in_hand->hand_at_grip;
   goal.position = point + offset;
   if (held && r.target != Target::free) goal.position += r.hand.position - held->position;
+  if (brought) {
+    const Eigen::Vector3d& x = brought->dir;
+    const Eigen::Vector3d y(-x.y(), x.x(), 0.0);
+    goal.position = r.hand.position + x * (brought->travel + r.offset.x()) + y * r.offset.y() + Eigen::Vector3d::UnitZ() * r.offset.z();
+    point = goal.position;  // where the hand goes: `facing` turns it from there
+  }
   if (r.heading) {
     // A known heading, whatever the hand did before: the arm then takes the same posture. From
     // the world's x axis, or from the line from the robot's base to an object.

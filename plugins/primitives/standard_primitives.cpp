@@ -135,6 +135,7 @@ class ArmMove : public Primitive {
     r.over = seen("over");
     r.away_from = seen("away_from");
     r.toward = seen("toward");
+    r.bring = seen("bring");
     r.facing = seen("facing");
     r.bearing = seen("bearing");
     if (const Value* heading = call.arg("heading"); heading && heading->quantity()) r.heading = heading->quantity()->value;

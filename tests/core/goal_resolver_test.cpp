@@ -150,6 +150,39 @@ TEST(GoalResolver, OverAndAwayFromPlaceTheGoalByTwoObjects) {
   EXPECT_TRUE(resolve_goal(push).pose.position.isApprox(Eigen::Vector3d(0.5, 0.2, 0.04), kEps));
 }
 
+TEST(GoalResolver, BringMovesTheHandUntilWhatItBringsMeetsTheTarget) {
+  // An apple (a 4 cm box to vision) pushed to a cube 30 cm away along +y: their boxes meet after
+  // 30 − 4 − 5 = 21 cm, and the hand, 3 cm off the apple's centre, keeps that place from it.
+  GoalRequest r = at_object(box_at("cube1", {0.5, 0.3, 0.05}, 0.05));
+  r.target_name = "secondary";
+  r.hand.position = {0.5, -0.03, 0.10};
+  r.bring = box_at("apple1", {0.5, 0.0, 0.04}, 0.04);
+  r.bring->extent = {0.04, 0.04, 0.04};
+  r.object->yaw = 0.7;  // an elongated target does not turn the hand that brings something to it
+  const ResolvedGoal g = resolve_goal(r);
+  ASSERT_EQ(g.error, "");
+  EXPECT_TRUE(g.pose.position.isApprox(Eigen::Vector3d(0.5, 0.18, 0.10), kEps));
+  EXPECT_TRUE(g.pose.orientation.isApprox(r.hand.orientation, kEps));
+  // The offset is in the line's axes: x along it, y to its left, z up.
+  r.offset = {0.02, 0.01, -0.005};
+  EXPECT_TRUE(resolve_goal(r).pose.position.isApprox(Eigen::Vector3d(0.5 - 0.01, 0.20, 0.095), kEps));
+  // `facing` turns the hand from where it goes: the open side between the fingers towards an
+  // object beside that place (+x of it), not beside the target.
+  r.facing = box_at("box1", {0.7, 0.20, 0.05}, 0.05);
+  const Eigen::Vector3d open_side = resolve_goal(r).pose.orientation * -Eigen::Vector3d::UnitY();
+  EXPECT_NEAR(std::atan2(open_side.y(), open_side.x()), 0.0, 1e-6);
+  r.facing.reset();
+  // Already touching: it stays where it is, but for the offset.
+  r.bring->position = {0.5, 0.21, 0.04};
+  r.offset = Eigen::Vector3d::Zero();
+  EXPECT_TRUE(resolve_goal(r).pose.position.isApprox(r.hand.position, kEps));
+  // Brought to where it already is, or to no object.
+  r.bring->position = r.object->position;
+  EXPECT_EQ(resolve_goal(r).error, "arm_move(secondary, bring = apple1): apple1 is where cube1 is");
+  r.target = GoalRequest::Target::free;
+  EXPECT_EQ(resolve_goal(r).error, "arm_move(secondary, bring = apple1): bring needs an object to bring it to");
+}
+
 TEST(GoalResolver, TheHandTurnsAlongAnElongatedTargetOrToAHeading) {
   PerceivedObject cucumber = box_at("cucumber1", {0.5, 0.0, 0.02}, 0.02);
   cucumber.yaw = 0.4;
