@@ -12,6 +12,10 @@ printf 'action a {\n  roles manipulator, mian\n}\n' > "$tmp/bad.act"
 expect check_error      1 "^$tmp/bad.act:2:22: error: unknown role 'mian' \(did you mean 'main'\?\)" -- "$lamrun" check "$tmp/bad.act"
 expect check_caret      1 "^                     \^$" -- "$lamrun" check "$tmp/bad.act"
 expect check_library    0 "^ok: 8 files, 31 actions" -- "$lamrun" check actions/std.act
+# Each file of the library checks on its own: it imports what it names (the knife's grip frame).
+for part in actions/objects.act actions/with_main_support.act actions/without_main_support.act actions/with_load.act; do
+  expect "check_$(basename "$part" .act)" 0 "^ok:" -- "$lamrun" check "$part"
+done
 expect check_examples   0 "^ok:" -- "$lamrun" check examples/chained.act
 expect check_missing    2 "nowhere.act: error: cannot open the file" -- "$lamrun" check "$tmp/nowhere.act"
 expect list             0 "put_on_top +Put on top" -- "$lamrun" list
