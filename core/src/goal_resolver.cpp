@@ -47,11 +47,18 @@ ResolvedGoal resolve_goal(const GoalRequest& r) {
     return out;
   }
   std::optional<BringLine> brought;
+  std::optional<Frame> brought_frame;  // the frame of what the hand brings that it aims at
   if (r.bring) {
     brought = bring_line(*r.bring, *r.object);
     if (!brought) {
       out.error = fmt::format("arm_move({}, bring = {}): {} is where {} is", r.target_name, r.bring->name, r.bring->name,
                               r.object->name);
+      return out;
+    }
+    brought_frame = object_frame(*r.bring, r.from, std::nullopt);
+    if (!brought_frame) {
+      out.error = fmt::format("arm_move({}, bring = {}): {} has no frame '{}'; its frames are {}", r.target_name,
+                              r.bring->name, r.bring->name, r.from, fmt::join(frame_names(*r.bring, std::nullopt), ", "));
       return out;
     }
   }
@@ -127,7 +134,7 @@ ResolvedGoal resolve_goal(const GoalRequest& r) {
   if (brought) {
     const Eigen::Vector3d& x = brought->dir;
     const Eigen::Vector3d y(-x.y(), x.x(), 0.0);
-    goal.position = r.hand.position + x * (brought->travel + r.offset.x()) + y * r.offset.y() + Eigen::Vector3d::UnitZ() * r.offset.z();
+    goal.position = brought_frame->origin + x * (brought->travel + r.offset.x()) + y * r.offset.y() + Eigen::Vector3d::UnitZ() * r.offset.z();
     point = goal.position;  // where the hand goes: `facing` turns it from there
   }
   if (r.heading) {

@@ -158,8 +158,8 @@ PrimitiveCatalog PrimitiveCatalog::standard() {
                   "take x and y from this object and z from the top of the target"),
              role("bring", {}, false,
                   "the hand moves this object (pushing or holding it) along the line from it to the "
-                  "target until the two meet, keeping its place from it; the offset is in that line's "
-                  "axes (x along it), and from, over and along do not apply"),
+                  "target until the two meet: it aims at this object's frame `from`, moved that far, "
+                  "the offset in the line's axes (x along it); over and along do not apply"),
              optional("yaw", K::quantity, D::angle, qty(0, D::angle),
                       "a turn of the hand about the vertical, after any turn to the target's major axis"),
              optional("heading", K::quantity, D::angle, std::nullopt,

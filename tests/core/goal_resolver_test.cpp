@@ -152,7 +152,8 @@ TEST(GoalResolver, OverAndAwayFromPlaceTheGoalByTwoObjects) {
 
 TEST(GoalResolver, BringMovesTheHandUntilWhatItBringsMeetsTheTarget) {
   // An apple (a 4 cm box to vision) pushed to a cube 30 cm away along +y: their boxes meet after
-  // 30 − 4 − 5 = 21 cm, and the hand, 3 cm off the apple's centre, keeps that place from it.
+  // 30 − 4 − 5 = 21 cm; the hand aims at the apple's frame (`from`: its centre, or its top) moved
+  // that far, wherever the hand was.
   GoalRequest r = at_object(box_at("cube1", {0.5, 0.3, 0.05}, 0.05));
   r.target_name = "secondary";
   r.hand.position = {0.5, -0.03, 0.10};
@@ -161,22 +162,28 @@ TEST(GoalResolver, BringMovesTheHandUntilWhatItBringsMeetsTheTarget) {
   r.object->yaw = 0.7;  // an elongated target does not turn the hand that brings something to it
   const ResolvedGoal g = resolve_goal(r);
   ASSERT_EQ(g.error, "");
-  EXPECT_TRUE(g.pose.position.isApprox(Eigen::Vector3d(0.5, 0.18, 0.10), kEps));
+  EXPECT_TRUE(g.pose.position.isApprox(Eigen::Vector3d(0.5, 0.21, 0.04), kEps));
   EXPECT_TRUE(g.pose.orientation.isApprox(r.hand.orientation, kEps));
+  r.from = "top";
+  EXPECT_TRUE(resolve_goal(r).pose.position.isApprox(Eigen::Vector3d(0.5, 0.21, 0.08), kEps));
   // The offset is in the line's axes: x along it, y to its left, z up.
   r.offset = {0.02, 0.01, -0.005};
-  EXPECT_TRUE(resolve_goal(r).pose.position.isApprox(Eigen::Vector3d(0.5 - 0.01, 0.20, 0.095), kEps));
+  EXPECT_TRUE(resolve_goal(r).pose.position.isApprox(Eigen::Vector3d(0.5 - 0.01, 0.23, 0.075), kEps));
   // `facing` turns the hand from where it goes: the open side between the fingers towards an
   // object beside that place (+x of it), not beside the target.
-  r.facing = box_at("box1", {0.7, 0.20, 0.05}, 0.05);
+  r.facing = box_at("box1", {0.7, 0.23, 0.05}, 0.05);
   const Eigen::Vector3d open_side = resolve_goal(r).pose.orientation * -Eigen::Vector3d::UnitY();
   EXPECT_NEAR(std::atan2(open_side.y(), open_side.x()), 0.0, 1e-6);
   r.facing.reset();
-  // Already touching: it stays where it is, but for the offset.
+  // Already touching: the frame stays where it is, but for the offset.
   r.bring->position = {0.5, 0.21, 0.04};
+  r.bring->top = 0.08;
   r.offset = Eigen::Vector3d::Zero();
-  EXPECT_TRUE(resolve_goal(r).pose.position.isApprox(r.hand.position, kEps));
-  // Brought to where it already is, or to no object.
+  EXPECT_TRUE(resolve_goal(r).pose.position.isApprox(Eigen::Vector3d(0.5, 0.21, 0.08), kEps));
+  // A frame it lacks, brought to where it already is, or to no object.
+  r.from = "handle";
+  EXPECT_EQ(resolve_goal(r).error.rfind("arm_move(secondary, bring = apple1): apple1 has no frame 'handle'", 0), 0u);
+  r.from = "top";
   r.bring->position = r.object->position;
   EXPECT_EQ(resolve_goal(r).error, "arm_move(secondary, bring = apple1): apple1 is where cube1 is");
   r.target = GoalRequest::Target::free;

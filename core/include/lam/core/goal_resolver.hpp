@@ -34,9 +34,9 @@ struct GoalRequest {
   bool initial = false;                          ///< pose = initial
   std::optional<PerceivedObject> over, away_from, toward, facing, bearing;
   /// bring = OBJ: the hand moves OBJ (pushes it, or holds it) along the line from OBJ's centre to
-  /// the target's until their boxes meet; the hand keeps its place from OBJ, the offset is in the
-  /// line's axes (x along it, y to its left, z up), and the target's frame, `over`, `along` and
-  /// the turn to an elongated target do not apply.
+  /// the target's until their boxes meet: it aims at OBJ's frame `from`, moved that far, the
+  /// offset in the line's axes (x along it, y to its left, z up); `over`, `along` and the turn to
+  /// an elongated target do not apply.
   std::optional<PerceivedObject> bring;
   std::optional<double> heading, yaw;            ///< yaw: a further turn
   std::optional<double> grasp_height;            ///< the preshape's height over a flat object's bottom
