@@ -37,105 +37,109 @@ std::optional<BringLine> bring_line(const PerceivedObject& brought, const Percei
   return BringLine{dir, std::max(0.0, apart - reach(brought) - reach(target))};
 }
 
+/// bring = OBJ: where the hand goes — OBJ's frame `from`, moved along the line to the target
+/// until the two meet, plus the offset in the line's axes; nullopt with `error` set when it cannot.
+std::optional<Eigen::Vector3d> brought_position(const GoalRequest& r, std::string& error) {
+  if (r.target != GoalRequest::Target::object || !r.object) {
+    error = fmt::format("arm_move({}, bring = {}): bring needs an object to bring it to", r.target_name, r.bring->name);
+    return std::nullopt;
+  }
+  const std::optional<BringLine> line = bring_line(*r.bring, *r.object);
+  if (!line) {
+    error = fmt::format("arm_move({}, bring = {}): {} is where {} is", r.target_name, r.bring->name, r.bring->name,
+                        r.object->name);
+    return std::nullopt;
+  }
+  const std::optional<Frame> frame = object_frame(*r.bring, r.from, std::nullopt);
+  if (!frame) {
+    error = fmt::format("arm_move({}, bring = {}): {} has no frame '{}'; its frames are {}", r.target_name, r.bring->name,
+                        r.bring->name, r.from, fmt::join(frame_names(*r.bring, std::nullopt), ", "));
+    return std::nullopt;
+  }
+  const Eigen::Vector3d& x = line->dir;
+  const Eigen::Vector3d y(-x.y(), x.x(), 0.0);
+  return frame->origin + x * (line->travel + r.offset.x()) + y * r.offset.y() + Eigen::Vector3d::UnitZ() * r.offset.z();
+}
+
 }  // namespace
 
 ResolvedGoal resolve_goal(const GoalRequest& r) {
   ResolvedGoal out;
   using Target = GoalRequest::Target;
-  if (r.bring && (r.target != Target::object || !r.object)) {
-    out.error = fmt::format("arm_move({}, bring = {}): bring needs an object to bring it to", r.target_name, r.bring->name);
-    return out;
-  }
-  std::optional<BringLine> brought;
-  std::optional<Frame> brought_frame;  // the frame of what the hand brings that it aims at
-  if (r.bring) {
-    brought = bring_line(*r.bring, *r.object);
-    if (!brought) {
-      out.error = fmt::format("arm_move({}, bring = {}): {} is where {} is", r.target_name, r.bring->name, r.bring->name,
-                              r.object->name);
-      return out;
-    }
-    brought_frame = object_frame(*r.bring, r.from, std::nullopt);
-    if (!brought_frame) {
-      out.error = fmt::format("arm_move({}, bring = {}): {} has no frame '{}'; its frames are {}", r.target_name,
-                              r.bring->name, r.bring->name, r.from, fmt::join(frame_names(*r.bring, std::nullopt), ", "));
-      return out;
-    }
-  }
-  // With an object in the hand, the target says where that object goes, wherever in the hand it
-  // sits — unless the target is that object itself, not taken back where it was.
-  // Aiming the tool centre point itself, it is the hand's point that goes there, held or not.
-  const PerceivedObject* held = !r.aim_tcp && r.in_hand && (!r.target_in_hand || r.initial) ? &r.in_hand->now : nullptr;
-  Eigen::Vector3d point = r.place;
-  double top = r.target == Target::goal ? r.place_top : point.z();
-  std::optional<double> yaw;  // an elongated target's major axis
-  if (r.target == Target::object) {
-    point = r.object->position;
-    top = r.object->top;
-    // (Not for what the hand holds, taken back to where it was: the grip keeps its turn; nor for
-    // a target the hand brings something to.)
-    if (!(r.in_hand && r.target_in_hand) && !r.bring) yaw = r.object->yaw;
-  }
-  // Which point of the held object goes to the target (its lowest onto a `top` surface): the
-  // hand aims its centre that high above the target point.
-  const bool onto = r.from == "top" || r.from == "rest";
-  const std::string held_point = r.held_point.value_or(onto ? "bottom" : "center");
-  const double held_above = held && held_point == "bottom" ? held->position.z() - bottom_of(*held) : 0.0;
-  std::optional<Frame> frame;
-  if (r.target == Target::object) {
-    frame = object_frame(*r.object, r.from, r.declared);
-    if (!frame && r.from == "handle") frame = object_frame(*r.object, "center", r.declared);  // no handle: its centre
-    if (!frame) {
-      out.error = fmt::format("arm_move({}): {} has no frame '{}'; its frames are {}", r.target_name, r.object->name, r.from,
-                              fmt::join(frame_names(*r.object, r.declared), ", "));
-      return out;
-    }
-    // Put onto an open vessel, what fits through its opening comes to rest on its floor.
-    if (r.from == "rest" && r.object->floor && held &&
-        std::hypot(held->extent.x(), held->extent.y()) <= r.object->opening)
-      frame->origin.z() = *r.object->floor;
-    point = frame->origin;
-    point.z() += held_above;
-  } else if (onto) {
-    point.z() = top + held_above;
-  }
-  // Over another object at the target's top: what the hand holds still goes there by the point
-  // asked for (its bottom onto a `top`).
-  if (r.over) point = {r.over->position.x(), r.over->position.y(), top + held_above};
-  Eigen::Vector3d offset = r.offset;
-  if (frame && r.own_axes) offset = frame->direction(offset);
-  // away_from / toward: the offset's x axis along the line between the two objects.
-  for (const auto* other : {&r.away_from, &r.toward}) {
-    if (!*other) continue;
-    Eigen::Vector3d dir = point - (*other)->position;
-    if (other == &r.toward) dir = -dir;
-    dir.z() = 0.0;
-    if (dir.norm() < 1e-9) continue;
-    dir.normalize();
-    const Eigen::Vector3d side(-dir.y(), dir.x(), 0.0);
-    offset = dir * offset.x() + side * offset.y() + Eigen::Vector3d::UnitZ() * offset.z();
-  }
-  // An offset along the target's major axis: a part of a long object.
-  if (!r.along.isZero()) offset += Eigen::AngleAxisd(yaw.value_or(0.0), Eigen::Vector3d::UnitZ()) * r.along;
-  // Taking a flat object from above with a preshape that says how high: the grasp centre stays
-  // that far above the object's bottom, so that the fingertips clear what it lies on.
   const bool hand_rules = !r.aim_tcp;
-  if (hand_rules && !r.in_hand && r.target == Target::object && !r.initial && r.object_now && r.grasp_height)
-    point.z() = std::max(point.z(), r.object_now->position.z() - (r.object_now->top - r.object_now->position.z()) + *r.grasp_height);
-  // Fingers narrowed to fit into a vessel reach deeper than the preshape's: the grasp centre rises
-  // by as much, so that they close where the preshape's would (at an orange's equator, not under it).
-  if (hand_rules && !r.in_hand && r.target == Target::object) point.z() += r.fingers_deeper;
-
   motion::Pose goal = r.hand;
-  // The object in the hand taken back to where it was goes back as it was, turned as when taken.
-  if (r.in_hand && r.initial && r.target_in_hand) goal.orientation = r.in_hand->hand_at_grip;
-  goal.position = point + offset;
-  if (held && r.target != Target::free) goal.position += r.hand.position - held->position;
-  if (brought) {
-    const Eigen::Vector3d& x = brought->dir;
-    const Eigen::Vector3d y(-x.y(), x.x(), 0.0);
-    goal.position = brought_frame->origin + x * (brought->travel + r.offset.x()) + y * r.offset.y() + Eigen::Vector3d::UnitZ() * r.offset.z();
-    point = goal.position;  // where the hand goes: `facing` turns it from there
+  std::optional<double> yaw;     // an elongated target's major axis (not for one brought to)
+  Eigen::Vector3d facing_from;   // where `facing` turns the hand from
+  if (r.bring) {
+    const std::optional<Eigen::Vector3d> at = brought_position(r, out.error);
+    if (!at) return out;
+    goal.position = facing_from = *at;
+  } else {
+    // With an object in the hand, the target says where that object goes, wherever in the hand it
+    // sits — unless the target is that object itself, not taken back where it was.
+    // Aiming the tool centre point itself, it is the hand's point that goes there, held or not.
+    const PerceivedObject* held = !r.aim_tcp && r.in_hand && (!r.target_in_hand || r.initial) ? &r.in_hand->now : nullptr;
+    Eigen::Vector3d point = r.place;
+    double top = r.target == Target::goal ? r.place_top : point.z();
+    if (r.target == Target::object) {
+      point = r.object->position;
+      top = r.object->top;
+      // (Not for what the hand holds, taken back to where it was: the grip keeps its turn.)
+      if (!(r.in_hand && r.target_in_hand)) yaw = r.object->yaw;
+    }
+    // Which point of the held object goes to the target (its lowest onto a `top` surface): the
+    // hand aims its centre that high above the target point.
+    const bool onto = r.from == "top" || r.from == "rest";
+    const std::string held_point = r.held_point.value_or(onto ? "bottom" : "center");
+    const double held_above = held && held_point == "bottom" ? held->position.z() - bottom_of(*held) : 0.0;
+    std::optional<Frame> frame;
+    if (r.target == Target::object) {
+      frame = object_frame(*r.object, r.from, r.declared);
+      if (!frame && r.from == "handle") frame = object_frame(*r.object, "center", r.declared);  // no handle: its centre
+      if (!frame) {
+        out.error = fmt::format("arm_move({}): {} has no frame '{}'; its frames are {}", r.target_name, r.object->name, r.from,
+                                fmt::join(frame_names(*r.object, r.declared), ", "));
+        return out;
+      }
+      // Put onto an open vessel, what fits through its opening comes to rest on its floor.
+      if (r.from == "rest" && r.object->floor && held &&
+          std::hypot(held->extent.x(), held->extent.y()) <= r.object->opening)
+        frame->origin.z() = *r.object->floor;
+      point = frame->origin;
+      point.z() += held_above;
+    } else if (onto) {
+      point.z() = top + held_above;
+    }
+    // Over another object at the target's top: what the hand holds still goes there by the point
+    // asked for (its bottom onto a `top`).
+    if (r.over) point = {r.over->position.x(), r.over->position.y(), top + held_above};
+    Eigen::Vector3d offset = r.offset;
+    if (frame && r.own_axes) offset = frame->direction(offset);
+    // away_from / toward: the offset's x axis along the line between the two objects.
+    for (const auto* other : {&r.away_from, &r.toward}) {
+      if (!*other) continue;
+      Eigen::Vector3d dir = point - (*other)->position;
+      if (other == &r.toward) dir = -dir;
+      dir.z() = 0.0;
+      if (dir.norm() < 1e-9) continue;
+      dir.normalize();
+      const Eigen::Vector3d side(-dir.y(), dir.x(), 0.0);
+      offset = dir * offset.x() + side * offset.y() + Eigen::Vector3d::UnitZ() * offset.z();
+    }
+    // An offset along the target's major axis: a part of a long object.
+    if (!r.along.isZero()) offset += Eigen::AngleAxisd(yaw.value_or(0.0), Eigen::Vector3d::UnitZ()) * r.along;
+    // Taking a flat object from above with a preshape that says how high: the grasp centre stays
+    // that far above the object's bottom, so that the fingertips clear what it lies on.
+    if (hand_rules && !r.in_hand && r.target == Target::object && !r.initial && r.object_now && r.grasp_height)
+      point.z() = std::max(point.z(), r.object_now->position.z() - (r.object_now->top - r.object_now->position.z()) + *r.grasp_height);
+    // Fingers narrowed to fit into a vessel reach deeper than the preshape's: the grasp centre rises
+    // by as much, so that they close where the preshape's would (at an orange's equator, not under it).
+    if (hand_rules && !r.in_hand && r.target == Target::object) point.z() += r.fingers_deeper;
+    // The object in the hand taken back to where it was goes back as it was, turned as when taken.
+    if (r.in_hand && r.initial && r.target_in_hand) goal.orientation = r.in_hand->hand_at_grip;
+    goal.position = point + offset;
+    if (held && r.target != Target::free) goal.position += r.hand.position - held->position;
+    facing_from = point;
   }
   if (r.heading) {
     // A known heading, whatever the hand did before: the arm then takes the same posture. From
@@ -156,9 +160,9 @@ ResolvedGoal resolve_goal(const GoalRequest& r) {
     const double turn = along - heading_of(goal.orientation, Eigen::Vector3d::UnitX());
     goal.orientation = turned(goal.orientation, std::remainder(turn, M_PI));
   }
-  if (r.facing && (r.facing->position - point).head<2>().norm() > 1e-6) {
+  if (r.facing && (r.facing->position - facing_from).head<2>().norm() > 1e-6) {
     // The open side between the fingers towards a neighbour, so that no finger comes down on it.
-    const Eigen::Vector3d to = r.facing->position - point;
+    const Eigen::Vector3d to = r.facing->position - facing_from;
     const double turn = std::atan2(to.y(), to.x()) - heading_of(goal.orientation, -Eigen::Vector3d::UnitY());
     goal.orientation = turned(goal.orientation, std::remainder(turn, 2 * M_PI));
   }
