@@ -25,9 +25,10 @@ class ChainIdSolver_RNE;
 namespace lam::sim {
 
 struct ImpedanceGains {
-  Eigen::Vector3d stiffness = Eigen::Vector3d::Constant(1500.0);           ///< N/m
-  Eigen::Vector3d rotational_stiffness = Eigen::Vector3d::Constant(150.0);  ///< Nm/rad
-  double damping_ratio = 0.7;
+  // The robot declaration's (RobotDecl: stiffness, rotational_stiffness, damping_ratio).
+  Eigen::Vector3d stiffness = Eigen::Vector3d::Zero();             ///< N/m
+  Eigen::Vector3d rotational_stiffness = Eigen::Vector3d::Zero();  ///< Nm/rad
+  double damping_ratio = 0.0;
   double effective_mass = 3.0;     ///< kg, for the translational damping
   double effective_inertia = 0.05;  ///< kg m², for the rotational damping
   double null_stiffness = 5.0;      ///< Nm/rad

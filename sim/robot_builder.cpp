@@ -24,11 +24,11 @@ void World::build_robot(const RobotDecl& robot, const Eigen::Isometry3d& base) {
   for (std::size_t i = 0; i < model.links.size(); ++i)
     if (!model.links[i].joint.mimic.empty()) mimic_links.push_back(static_cast<int>(i));
 
-  const Eigen::Vector3d tcp_offset = robot.vector3("tcp", Eigen::Vector3d(0, 0, 0.15));
+  const Eigen::Vector3d tcp_offset = robot.vector3("tcp");
   ImpedanceGains gains;
-  gains.stiffness = robot.vector3("stiffness", gains.stiffness);
-  gains.rotational_stiffness = robot.vector3("rotational_stiffness", gains.rotational_stiffness);
-  gains.damping_ratio = robot.number("damping_ratio", gains.damping_ratio);
+  gains.stiffness = robot.vector3("stiffness");
+  gains.rotational_stiffness = robot.vector3("rotational_stiffness");
+  gains.damping_ratio = robot.number("damping_ratio");
   ArmLimits limits;
   for (int l : arm_links) {
     limits.effort.push_back(model.links[l].joint.effort);
@@ -38,7 +38,7 @@ void World::build_robot(const RobotDecl& robot, const Eigen::Isometry3d& base) {
   }
   for (int l : hand_links) hand_effort.push_back(model.links[l].joint.effort);
   controller = std::make_unique<ArmController>(model.chain(arm_root, flange, tcp_offset), gains, limits);
-  force_control = std::make_unique<motion::ForceController>(robot.number("force_kp", 0.5), robot.number("force_ki", 4.0), kForceIntegralLimit);
+  force_control = std::make_unique<motion::ForceController>(robot.number("force_kp"), robot.number("force_ki"), kForceIntegralLimit);
 
   // Bodies: one per group of links joined by fixed joints, at its centre of mass, built at q = 0.
   const std::vector<Eigen::Isometry3d> zero = model.forward(base, {});

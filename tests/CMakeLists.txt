@@ -54,6 +54,7 @@ lam_test_program(dsl_tests
   dsl/import_test.cpp
   dsl/robustness_test.cpp
   dsl/scene_checks_test.cpp
+  dsl/parameter_kinds_test.cpp
 )
 
 lam_test_program(adt_tests

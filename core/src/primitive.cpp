@@ -1,6 +1,7 @@
 #include "lam/core/primitive.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -82,6 +83,12 @@ std::string check_value(const ParamSpec& spec, const Value& v,
                            fmt::join(spec.choices, ", "), did_you_mean(v.symbol()->name, accepted));
       return {};
     }
+    case ParamKind::frame:
+      if (!v.symbol()) return fmt::format("'{}' must be a frame, not {}", spec.name, kind_name(v));
+      return {};
+    case ParamKind::grasp_type:
+      if (!v.symbol()) return fmt::format("'{}' must be a grasp type, not {}", spec.name, kind_name(v));
+      return {};
     case ParamKind::text:
       if (!v.text()) return fmt::format("'{}' must be a string, not {}", spec.name, kind_name(v));
       return {};
@@ -129,7 +136,7 @@ PrimitiveCatalog PrimitiveCatalog::standard() {
              optional("along", K::vector, D::length, vec(0, 0, 0, D::length),
                       "a further offset in the target's own axes, x along its major axis: where "
                       "on a long object (a knife's handle) the hand goes"),
-             optional("from", K::symbol, D::none, sym("center"),
+             optional("from", K::frame, D::none, sym("center"),
                       "the target's frame the move aims at (docs/dsl.md, Frames): center, top, bottom, "
                       "rest (where a held object put on it comes to rest: an open vessel's floor), "
                       "handle, head, or the frame its class declares; a handle on an object without "
@@ -218,7 +225,7 @@ PrimitiveCatalog PrimitiveCatalog::standard() {
           optional("duration", K::quantity, D::time, qty(0, D::time),
                    "0: until the transition ends")}});
   {
-    ParamSpec shape = make_param("shape", ParamKind::symbol, Dimension::none,
+    ParamSpec shape = make_param("shape", ParamKind::grasp_type, Dimension::none,
                                  "a preshape of the robot (power, precision, …); default: the "
                                  "grasp of the handled object's class");
     c.add({"hand_preshape", "Move the hand to a preshape (thesis Figure 2.9).", {shape}});
@@ -259,6 +266,20 @@ const Value* PrimitiveCall::arg(std::string_view arg_name) const {
 double PrimitiveCall::number(std::string_view arg_name, double fallback) const {
   const Value* v = arg(arg_name);
   return v && v->quantity() ? v->quantity()->value : fallback;
+}
+
+double PrimitiveCall::number(std::string_view arg_name) const {
+  const Value* v = arg(arg_name);
+  if (!v || !v->quantity())
+    throw std::logic_error(fmt::format("{}: '{}' is read as a number, and the call gives none", name, arg_name));
+  return v->quantity()->value;
+}
+
+PrimitiveCall with_defaults(PrimitiveCall call, const PrimitiveSignature& signature) {
+  for (const ParamSpec& p : signature.params) {
+    if (p.default_value && !call.arg(p.name)) call.args.push_back({p.name, *p.default_value});
+  }
+  return call;
 }
 
 std::string PrimitiveCall::symbol(std::string_view arg_name, std::string fallback) const {

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <stdexcept>
+
+#include <fmt/format.h>
 
 namespace lam {
 
@@ -11,6 +14,13 @@ ParamSpec spec(std::string name, ParamKind kind, Dimension d, std::string doc, s
   p.size = size;
   return p;
 }
+/// A property with the value a robot that does not set it gets.
+ParamSpec with_default(ParamSpec p, Value value) {
+  p.default_value = std::move(value);
+  return p;
+}
+Value quantity(double v, Dimension d) { return Value{Quantity{v, d}}; }
+Value vector(double x, double y, double z, Dimension d) { return Value{Vector{{{x, d}, {y, d}, {z, d}}}}; }
 }  // namespace
 
 std::span<const ParamSpec> robot_property_specs() {
@@ -20,46 +30,66 @@ std::span<const ParamSpec> robot_property_specs() {
     std::vector<ParamSpec> p{
         spec("arm", K::call, D::none, "the arm: its plugin name and model, NAME(urdf = \"…\")"),
         spec("hand", K::call, D::none, "the hand: NAME(urdf = \"…\", fingers = N, tactile = pads | none)"),
-        spec("base", K::vector, D::length, "the arm base in the world frame"),
-        spec("tcp", K::vector, D::length, "the tool centre point (the grasp centre) from the arm's flange, flange frame"),
-        spec("start", K::vector, D::length, "where the tool centre point starts and rests, from the base, the hand pointing down"),
+        with_default(spec("base", K::vector, D::length, "the arm base in the world frame"), vector(0, 0, 0, D::length)),
+        with_default(spec("tcp", K::vector, D::length, "the tool centre point (the grasp centre) from the arm's flange, flange frame"),
+                     vector(0, 0, 0.15, D::length)),
+        with_default(spec("start", K::vector, D::length, "where the tool centre point starts and rests, from the base, the hand pointing down"),
+                     vector(0.40, 0.0, 0.45, D::length)),
         spec("posture", K::vector, D::angle, "the arm's preferred joint angles: the search for the start posture begins here, "
              "and the redundant elbow is held near the posture found", 0),
-        spec("reach", K::quantity, D::length, "how far from the base, horizontally, the hand can go"),
+        with_default(spec("reach", K::quantity, D::length, "how far from the base, horizontally, the hand can go"),
+                     quantity(0.85, D::length)),
         spec("preshape", K::call, D::none, "a grasp type's hand posture and closing: power(q = (…) deg, close = (…)); repeatable"),
-        spec("grasp_threshold", K::quantity, D::force, "for 'grasped': the mean tactile force of every finger, or on a "
-             "hand without tactile pads the force of its finger drives"),
-        spec("contact_threshold", K::quantity, D::force, "external force along z for 'contact_z'"),
-        spec("stiffness", K::vector, D::stiffness, "Cartesian translational stiffness k_c (eq. 2.9)"),
-        spec("rotational_stiffness", K::vector, D::rotational_stiffness, "Cartesian rotational stiffness"),
-        spec("damping_ratio", K::quantity, D::none, "Cartesian damping ratio"),
-        spec("force_kp", K::quantity, D::none, "K_p of the force controller (eq. 2.14)"),
-        spec("force_ki", K::quantity, D::none, "K_I of the force controller (eq. 2.14), 1/s"),
-        spec("retries", K::quantity, D::none, "recoveries before an action fails"),
+        with_default(spec("grasp_threshold", K::quantity, D::force, "for 'grasped': the mean tactile force of every finger, or on a "
+                          "hand without tactile pads the force of its finger drives"),
+                     quantity(0.5, D::force)),
+        with_default(spec("contact_threshold", K::quantity, D::force, "external force along z for 'contact_z'"), quantity(3.0, D::force)),
+        with_default(spec("stiffness", K::vector, D::stiffness, "Cartesian translational stiffness k_c (eq. 2.9)"),
+                     vector(1500, 1500, 1500, D::stiffness)),
+        with_default(spec("rotational_stiffness", K::vector, D::rotational_stiffness, "Cartesian rotational stiffness"),
+                     vector(150, 150, 150, D::rotational_stiffness)),
+        with_default(spec("damping_ratio", K::quantity, D::none, "Cartesian damping ratio"), quantity(0.7, D::none)),
+        with_default(spec("force_kp", K::quantity, D::none, "K_p of the force controller (eq. 2.14)"), quantity(0.5, D::none)),
+        with_default(spec("force_ki", K::quantity, D::none, "K_I of the force controller (eq. 2.14), 1/s"), quantity(4.0, D::none)),
+        spec("retries", K::quantity, D::none, "recoveries before an action fails (default: the engine's, 3)"),
         spec("mount", K::symbol, D::none, "what carries the hand: arm (the default), or floating — a free-floating "
              "hand, as a virtual-reality demonstration moves it (lamrun demonstrate --operator vr)"),
     };
     p.back().choices = {"arm", "floating"};
-    // The distance thresholds D_ij of thesis Table 2.3.
-    for (const char* d : {"d11", "d21", "d51", "d52", "d61", "d62", "d71", "d72", "d81", "d91"})
-      p.push_back(spec(d, K::quantity, D::length, "distance threshold of Table 2.3"));
+    // The distance thresholds D_ij of thesis Table 2.3, their defaults the table's (lam/core/rules.hpp).
+    const RuleThresholds table;
+    for (const auto& [d, value] : {std::pair{"d11", table.d11}, {"d21", table.d21}, {"d51", table.d51}, {"d52", table.d52},
+                                   {"d61", table.d61}, {"d62", table.d62}, {"d71", table.d71}, {"d72", table.d72},
+                                   {"d81", table.d81}, {"d91", table.d91}})
+      p.push_back(with_default(spec(d, K::quantity, D::length, "distance threshold of Table 2.3"), quantity(value, D::length)));
     return p;
   }();
   return kProps;
 }
 
+namespace {
+/// The default of a robot property; std::logic_error for a property that has none (a reader
+/// asking for a value no declaration need give).
+const Value& property_default(std::string_view name) {
+  for (const ParamSpec& p : robot_property_specs()) {
+    if (p.name == name && p.default_value) return *p.default_value;
+  }
+  throw std::logic_error(fmt::format("the robot property '{}' has no default", name));
+}
+}  // namespace
+
 RuleThresholds RobotDecl::thresholds() const {
   RuleThresholds d;
-  d.d11 = number("d11", d.d11);
-  d.d21 = number("d21", d.d21);
-  d.d51 = number("d51", d.d51);
-  d.d52 = number("d52", d.d52);
-  d.d61 = number("d61", d.d61);
-  d.d62 = number("d62", d.d62);
-  d.d71 = number("d71", d.d71);
-  d.d72 = number("d72", d.d72);
-  d.d81 = number("d81", d.d81);
-  d.d91 = number("d91", d.d91);
+  d.d11 = number("d11");
+  d.d21 = number("d21");
+  d.d51 = number("d51");
+  d.d52 = number("d52");
+  d.d61 = number("d61");
+  d.d62 = number("d62");
+  d.d71 = number("d71");
+  d.d72 = number("d72");
+  d.d81 = number("d81");
+  d.d91 = number("d91");
   return d;
 }
 
@@ -75,16 +105,23 @@ bool RobotDecl::floating() const {
   return v && v->symbol() && v->symbol()->name == "floating";
 }
 
-double RobotDecl::number(std::string_view name, double fallback) const {
+double RobotDecl::number(std::string_view name) const {
   const Value* v = property(name);
-  return v && v->quantity() ? v->quantity()->value : fallback;
+  if (!v || !v->quantity()) v = &property_default(name);
+  return v->quantity()->value;
 }
 
-Eigen::Vector3d RobotDecl::vector3(std::string_view name, const Eigen::Vector3d& fallback) const {
+Eigen::Vector3d RobotDecl::vector3(std::string_view name) const {
   const Value* v = property(name);
-  if (!v || !v->vector() || v->vector()->elements.size() != 3) return fallback;
+  if (!v || !v->vector() || v->vector()->elements.size() != 3) v = &property_default(name);
   const auto& e = v->vector()->elements;
   return {e[0].value, e[1].value, e[2].value};
+}
+
+std::optional<int> RobotDecl::retries() const {
+  const Value* v = property("retries");
+  if (!v || !v->quantity()) return std::nullopt;
+  return static_cast<int>(v->quantity()->value);
 }
 
 std::vector<double> RobotDecl::preshape(std::string_view name) const {

@@ -27,7 +27,7 @@ void apply_declared_settings(const RobotDecl& robot, const Scene& scene, RunSett
     if (it == scene.properties.end() || !it->second.quantity()) return std::nullopt;
     return it->second.quantity()->value;
   };
-  settings.engine.max_retries = static_cast<int>(robot.number("retries", settings.engine.max_retries));
+  if (auto retries = robot.retries()) settings.engine.max_retries = *retries;
   if (auto retries = scene_number("retries")) settings.engine.max_retries = static_cast<int>(*retries);
   if (auto limit = scene_number("time_limit")) settings.action_time_limit = *limit;
 }

@@ -217,8 +217,11 @@ class Fingers : public OperatorPrimitive {
       : OperatorPrimitive(std::move(s), std::move(robot)), detour_(std::move(detour)) {}
   void start(const PrimitiveCall& call, PrimitiveContext& ctx) override {
     call_ = call;
-    if (call.name != "hand_preshape")
-      call_ = with_arg(call, "speed", Value{Quantity{call.number("speed", 0.5) * s_->uniform(s_->model.finger_speed_min, 1.0)}});
+    if (call.name != "hand_preshape") {
+      static const PrimitiveCatalog kStandard = PrimitiveCatalog::standard();  // the speed's default
+      const double speed = with_defaults(call, *kStandard.find(call.name)).number("speed");
+      call_ = with_arg(call, "speed", Value{Quantity{speed * s_->uniform(s_->model.finger_speed_min, 1.0)}});
+    }
     t_ = 0.0;
     delay_ = s_->uniform(0.0, s_->model.reaction_max);
     phase_ = Phase::waiting;

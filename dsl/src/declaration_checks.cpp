@@ -29,12 +29,14 @@ bool declared_frame_ok(ErrorHandler& h, const ast::Property& prop, const Call& c
   return true;
 }
 
-/// arm_move(…, from = FRAME): a frame every shape has, or one a class declares (docs/dsl.md).
-bool frame_ok(ErrorHandler& h, const ast::Call& c, const Call& call, const ClassLibrary& classes) {
-  if (call.name != "arm_move") return true;
-  for (std::size_t i = 0; i < call.args.size(); ++i) {
-    const Argument& a = call.args[i];
-    if (a.name != "from" || !a.value.symbol()) continue;
+/// Each argument of a frame parameter (arm_move's `from`) names a frame every shape has, or one a
+/// class declares (docs/dsl.md). `bound` holds the arguments in the order `c` writes them.
+bool frames_ok(ErrorHandler& h, const ast::Call& c, const PrimitiveCall& bound, const PrimitiveSignature& signature,
+               const ClassLibrary& classes) {
+  for (std::size_t i = 0; i < bound.args.size() && i < c.args.size(); ++i) {
+    const Argument& a = bound.args[i];
+    const ParamSpec* spec = signature.param(a.name);
+    if (!spec || spec->kind != ParamKind::frame || !a.value.symbol()) continue;
     std::vector<std::string> known = kShapeFrames;
     for (const std::string& cls : classes.names()) {
       const Value* frame = classes.property(cls, "frame");
@@ -42,8 +44,8 @@ bool frame_ok(ErrorHandler& h, const ast::Call& c, const Call& call, const Class
         known.push_back(frame->call()->name);
     }
     const std::string& name = a.value.symbol()->name;
-    if (std::find(known.begin(), known.end(), name) != known.end()) return true;
-    h.error(h.where(c.args[i]), fmt::format("'from' must be a frame: {}, not '{}'{}", fmt::join(known, ", "), name,
+    if (std::find(known.begin(), known.end(), name) != known.end()) continue;
+    h.error(h.where(c.args[i]), fmt::format("'{}' must be a frame: {}, not '{}'{}", a.name, fmt::join(known, ", "), name,
                                             did_you_mean(name, known)));
     return false;
   }

@@ -6,14 +6,16 @@
 #include "ast_adapted.hpp"
 #include "error_handler.hpp"
 #include "lam/core/object_class.hpp"
+#include "lam/core/primitive.hpp"
 #include "lam/core/value.hpp"
 
 namespace lam::dsl {
 
 /// frame = NAME(at = (x, y, z)): a length vector, and a name no shape frame has.
 bool declared_frame_ok(ErrorHandler& h, const ast::Property& prop, const Call& c);
-/// arm_move(…, from = FRAME): a frame every shape has, or one a class declares.
-bool frame_ok(ErrorHandler& h, const ast::Call& c, const Call& call, const ClassLibrary& classes);
+/// Each argument of a frame parameter (arm_move's `from`): a frame every shape has, or one a class declares.
+bool frames_ok(ErrorHandler& h, const ast::Call& c, const PrimitiveCall& bound, const PrimitiveSignature& signature,
+               const ClassLibrary& classes);
 /// arm = NAME(urdf = "…"); hand = NAME(urdf = "…"[, fingers = N][, tactile = pads | none][, grasp_force = F]).
 bool component_ok(ErrorHandler& h, const ast::Property& prop, const Call& c);
 /// NAME(q = (joint positions)[, close = (relative joint speeds)][, height = length]).

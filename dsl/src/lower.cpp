@@ -99,10 +99,12 @@ bool check_property(ErrorHandler& h, const ast::Property& p, const ParamSpec& sp
 }
 
 bool uses_goal(const ActionDef& action) {
+  // `goal` is the DSL's name of the invocation's goal place: whichever primitive argument names
+  // it (arm_move's target), the action needs one.
   for (const auto& step : action.steps) {
     for (const PrimitiveCall& call : step) {
-      const Value* target = call.arg("target");
-      if (target && target->symbol() && target->symbol()->name == "goal") return true;
+      for (const Argument& a : call.args)
+        if (a.value.symbol() && a.value.symbol()->name == "goal") return true;
     }
   }
   return false;

@@ -192,12 +192,13 @@ void Lowerer::add_action(ErrorHandler& h, const ast::Action& a) {
           h.error(issue.arg >= 0 ? h.where(c.args[issue.arg]) : h.where(c.name), issue.message);
           ok = false;
         }
-        if (ok && !frame_ok(h, c, call, p_.classes)) ok = false;
-        if (ok && bound.name == "hand_preshape") {
-          // Where a named grasp type is written: a robot without it is reported there.
-          for (std::size_t k = 0; k < c.args.size(); ++k) {
-            if (call.args[k].value.symbol())
-              preshape_sites_[def.id].push_back({call.args[k].value.symbol()->name, {&h, h.where(c.args[k])}});
+        if (ok && !frames_ok(h, c, bound, *sig, p_.classes)) ok = false;
+        if (ok) {
+          // Where a grasp type is written: a robot without it is reported there.
+          for (std::size_t k = 0; k < bound.args.size() && k < c.args.size(); ++k) {
+            const ParamSpec* spec = sig->param(bound.args[k].name);
+            if (spec && spec->kind == ParamKind::grasp_type && bound.args[k].value.symbol())
+              preshape_sites_[def.id].push_back({bound.args[k].value.symbol()->name, {&h, h.where(c.args[k])}});
           }
         }
         if (ok) def.steps[index].push_back(std::move(bound));

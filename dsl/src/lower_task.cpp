@@ -157,9 +157,9 @@ void Lowerer::check_preshapes(ErrorHandler& h, const ast::Invocation& inv, const
   auto require = [&](const std::string& shape, const std::string& why) {
     if (std::find(shapes.begin(), shapes.end(), shape) != shapes.end() || !reported.insert(shape).second) return;
     if (why == "uses") {
-      // A grasp type named in an action of the task's own file: the mistake is at the
-      // hand_preshape call. (An action of a library used on a robot without the grasp type is
-      // the task's mistake, reported at the task below.)
+      // A grasp type named in an action of the task's own file: the mistake is where it is
+      // named (hand_preshape's shape). (An action of a library used on a robot without the grasp
+      // type is the task's mistake, reported at the task below.)
       for (const auto& [name, site] : preshape_sites_[action.id]) {
         if (name != shape || site.handler != &h) continue;
         if (preshapes_reported_.insert({action.id, robot.name, shape}).second)
@@ -173,23 +173,29 @@ void Lowerer::check_preshapes(ErrorHandler& h, const ast::Invocation& inv, const
                                              action.id, why, shape, robot.name, fmt::join(shapes, ", "),
                                              did_you_mean(shape, shapes)));
   };
+  // The handled object's class grasp, for a grasp-type parameter left out; false once reported missing.
+  auto class_grasp = [&]() -> bool {
+    auto held = bound.roles.find(action.handled());
+    if (held == bound.roles.end()) return true;
+    const SceneObject* object = scene.find(held->second);
+    const Value* grasp = object_property(*object, p_.classes, "grasp");
+    if (!grasp) {
+      h.error(h.where(inv.action), fmt::format("{} grasps {} with its class's grasp, but class {} sets no 'grasp'",
+                                               action.id, object->name, object->cls));
+      return false;
+    }
+    require(grasp->symbol()->name, fmt::format("grasps {} with its", object->name));
+    return true;
+  };
   for (const auto& step : action.steps) {
     for (const PrimitiveCall& c : step) {
-      if (c.name != "hand_preshape") continue;
-      if (const Value* shape = c.arg("shape")) {
-        require(shape->symbol()->name, "uses");
-        continue;
+      const PrimitiveSignature* signature = primitives_.find(c.name);
+      if (!signature) continue;
+      for (const ParamSpec& param : signature->params) {
+        if (param.kind != ParamKind::grasp_type) continue;
+        if (const Value* shape = c.arg(param.name)) require(shape->symbol()->name, "uses");
+        else if (!class_grasp()) return;
       }
-      auto held = bound.roles.find(action.handled());
-      if (held == bound.roles.end()) continue;
-      const SceneObject* object = scene.find(held->second);
-      const Value* grasp = object_property(*object, p_.classes, "grasp");
-      if (!grasp) {
-        h.error(h.where(inv.action), fmt::format("{} grasps {} with its class's grasp, but class {} sets no 'grasp'",
-                                                 action.id, object->name, object->cls));
-        return;
-      }
-      require(grasp->symbol()->name, fmt::format("grasps {} with its", object->name).c_str());
     }
   }
 }

@@ -164,9 +164,9 @@ class Lowerer {
   /// Per scene, where each object's position is written: its geometry problems are reported there.
   std::map<std::string, std::map<std::string, Definition>> object_sites_;
   std::set<std::tuple<std::string, std::string, std::string>> reach_reported_;  ///< (scene, object, robot)
-  /// Per action, where each named grasp type of a hand_preshape call is written.
+  /// Per action, where each grasp type its primitive calls name is written (hand_preshape's shape).
   std::map<std::string, std::vector<std::pair<std::string, Definition>>> preshape_sites_;
-  /// (action, robot, grasp type) already reported at its hand_preshape call.
+  /// (action, robot, grasp type) already reported where the action names it.
   std::set<std::tuple<std::string, std::string, std::string>> preshapes_reported_;
   std::map<std::string, std::set<std::string>> broken_objects_;  // by scene
 };

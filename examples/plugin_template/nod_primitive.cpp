@@ -7,11 +7,25 @@
 
 namespace {
 
+/// The parameters, with their defaults: the one place those are written.
+lam::PrimitiveSignature signature() {
+  using lam::Dimension;
+  lam::PrimitiveSignature s{"nod", "move the end effector down by `depth` and back up", {}};
+  lam::ParamSpec depth = lam::make_param("depth", lam::ParamKind::quantity, Dimension::length, "how far down");
+  depth.default_value = lam::Value{lam::Quantity{0.02, Dimension::length}};
+  lam::ParamSpec duration = lam::make_param("duration", lam::ParamKind::quantity, Dimension::time, "down and up");
+  duration.default_value = lam::Value{lam::Quantity{1.0, Dimension::time}};
+  s.params = {depth, duration};
+  return s;
+}
+
 class Nod : public lam::Primitive {
  public:
   void start(const lam::PrimitiveCall& call, lam::PrimitiveContext& context) override {
-    depth_ = call.arg("depth") ? call.arg("depth")->quantity()->value : 0.02;
-    duration_ = call.arg("duration") ? call.arg("duration")->quantity()->value : 1.0;
+    static const lam::PrimitiveSignature kSignature = signature();
+    const lam::PrimitiveCall args = lam::with_defaults(call, kSignature);  // what the call leaves out
+    depth_ = args.number("depth");
+    duration_ = args.number("duration");
     start_ = context.arm().pose();
     t_ = 0.0;
   }
@@ -28,19 +42,8 @@ class Nod : public lam::Primitive {
 
  private:
   lam::motion::Pose start_;
-  double depth_ = 0.02, duration_ = 1.0, t_ = 0.0;
+  double depth_ = 0.0, duration_ = 1.0, t_ = 0.0;
 };
-
-lam::PrimitiveSignature signature() {
-  using lam::Dimension;
-  lam::PrimitiveSignature s{"nod", "move the end effector down by `depth` and back up", {}};
-  lam::ParamSpec depth = lam::make_param("depth", lam::ParamKind::quantity, Dimension::length, "how far down");
-  depth.default_value = lam::Value{lam::Quantity{0.02, Dimension::length}};
-  lam::ParamSpec duration = lam::make_param("duration", lam::ParamKind::quantity, Dimension::time, "down and up");
-  duration.default_value = lam::Value{lam::Quantity{1.0, Dimension::time}};
-  s.params = {depth, duration};
-  return s;
-}
 
 }  // namespace
 

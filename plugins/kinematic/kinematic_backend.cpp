@@ -129,7 +129,7 @@ void KinematicBackend::load(const WorldSpec& spec) {
   falling_.clear();
   time_ = 0.0;
   rng_.seed(spec.seed);
-  force_control_ = motion::ForceController(spec.robot->number("force_kp", 0.5), spec.robot->number("force_ki", 4.0), kForceIntegralLimit);
+  force_control_ = motion::ForceController(spec.robot->number("force_kp"), spec.robot->number("force_ki"), kForceIntegralLimit);
   const Scene& scene = *spec.scene;
   if (auto it = scene.properties.find("noise"); it != scene.properties.end()) position_noise_ = it->second.quantity()->value;
   if (auto it = scene.properties.find("yaw_noise"); it != scene.properties.end()) yaw_noise_ = it->second.quantity()->value;

@@ -15,6 +15,14 @@ namespace lam::primitives {
 
 namespace {
 
+/// The call as a standard primitive reads it: each parameter it leaves out at its signature's
+/// default (PrimitiveCatalog::standard(), the one place the defaults are written).
+PrimitiveCall completed(const PrimitiveCall& call) {
+  static const PrimitiveCatalog kStandard = PrimitiveCatalog::standard();
+  const PrimitiveSignature* signature = kStandard.find(call.name);
+  return signature ? with_defaults(call, *signature) : call;
+}
+
 Eigen::Vector3d vector3(const PrimitiveCall& c, std::string_view name) {
   const Value* v = c.arg(name);
   if (!v || !v->vector()) return Eigen::Vector3d::Zero();
@@ -39,7 +47,10 @@ double axes_heading(const std::optional<PerceivedObject>& o) { return o ? own_he
 /// the hand, or on what it holds, passes the limit.
 class ForceGuard {
  public:
-  void start(const PrimitiveCall& call) { limit_ = call.number("max_force", 0.0); }
+  void start(const PrimitiveCall& call) {
+    const Value* limit = call.arg("max_force");  // no default: an unguarded motion
+    limit_ = limit && limit->quantity() ? limit->quantity()->value : 0.0;
+  }
   bool tripped(const ArmDriver& arm) const { return limit_ > 0.0 && arm.external_force().norm() > limit_; }
 
  private:
@@ -80,7 +91,8 @@ class DmpMotion {
 
 class ArmMove : public Primitive {
  public:
-  void start(const PrimitiveCall& call, PrimitiveContext& ctx) override {
+  void start(const PrimitiveCall& given, PrimitiveContext& ctx) override {
+    const PrimitiveCall call = completed(given);
     error_.clear();
     unreachable_ = false;
     main_to_.reset();
@@ -89,7 +101,7 @@ class ArmMove : public Primitive {
     const Eigen::Vector3d base = robot ? robot->base() : Eigen::Vector3d::Zero();
     GoalRequest r;
     r.target_name = target;
-    r.initial = call.symbol("pose", "current") == "initial";
+    r.initial = call.symbol("pose") == "initial";
     r.hand = ctx.arm().pose();
     r.in_hand = ctx.held();
     r.base = base;
@@ -102,7 +114,7 @@ class ArmMove : public Primitive {
     if (target == "free") {
       // arm_move(free) goes back to where the hand starts, above the middle of the workspace.
       r.target = GoalRequest::Target::free;
-      r.place = base + (robot ? robot->start() : RobotDecl::kDefaultStart);
+      r.place = base + (robot ? *robot : RobotDecl{}).start();
     } else if (target == "goal") {
       const auto g = ctx.goal();
       if (!g) {
@@ -127,10 +139,10 @@ class ArmMove : public Primitive {
       r.declared = ctx.declared_frame(*role);
       r.target_in_hand = r.in_hand && r.in_hand->role == *role;
     }
-    r.from = call.symbol("from", "center");
+    r.from = call.symbol("from");
     if (const std::string held = call.symbol("held"); !held.empty()) r.held_point = held;
     r.offset = vector3(call, "offset");
-    r.own_axes = call.symbol("axes", "world") == "own";
+    r.own_axes = call.symbol("axes") == "own";
     r.along = vector3(call, "along");
     r.over = seen("over");
     r.away_from = seen("away_from");
@@ -139,18 +151,18 @@ class ArmMove : public Primitive {
     r.facing = seen("facing");
     r.bearing = seen("bearing");
     if (const Value* heading = call.arg("heading"); heading && heading->quantity()) r.heading = heading->quantity()->value;
-    if (const double extra = call.number("yaw", 0.0); extra != 0.0) r.yaw = extra;
+    if (const double extra = call.number("yaw"); extra != 0.0) r.yaw = extra;
     if (robot) r.grasp_height = robot->preshape_height(ctx.preshape_in_use());
     r.fingers_deeper = ctx.preshape_deeper();
     r.fingers_lead = ctx.fingers_lead();
-    r.aim_tcp = call.symbol("aim", "hand") == "tcp";
+    r.aim_tcp = call.symbol("aim") == "tcp";
     const ResolvedGoal resolved = resolve_goal(r);
     if (!resolved.error.empty()) {
       error_ = resolved.error;
       return;
     }
     const motion::Pose goal = resolved.pose;
-    const double reach = robot ? robot->reach() : RobotDecl::kDefaultReach;
+    const double reach = (robot ? *robot : RobotDecl{}).reach();
     if (const double from_base = (goal.position - base).head<2>().norm(); from_base > reach) {
       // Where the target is cannot change by trying again: the action fails at once.
       const std::string what = r.target == GoalRequest::Target::object
@@ -163,11 +175,12 @@ class ArmMove : public Primitive {
       return;
     }
     const double distance = (goal.position - ctx.arm().pose().position).norm();
-    double duration = call.number("duration", 0.0);
+    double duration = call.number("duration");
     if (duration <= 0.0) duration = std::max(0.8, distance / 0.15);  // about 15 cm/s
-    motion_.start(ctx.arm().pose(), goal, duration, call.symbol("dmp", "straight") == "half_sine", ctx.arm());
+    motion_.start(ctx.arm().pose(), goal, duration, call.symbol("dmp") == "half_sine", ctx.arm());
     guard_.start(call);
-    enter_ = call.number("enter", 0.0);
+    const Value* enter = call.arg("enter");  // no default: a move that need not go in
+    enter_ = enter && enter->quantity() ? enter->quantity()->value : 0.0;
     target_ = target;
     target_role_ = role_from_name(target);
   }
@@ -235,7 +248,8 @@ class ArmMove : public Primitive {
 
 class ArmMovePeriodic : public Primitive {
  public:
-  void start(const PrimitiveCall& call, PrimitiveContext& ctx) override {
+  void start(const PrimitiveCall& given, PrimitiveContext& ctx) override {
+    const PrimitiveCall call = completed(given);
     Eigen::Vector3d a = vector3(call, "a"), b = vector3(call, "b");
     if (const std::string along = call.symbol("along"); !along.empty()) {
       // In the object's axes: a saw stroke along the blade, whichever way the knife lies.
@@ -243,9 +257,9 @@ class ArmMovePeriodic : public Primitive {
       a = turn * a;
       b = turn * b;
     }
-    motion_ = {ctx.arm().pose().position, a, b, call.number("omega", 1.0)};
+    motion_ = {ctx.arm().pose().position, a, b, call.number("omega")};
     pose_ = ctx.arm().pose();
-    duration_ = call.number("duration", motion_.period());
+    duration_ = call.number("duration");
     t_ = 0.0;
     guard_.start(call);
   }
@@ -271,14 +285,15 @@ class ArmMovePeriodic : public Primitive {
 
 class ArmRotate : public Primitive {
  public:
-  void start(const PrimitiveCall& call, PrimitiveContext& ctx) override {
+  void start(const PrimitiveCall& given, PrimitiveContext& ctx) override {
+    const PrimitiveCall call = completed(given);
     Eigen::Vector3d axis = vector3(call, "axis").normalized();
     if (const std::string along = call.symbol("along"); !along.empty()) {
       // In the object's axes: x along it (a spoon's from its handle to its head), z up.
       axis = Eigen::AngleAxisd(axes_heading(now(ctx, along)), Eigen::Vector3d::UnitZ()) * axis;
     }
-    const double angle = call.number("angle", 0.0);
-    double duration = call.number("duration", 0.0);
+    const double angle = call.number("angle");
+    double duration = call.number("duration");
     if (duration <= 0.0) duration = std::max(0.8, std::abs(angle) / (M_PI / 3));  // 60°/s
     // The whole angle, the way it says: a lid is turned 200° anticlockwise, not 160° back.
     motion_.start_turn(ctx.arm().pose(), Eigen::AngleAxisd(angle, axis), duration, ctx.arm());
@@ -301,9 +316,10 @@ class ArmRotate : public Primitive {
 
 class ArmExert : public Primitive {
  public:
-  void start(const PrimitiveCall& call, PrimitiveContext& ctx) override {
+  void start(const PrimitiveCall& given, PrimitiveContext& ctx) override {
+    const PrimitiveCall call = completed(given);
     force_ = vector3(call, "force");
-    duration_ = call.number("duration", 0.0);
+    duration_ = call.number("duration");
     t_ = 0.0;
     ctx.arm().command_force(force_);
   }
@@ -447,7 +463,7 @@ class HandMove : public Primitive {
  public:
   explicit HandMove(bool close) : close_(close) {}
   void start(const PrimitiveCall& call, PrimitiveContext& ctx) override {
-    const double speed = call.number("speed", 0.5) * (close_ ? 1.0 : -1.0);
+    const double speed = completed(call).number("speed") * (close_ ? 1.0 : -1.0);
     joints_ = ctx.hand().joints();
     const std::vector<double> closing =
         ctx.robot() ? ctx.robot()->closing(ctx.preshape_in_use(), joints_.size()) : std::vector<double>(joints_.size(), 1.0);

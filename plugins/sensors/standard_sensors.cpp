@@ -21,7 +21,7 @@ class Grasped : public Sensor {
  public:
   static constexpr double kRelease = 0.1;
   void configure(const RobotDecl& robot) override {
-    threshold_ = robot.number("grasp_threshold", 0.5);
+    threshold_ = robot.number("grasp_threshold");
     // Which way each joint closes: the way most of the robot's grasp types close it.
     closing_.clear();
     for (const std::string& shape : robot.preshapes()) {
@@ -82,7 +82,7 @@ class Grasped : public Sensor {
 class ContactZ : public Sensor {
  public:
   static constexpr double kRelease = 0.3;
-  void configure(const RobotDecl& robot) override { threshold_ = robot.number("contact_threshold", 3.0); }
+  void configure(const RobotDecl& robot) override { threshold_ = robot.number("contact_threshold"); }
   bool read(const ArmDriver& arm, const HandDriver&) const override {
     on_ = std::abs(arm.external_force().z()) > (on_ ? kRelease * threshold_ : threshold_);
     return on_;

@@ -42,6 +42,21 @@ TEST(PrimitiveCall, NumbersAndSymbolsAreReadWithTheirFallbacks) {
   EXPECT_DOUBLE_EQ(call.number("target", -1.0), -1.0);  // no number
 }
 
+TEST(PrimitiveCall, APrimitiveReadsTheSignaturesDefaultsForWhatTheCallLeavesOut) {
+  const auto catalog = PrimitiveCatalog::standard();
+  const PrimitiveCall written{"arm_move", {{"target", sym("main")}, {"duration", Value{Quantity{2.0}}}}};
+  const PrimitiveCall read = with_defaults(written, *catalog.find("arm_move"));
+  EXPECT_EQ(read.symbol("from"), "center");
+  EXPECT_EQ(read.symbol("dmp"), "straight");
+  EXPECT_DOUBLE_EQ(read.number("duration"), 2.0);  // given: kept
+  EXPECT_DOUBLE_EQ(read.number("yaw"), 0.0);
+  EXPECT_EQ(read.arg("max_force"), nullptr);  // no default: still absent
+  EXPECT_THROW((void)read.number("max_force"), std::logic_error);
+  EXPECT_EQ(written.args.size(), 2u);  // the call as written is what records keep
+  const PrimitiveCall grasp = with_defaults({"hand_grasp", {}}, *catalog.find("hand_grasp"));
+  EXPECT_DOUBLE_EQ(grasp.number("speed"), 0.5);
+}
+
 TEST(BindCall, ALengthWhereALengthIsExpected) {
   const auto catalog = PrimitiveCatalog::standard();
   PrimitiveCall out;

@@ -21,6 +21,9 @@ enum class ParamKind {
   role,      ///< a role of the action, or one of `choices` (e.g. free, goal)
   text,
   call,      ///< a call such as `sphere(radius = 4 cm)`; `choices` lists the accepted names
+  frame,     ///< a frame of an object: one every shape has (center, top, …) or one a class declares
+  grasp_type,  ///< one of the robot's grasp types (power, precision, …); left out, the grasp of the
+               ///< handled object's class
 };
 
 struct ParamSpec {
@@ -60,7 +63,9 @@ class PrimitiveCatalog {
   std::map<std::string, PrimitiveSignature, std::less<>> signatures_;
 };
 
-/// A primitive call with its arguments bound to parameter names; defaults are not filled in.
+/// A primitive call with its arguments bound to parameter names, as written: defaults are not
+/// filled in, so that records of a run (ADTs, compiled and learned actions) keep the call as the
+/// action gives it. A primitive reads it through with_defaults.
 struct PrimitiveCall {
   std::string name;
   std::vector<Argument> args;  ///< each named
@@ -68,9 +73,16 @@ struct PrimitiveCall {
   const Value* arg(std::string_view arg_name) const;
   /// A number argument's value in SI units; `fallback` when it is not given (or is no number).
   double number(std::string_view arg_name, double fallback) const;
+  /// A number argument's value in SI units; std::logic_error when the call has none (a primitive
+  /// reading a parameter its signature gives no default, from a call not completed by with_defaults).
+  double number(std::string_view arg_name) const;
   /// A symbol argument's name (a role, a preshape, …); `fallback` when it is not given.
   std::string symbol(std::string_view arg_name, std::string fallback = {}) const;
 };
+
+/// `call` with the signature's default for each parameter it leaves out: how a primitive reads its
+/// call, so that each default is written once, in the signature.
+PrimitiveCall with_defaults(PrimitiveCall call, const PrimitiveSignature& signature);
 
 /// Why `value` does not fit `spec` (a sentence), or "" when it does. `roles` are the names a
 /// role parameter accepts besides its own choices.

@@ -18,7 +18,8 @@
 
 namespace lam {
 
-/// The properties a robot declaration may set (`preshape` may be given more than once).
+/// The properties a robot declaration may set (`preshape` may be given more than once), with the
+/// value of each that has one when a declaration leaves it out: the one place those are written.
 std::span<const ParamSpec> robot_property_specs();
 
 struct RobotDecl {
@@ -27,10 +28,14 @@ struct RobotDecl {
   std::string source_dir;  ///< the folder of the file that declares it; model paths are relative to it
 
   const Value* property(std::string_view name) const;
-  /// A numeric property in SI units, or `fallback` when it is not set.
-  double number(std::string_view name, double fallback) const;
-  /// A three-element vector property in SI units (`base = (0, 0, 0)`), or `fallback`.
-  Eigen::Vector3d vector3(std::string_view name, const Eigen::Vector3d& fallback) const;
+  /// A numeric property in SI units, or its default (robot_property_specs) when it is not set;
+  /// std::logic_error for a property that has no default.
+  double number(std::string_view name) const;
+  /// A three-element vector property in SI units (`base = (0, 0, 0)`), or its default.
+  Eigen::Vector3d vector3(std::string_view name) const;
+  /// How many recoveries the robot allows before an action fails (`retries = …`); unset: the
+  /// engine's own number.
+  std::optional<int> retries() const;
   /// The names of the declared preshapes (`preshape = power(…)`).
   std::vector<std::string> preshapes() const;
   /// The joint angles of a preshape (radians); empty when the robot has none of that name.
@@ -48,19 +53,17 @@ struct RobotDecl {
   /// (`height = …`): for flat objects, so that the fingertips clear what the object lies on.
   std::optional<double> preshape_height(std::string_view name) const;
   /// The arm's base in the world (`base = (…)`; the origin when not set): the one place it is read.
-  Eigen::Vector3d base() const { return vector3("base", Eigen::Vector3d::Zero()); }
+  Eigen::Vector3d base() const { return vector3("base"); }
   /// The robot as a scene places it: `robot NAME at (x, y[, z])` sets the base; `at` empty: as declared.
   RobotDecl placed_at(const std::vector<double>& at) const;
   /// Where the tool centre point starts and rests, from the base (`start = (…)`).
-  Eigen::Vector3d start() const { return vector3("start", kDefaultStart); }
+  Eigen::Vector3d start() const { return vector3("start"); }
   /// The distance thresholds D_ij of thesis Table 2.3 (`d11 = …`), the defaults where unset.
   RuleThresholds thresholds() const;
   /// How far from the base, horizontally, the hand can go (`reach = …`).
-  double reach() const { return number("reach", kDefaultReach); }
+  double reach() const { return number("reach"); }
   /// `mount = floating`: no arm carries the hand (a virtual-reality demonstration's hand).
   bool floating() const;
-  static inline const Eigen::Vector3d kDefaultStart{0.40, 0.0, 0.45};
-  static constexpr double kDefaultReach = 0.85;
   /// The number of fingers the hand declares (`hand = NAME(…, fingers = 3)`); 0 when it does not.
   int fingers() const;
   /// Whether the hand declares tactile pads (`tactile = pads`) or none (`tactile = none`); unset
