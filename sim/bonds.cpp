@@ -39,12 +39,12 @@ void World::join_parts() {
       const Eigen::Isometry3d pose = body_pose(part.body);
       const Eigen::Vector3d toward = pose.linear().transpose() * (body_pose(whole.body).translation() - pose.translation());
       Eigen::Index axis = 0;
-      toward.cwiseAbs().cwiseQuotient(part.half).maxCoeff(&axis);
+      toward.cwiseAbs().cwiseQuotient(part.half()).maxCoeff(&axis);
       b.face = Eigen::Vector3d::Zero();
-      b.face[axis] = std::copysign(part.half[axis], toward[axis]);
+      b.face[axis] = std::copysign(part.half()[axis], toward[axis]);
       // Absent, the torque that breaks it is the break force at the part's centre, levered about
       // the face: it snaps as readily bent as pulled.
-      b.break_torque = part.model.break_torque.value_or(b.break_force * part.half[axis]);
+      b.break_torque = part.model.break_torque.value_or(b.break_force * part.half()[axis]);
       bonds.push_back(b);
     }
     if (joined == 0)

@@ -45,7 +45,7 @@ void World::cut() {
     const double a = kStep / (kSawFilter + kStep);
     o.saw_force += a * (fp.first - o.saw_force);
     o.saw_velocity += a * (v - o.saw_velocity);
-    const double thickness = 2 * o.half.z();
+    const double thickness = 2 * o.half().z();
     o.cut_depth += o.saw_force * o.saw_velocity.norm() * kStep / (*o.model.cut_resistance * thickness);
     if (o.cut_depth >= thickness) split(index);
   }
@@ -53,9 +53,9 @@ void World::cut() {
 
 void World::split(int index) {
   Object& o = objects[index];
-  if (o.capsule_radius <= 0.0) return;  // only elongated fruit splits in this simulation
+  if (o.shape().kind != ObjectShape::Kind::capsule) return;  // only elongated fruit splits in this simulation
   const Eigen::Isometry3d pose = body_pose(o.body);
-  const double r = o.capsule_radius, half = o.capsule_length / 2 + r;
+  const double r = o.shape().radius, half = o.shape().length / 2 + r;
   // Where the blade's middle is along the axis: the pieces go to either side of the whole blade.
   const double s = std::clamp((pose.inverse() * vec(dBodyGetPosition(objects[attached].body))).x(), -half + 0.01, half - 0.01);
   dVector3 v, w;
@@ -68,7 +68,7 @@ void World::split(int index) {
   const Eigen::Vector3d axis = pose.linear() * Eigen::Vector3d::UnitX();
   const Eigen::Matrix3d blade = body_pose(objects[attached].body).linear();
   double blade_half = 0.0;
-  for (int k = 0; k < 3; ++k) blade_half += std::abs(axis.dot(blade.col(k))) * objects[attached].half[k];
+  for (int k = 0; k < 3; ++k) blade_half += std::abs(axis.dot(blade.col(k))) * objects[attached].half()[k];
   const double kerf = blade_half + 0.003;
   Piece a{-half, s}, b{s, half};
   if (a.to - a.from < b.to - b.from) std::swap(a, b);  // a: the larger, keeps the name
@@ -91,7 +91,7 @@ void World::split(int index) {
                            {"length", Value{Quantity{std::max(0.0, extent - 2 * r - 0.002), Dimension::length}}}}};
     piece.overrides["shape"] = Value{CallBox(std::move(shape))};
     piece.overrides["mass"] = Value{Quantity{mass * extent / length, Dimension::mass}};
-    const int k = add_object(piece, *classes, Eigen::Vector3d::Zero(), false);
+    const int k = add_object(piece, object_model(piece, *classes), Eigen::Vector3d::Zero(), false);
     objects[k].root = root;
     objects[k].just_cut = true;
     Eigen::Isometry3d t = pose;

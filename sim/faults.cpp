@@ -25,7 +25,7 @@ void OdeBackend::apply_fault(const Call& op) {
       const double a = M_PI / 4 * k, r = 0.12 + 0.06 * (k / 8);
       const Eigen::Vector3d at = from + r * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
       if (w.free_on_table(o, at, index)) {
-        pose.translation() = Eigen::Vector3d(at.x(), at.y(), w.rest_height(o, at) + o.half.z() + 5e-4);
+        pose.translation() = Eigen::Vector3d(at.x(), at.y(), w.rest_height(o, at) + o.half().z() + 5e-4);
         break;
       }
     }
@@ -60,7 +60,7 @@ void OdeBackend::apply_fault(const Call& op) {
     const Eigen::Vector3d at = pose.translation();
     pose.translation().z() = 10.0;
     set_body_pose(o.body, pose);
-    pose.translation().z() = w.rest_height(o, at) + o.half.z() + 5e-4;
+    pose.translation().z() = w.rest_height(o, at) + o.half().z() + 5e-4;
   }
   set_body_pose(o.body, pose);
 }

@@ -10,18 +10,15 @@
 
 namespace lam::sim {
 
-int World::add_object(const SceneObject& o, const ClassLibrary& classes, const Eigen::Vector3d& at, bool rest) {
+int World::add_object(const SceneObject& o, ObjectModel model, const Eigen::Vector3d& at, bool rest) {
   Object ob;
   ob.name = o.name;
   ob.cls = o.cls;
-  ob.model = object_model(o, classes);
+  ob.model = std::move(model);
   ob.spec = o;
   ob.root = o.name;
   const ObjectShape& shape = ob.model.shape;
   const double mass = ob.model.mass;
-  ob.half = shape.half_extents();
-  ob.elongated = shape.elongated();
-  ob.handle = shape.handle_centre();
   const bool is_table = o.name == "table";
   const int index = static_cast<int>(objects.size());
   GeomInfo& info = infos.emplace_back();
@@ -44,7 +41,7 @@ int World::add_object(const SceneObject& o, const ClassLibrary& classes, const E
       add(dCreateBox(space, shape.size.x(), shape.size.y(), shape.size.z()));
       dMassSetBoxTotal(&dm, mass, shape.size.x(), shape.size.y(), shape.size.z());
       // The handle does not bear on what the box stands on (fewer contacts); the mass stays the box's.
-      if (shape.handle) add(dCreateBox(space, shape.handle->x(), shape.handle->y(), shape.handle->z()), *ob.handle);
+      if (shape.handle) add(dCreateBox(space, shape.handle->x(), shape.handle->y(), shape.handle->z()), *shape.handle_centre());
       break;
     case ObjectShape::Kind::sphere:
       add(dCreateSphere(space, shape.radius));
@@ -56,8 +53,6 @@ int World::add_object(const SceneObject& o, const ClassLibrary& classes, const E
       break;
     case ObjectShape::Kind::capsule:
       // Lying along x (docs/dsl.md); ODE's capsule runs along z.
-      ob.capsule_radius = shape.radius;
-      ob.capsule_length = shape.length;
       add(dCreateCapsule(space, shape.radius, shape.length), Eigen::Vector3d::Zero(),
           Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix());
       dMassSetCapsuleTotal(&dm, mass, 1, shape.radius, shape.length);
@@ -66,9 +61,6 @@ int World::add_object(const SceneObject& o, const ClassLibrary& classes, const E
       // A bottom and a ring of sixteen wall boxes standing on it (so that only the bottom meets
       // what the vessel stands on: fewer contacts).
       const double r = shape.radius, h = shape.height, w = shape.wall;
-      ob.vessel = true;
-      ob.inner_radius = shape.inner_radius();
-      ob.wall = w;
       add(dCreateCylinder(space, r, w), Eigen::Vector3d(0, 0, -h / 2 + w / 2));
       constexpr int kWalls = 16;
       const double chord = 2 * r * std::tan(M_PI / kWalls) + 1e-4;
@@ -82,7 +74,7 @@ int World::add_object(const SceneObject& o, const ClassLibrary& classes, const E
     }
   }
   Eigen::Vector3d position = at;
-  if (rest) position.z() = rest_height(ob, at) + ob.half.z() + 5e-4;
+  if (rest) position.z() = rest_height(ob, at) + ob.half().z() + 5e-4;
   const double yaw = o.yaw.value_or(0.0);
   const Eigen::Matrix3d r = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   if (!is_table) {
@@ -113,23 +105,24 @@ int World::add_object(const SceneObject& o, const ClassLibrary& classes, const E
 }
 
 bool World::inside(const Object& vessel, const Eigen::Vector3d& point, double margin) const {
-  if (!vessel.vessel || !vessel.body) return false;
+  if (!vessel.is_vessel() || !vessel.body) return false;
   const Eigen::Vector3d local = body_pose(vessel.body).inverse() * point;
-  return local.head<2>().norm() < vessel.inner_radius + margin && local.z() > -vessel.half.z() &&
-         local.z() < vessel.half.z() + margin;
+  const double half_height = vessel.half().z();
+  return local.head<2>().norm() < vessel.shape().inner_radius() + margin && local.z() > -half_height &&
+         local.z() < half_height + margin;
 }
 
 bool World::in_vessel(int vessel, int object) const {
   const Object& v = objects[vessel];
   const Object& o = objects[object];
-  if (!o.body || !v.vessel) return false;
+  if (!o.body || !v.is_vessel()) return false;
   const bool was = in_vessel_.count({vessel, object}) > 0;
   // Its centre in the vessel, or, for a long object without a handle that the hand holds, its
   // lower end: a knife dipped into a bowl to stir is in it with its middle still above the rim.
   // What has a handle has its working end where its centre is (a spoon's head); what lies loose
   // (pieces sliding off a board) goes in by its centre.
   const double margin = was ? kLeaveVessel : 0.0;
-  const bool dipped = object == attached && o.elongated && !o.handle && inside(v, lowest_point(o), margin);
+  const bool dipped = object == attached && o.shape().elongated() && !o.shape().handle && inside(v, lowest_point(o), margin);
   const bool now = inside(v, vec(dBodyGetPosition(o.body)), margin) || dipped;
   if (now != was) now ? (void)in_vessel_.insert({vessel, object}) : (void)in_vessel_.erase({vessel, object});
   return now;
@@ -184,7 +177,7 @@ double World::distance(int i, int j) const {
   // and walls lie between it and anything outside, however thin they are (an apple in a bucket
   // does not touch the table the bucket stands on, though it is 5 mm above it).
   for (std::size_t v = 0; v < objects.size(); ++v) {
-    if (static_cast<int>(v) == i || static_cast<int>(v) == j || objects[v].removed || !objects[v].vessel) continue;
+    if (static_cast<int>(v) == i || static_cast<int>(v) == j || objects[v].removed || !objects[v].is_vessel()) continue;
     if (in_vessel(static_cast<int>(v), i) != in_vessel(static_cast<int>(v), j)) return kBehindVessel;
   }
   const auto [la, ha] = aabb(a);
@@ -198,18 +191,19 @@ double World::distance(int i, int j) const {
 }
 
 double World::rest_height(const Object& ob, const Eigen::Vector3d& at) const {
+  const Eigen::Vector3d half = ob.half();
   double surface = -1e9;
   for (const Object& other : objects) {
     if (other.removed || &other == &ob) continue;
     const auto [lo, hi] = aabb(other);
-    if (at.x() + ob.half.x() <= lo.x() || at.x() - ob.half.x() >= hi.x() || at.y() + ob.half.y() <= lo.y() ||
-        at.y() - ob.half.y() >= hi.y())
+    if (at.x() + half.x() <= lo.x() || at.x() - half.x() >= hi.x() || at.y() + half.y() <= lo.y() ||
+        at.y() - half.y() >= hi.y())
       continue;
     double top = hi.z();
-    if (other.vessel) {
+    if (other.is_vessel()) {
       const Eigen::Vector3d c = (lo + hi) / 2;
-      if (std::hypot(at.x() - c.x(), at.y() - c.y()) + std::hypot(ob.half.x(), ob.half.y()) <= other.inner_radius)
-        top = lo.z() + other.wall;
+      if (std::hypot(at.x() - c.x(), at.y() - c.y()) + std::hypot(half.x(), half.y()) <= other.shape().inner_radius())
+        top = lo.z() + other.shape().wall;
     }
     surface = std::max(surface, top);
   }
@@ -217,12 +211,13 @@ double World::rest_height(const Object& ob, const Eigen::Vector3d& at) const {
 }
 
 bool World::free_on_table(const Object& ob, const Eigen::Vector3d& at, int self) const {
+  const Eigen::Vector3d half = ob.half();
   for (std::size_t i = 0; i < objects.size(); ++i) {
     const Object& other = objects[i];
     if (other.removed || static_cast<int>(i) == self) continue;
     const auto [lo, hi] = aabb(other);
-    const bool over = at.x() + ob.half.x() > lo.x() - 0.02 && at.x() - ob.half.x() < hi.x() + 0.02 &&
-                      at.y() + ob.half.y() > lo.y() - 0.02 && at.y() - ob.half.y() < hi.y() + 0.02;
+    const bool over = at.x() + half.x() > lo.x() - 0.02 && at.x() - half.x() < hi.x() + 0.02 &&
+                      at.y() + half.y() > lo.y() - 0.02 && at.y() - half.y() < hi.y() + 0.02;
     if (other.body == nullptr) {  // the table: it must be under the object
       if (at.x() < lo.x() || at.x() > hi.x() || at.y() < lo.y() || at.y() > hi.y()) return false;
     } else if (over) {

@@ -52,8 +52,9 @@ void OdeBackend::load(const WorldSpec& spec) {
   for (const SceneObject* o : order) {
     const bool rest = o->at.size() == 2;
     const Eigen::Vector3d p(o->at.size() > 0 ? o->at[0] : 0.0, o->at.size() > 1 ? o->at[1] : 0.0, o->at.size() > 2 ? o->at[2] : 0.0);
-    if (object_model(*o, *spec.classes).liquid()) w.add_liquid(*o, *spec.classes, p);
-    else w.add_object(*o, *spec.classes, p, rest);
+    ObjectModel model = object_model(*o, *spec.classes);
+    if (model.liquid()) w.add_liquid(*o, std::move(model), p);
+    else w.add_object(*o, std::move(model), p, rest);
   }
   w.join_parts();
   w.screw_lids_on();

@@ -36,14 +36,14 @@ double turn_rate(dBodyID lid, dBodyID vessel) {
 bool World::catches_thread(const Thread& t, int vessel) const {
   const Object& lid = objects[t.lid];
   const Object& v = objects[vessel];
-  if (!v.vessel || v.removed || !v.body || !lid.body) return false;
+  if (!v.is_vessel() || v.removed || !v.body || !lid.body) return false;
   const Eigen::Isometry3d vp = body_pose(v.body), lp = body_pose(lid.body);
   const Eigen::Vector3d axis = vp.linear().col(2);
   if (std::acos(std::clamp(axis.dot(lp.linear().col(2)), -1.0, 1.0)) > kCatchTilt) return false;
   const Eigen::Vector3d d = lp.translation() - vp.translation();
   if ((d - d.dot(axis) * axis).norm() > kCatchOffset) return false;
   // The lid's bottom on the rim.
-  const double gap = d.dot(axis) - lid.half.z() - v.half.z();
+  const double gap = d.dot(axis) - lid.half().z() - v.half().z();
   return std::abs(gap) < kCatchGap;
 }
 

@@ -31,12 +31,13 @@ class OdeVision final : public Perception {
       p.extent = (hi - lo) / 2;
       if ((o.body || !o.particles.empty()) && w_.position_noise > 0)
         p.position += w_.position_noise * Eigen::Vector3d(noise(w_.rng), noise(w_.rng), noise(w_.rng));
-      if (o.handle && o.body) p.handle = body_pose(o.body) * *o.handle;
-      if (o.vessel && o.body && body_pose(o.body).linear()(2, 2) > 0.9) {  // standing, open side up
-        p.floor = lo.z() + o.wall;
-        p.opening = o.inner_radius;
+      const ObjectShape& shape = o.shape();
+      if (const auto handle = shape.handle_centre(); handle && o.body) p.handle = body_pose(o.body) * *handle;
+      if (o.is_vessel() && o.body && body_pose(o.body).linear()(2, 2) > 0.9) {  // standing, open side up
+        p.floor = lo.z() + shape.wall;
+        p.opening = shape.inner_radius();
       }
-      if (o.elongated && o.body) {
+      if (shape.elongated() && o.body) {
         // The yaw of the major axis (thesis 2.1.2.1).
         const Eigen::Vector3d major = body_pose(o.body).linear() * Eigen::Vector3d::UnitX();
         p.yaw = std::atan2(major.y(), major.x()) + (w_.yaw_noise > 0 ? w_.yaw_noise * noise(w_.rng) : 0.0);

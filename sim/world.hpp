@@ -79,10 +79,6 @@ struct World {
     dBodyID body = nullptr;  ///< nullptr: static (the table)
     std::vector<dGeomID> geoms;
     ObjectModel model;       ///< its class's properties and the scene's overrides (a cut piece: its own)
-    bool elongated = false;
-    bool vessel = false;
-    double inner_radius = 0.0, wall = 0.0;
-    Eigen::Vector3d half = Eigen::Vector3d::Zero();  ///< half extents of the shape's bounding box, body frame
     bool removed = false;
     SceneObject spec;             ///< as the scene declared it (a cut piece: with its own shape and mass)
     double cut_depth = 0.0;       ///< how far a blade has sunk into it, m
@@ -90,14 +86,17 @@ struct World {
     double saw_force = 0.0;       ///< the blade's normal force on it, low-pass filtered, N
     Eigen::Vector3d saw_velocity = Eigen::Vector3d::Zero();  ///< the blade's speed over it, filtered
     std::string root;             ///< the scene object it was cut from (itself if never cut)
-    double capsule_radius = 0.0, capsule_length = 0.0;  ///< for capsules, which can be cut in two
     // A liquid (a class with `particles = N`) is N small bodies: the liquid itself has none, its
     // particles are objects of their own that the world outside the simulation never sees.
-    std::optional<Eigen::Vector3d> handle;  ///< a handle's middle, body frame
     std::vector<int> particles;  ///< for a liquid: its particles
     int liquid = -1;             ///< for a particle: its liquid
     /// A body of its own that is not a liquid's particle: what grips, joints and threads hold.
     bool solid() const { return body && liquid < 0; }
+    // Its geometry, read from its model's shape (the one place the rules live: object_shape.hpp).
+    const ObjectShape& shape() const { return model.shape; }
+    /// Half extents of the shape's body (a handle left out), body frame.
+    Eigen::Vector3d half() const { return model.shape.half_extents(); }
+    bool is_vessel() const { return model.shape.kind == ObjectShape::Kind::vessel; }
   };
   struct Group {  ///< links joined by fixed joints: one ODE body
     dBodyID body = nullptr;
@@ -186,7 +185,9 @@ struct World {
   std::vector<int> finger_roots;  ///< the first link of each finger
 
   // ---- objects.cpp
-  int add_object(const SceneObject& o, const ClassLibrary& classes, const Eigen::Vector3d& at, bool rest);
+  /// An object of the scene, its properties resolved (object_model): its body and geoms, at `at`,
+  /// set down on what is below it when `rest`.
+  int add_object(const SceneObject& o, ObjectModel model, const Eigen::Vector3d& at, bool rest);
   std::vector<std::pair<Eigen::Vector3d, Eigen::Matrix3d>> pending_offsets_;
   /// Whether a point lies inside a vessel's walls, below its rim; `margin` beyond both.
   bool inside(const Object& vessel, const Eigen::Vector3d& point, double margin = 0.0) const;
@@ -217,7 +218,7 @@ struct World {
   // ---- liquids.cpp
   /// A liquid: its class's `particles` bodies of its shape, the mass split among them, poured in at
   /// (x, y): layer on layer on what is there, inside a vessel whose opening is there.
-  void add_liquid(const SceneObject& o, const ClassLibrary& classes, const Eigen::Vector3d& at);
+  void add_liquid(const SceneObject& o, ObjectModel model, const Eigen::Vector3d& at);
   /// Where a liquid is, seen from an object: its middle particle's distance (half of it is nearer).
   double liquid_distance(const Object& liquid, int other) const;
   /// The box around a liquid's particles.
