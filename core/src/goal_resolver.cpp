@@ -113,8 +113,14 @@ ResolvedGoal resolve_goal(const GoalRequest& r) {
     // Over another object at the target's top: what the hand holds still goes there by the point
     // asked for (its bottom onto a `top`).
     if (r.over) point = {r.over->position.x(), r.over->position.y(), top + held_above};
-    Eigen::Vector3d offset = r.offset;
-    if (frame && r.own_axes) offset = frame->direction(offset);
+    if (r.axes == GoalRequest::Axes::hand && (r.away_from || r.toward)) {
+      out.error = fmt::format("arm_move({}): axes = hand and {} both say which way the offset goes: give one",
+                              r.target_name, r.toward ? "toward" : "away_from");
+      return out;
+    }
+    // In the hand's axes, the offset is added once the hand's turns are known (below).
+    Eigen::Vector3d offset = r.axes == GoalRequest::Axes::hand ? Eigen::Vector3d::Zero() : r.offset;
+    if (frame && r.axes == GoalRequest::Axes::own) offset = frame->direction(offset);
     // away_from / toward: the offset's x axis along the line between the two objects.
     for (const auto* other : {&r.away_from, &r.toward}) {
       if (!*other) continue;
@@ -167,6 +173,7 @@ ResolvedGoal resolve_goal(const GoalRequest& r) {
     goal.orientation = turned(goal.orientation, std::remainder(turn, 2 * M_PI));
   }
   if (r.yaw && *r.yaw != 0.0) goal.orientation = turned(goal.orientation, *r.yaw);
+  if (r.axes == GoalRequest::Axes::hand && !r.bring) goal.position += goal.orientation * r.offset;
   // A hand shaped to strike leads with its fingertip or knuckles: that point, not the empty grasp
   // centre, goes to the goal, the hand turned as it will be there.
   if (hand_rules && r.fingers_lead && !r.in_hand && r.target == Target::object)

@@ -141,9 +141,10 @@ PrimitiveCatalog PrimitiveCatalog::standard() {
                       "rest (where a held object put on it comes to rest: an open vessel's floor), "
                       "handle, head, or the frame its class declares; a handle on an object without "
                       "one is its centre"),
-             choice("axes", {"world", "own"}, "world",
-                    "the axes of the offset: the world's, or the target frame's own (x along the "
-                    "object's heading, z up)"),
+             choice("axes", {"world", "own", "hand"}, "world",
+                    "the axes of the offset: the world's, the target frame's own (x along the "
+                    "object's heading, z up), or the hand's as it will be at the goal (z its approach, "
+                    "from the palm out between the fingers: (0, 0, -14 cm) stops 14 cm short along it)"),
              [] {
                ParamSpec p = optional("held", K::symbol, D::none, std::nullopt,
                                       "which point of what the hand holds goes to the target: center or "
@@ -212,6 +213,11 @@ PrimitiveCatalog PrimitiveCatalog::standard() {
             role("along", {}, false,
                  "take the axis in this object's axes instead of the world's: x along it (from its "
                  "handle towards its head, or its major axis), z up"),
+            choice("axes", {"world", "hand", "base"}, "world",
+                   "the axes the axis is in: the world's; the hand's own (z its approach: a roll of "
+                   "what it holds); or the robot base's towards the hand (x along the horizontal line "
+                   "from the base to the hand, z up: a turn about x tips the hand to take an object "
+                   "from the side, across that line)"),
             optional("duration", K::quantity, D::time, qty(0, D::time),
                      "0: chosen from the angle and the speed limits"),
             optional("max_force", K::quantity, D::force, std::nullopt,

@@ -142,7 +142,8 @@ class ArmMove : public Primitive {
     r.from = call.symbol("from");
     if (const std::string held = call.symbol("held"); !held.empty()) r.held_point = held;
     r.offset = vector3(call, "offset");
-    r.own_axes = call.symbol("axes") == "own";
+    const std::string axes = call.symbol("axes");
+    r.axes = axes == "own" ? GoalRequest::Axes::own : axes == "hand" ? GoalRequest::Axes::hand : GoalRequest::Axes::world;
     r.along = vector3(call, "along");
     r.over = seen("over");
     r.away_from = seen("away_from");
@@ -288,9 +289,22 @@ class ArmRotate : public Primitive {
   void start(const PrimitiveCall& given, PrimitiveContext& ctx) override {
     const PrimitiveCall call = completed(given);
     Eigen::Vector3d axis = vector3(call, "axis").normalized();
+    const std::string axes = call.symbol("axes");
+    error_.clear();
     if (const std::string along = call.symbol("along"); !along.empty()) {
+      if (axes != "world") {
+        error_ = fmt::format("arm_rotate: along = {} and axes = {} both say whose axes the axis is in: give one", along, axes);
+        return;
+      }
       // In the object's axes: x along it (a spoon's from its handle to its head), z up.
       axis = Eigen::AngleAxisd(axes_heading(now(ctx, along)), Eigen::Vector3d::UnitZ()) * axis;
+    } else if (axes == "hand") {
+      axis = ctx.arm().pose().orientation * axis;
+    } else if (axes == "base") {
+      // x along the horizontal line from the robot's base to the hand, z up.
+      const RobotDecl* robot = ctx.robot();
+      const Eigen::Vector3d out = ctx.arm().pose().position - (robot ? robot->base() : Eigen::Vector3d::Zero());
+      axis = Eigen::AngleAxisd(std::atan2(out.y(), out.x()), Eigen::Vector3d::UnitZ()) * axis;
     }
     const double angle = call.number("angle");
     double duration = call.number("duration");
@@ -300,18 +314,25 @@ class ArmRotate : public Primitive {
     guard_.start(call);
   }
   PrimitiveStatus tick(PrimitiveContext& ctx, double dt) override {
+    if (!error_.empty()) return PrimitiveStatus::failed(error_);
     if (guard_.tripped(ctx.arm())) {
       motion_.hold(ctx.arm());
       return PrimitiveStatus::done();
     }
     return motion_.tick(ctx.arm(), dt);
   }
-  void stop(PrimitiveContext& ctx) override { motion_.hold(ctx.arm()); }
-  std::optional<motion::Pose> goal_pose() const override { return motion_.goal(); }
+  void stop(PrimitiveContext& ctx) override {
+    if (error_.empty()) motion_.hold(ctx.arm());
+  }
+  std::optional<motion::Pose> goal_pose() const override {
+    if (!error_.empty()) return std::nullopt;
+    return motion_.goal();
+  }
 
  private:
   DmpMotion motion_;
   ForceGuard guard_;
+  std::string error_;
 };
 
 class ArmExert : public Primitive {

@@ -46,14 +46,32 @@ TEST(GoalResolver, TheFramePlusTheOffsetInWorldOrOwnAxes) {
   r.from = "top";
   r.offset = {0.02, 0.0, 0.05};
   EXPECT_TRUE(r.offset.isApprox(resolve_goal(r).pose.position - Eigen::Vector3d(0.5, 0.1, 0.012), kEps));
-  r.own_axes = true;  // 2 cm along the knife is +y
+  r.axes = GoalRequest::Axes::own;  // 2 cm along the knife is +y
   EXPECT_TRUE(resolve_goal(r).pose.position.isApprox(Eigen::Vector3d(0.5, 0.12, 0.062), kEps));
   // The class's frame: 7 cm behind the middle, along the knife.
   r.declared = DeclaredFrame{"grip", {-0.07, 0.0, 0.0}};
   r.from = "grip";
-  r.own_axes = false;
+  r.axes = GoalRequest::Axes::world;
   r.offset = {0.0, 0.0, 0.08};
   EXPECT_TRUE(resolve_goal(r).pose.position.isApprox(Eigen::Vector3d(0.5, 0.03, 0.086), kEps));
+}
+
+TEST(GoalResolver, AnOffsetInTheHandsAxesGoesAlongItsApproachAsItWillBeAtTheGoal) {
+  // The hand tipped to approach level along +y (a grasp from the side), 14 cm back along it.
+  GoalRequest r = at_object(box_at("cup1", {0.5, 0.0, 0.045}, 0.045));
+  r.hand.orientation = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()) * hand_down().orientation;
+  ASSERT_TRUE((r.hand.orientation * Eigen::Vector3d::UnitZ()).isApprox(Eigen::Vector3d::UnitY(), 1e-12));
+  r.axes = GoalRequest::Axes::hand;
+  r.offset = {0.0, 0.0, -0.14};
+  EXPECT_TRUE(resolve_goal(r).pose.position.isApprox(Eigen::Vector3d(0.5, -0.14, 0.045), kEps)) << resolve_goal(r).pose.position.transpose();
+  // Turned by a heading first, the offset follows the turned hand.
+  r.heading = M_PI / 2;
+  const motion::Pose turned = resolve_goal(r).pose;
+  EXPECT_TRUE(turned.position.isApprox(Eigen::Vector3d(0.5, 0.0, 0.045) + turned.orientation * r.offset, kEps));
+  EXPECT_FALSE(turned.position.isApprox(Eigen::Vector3d(0.5, -0.14, 0.045), 1e-3)) << "the heading moved it";
+  // Along a line to another object too, it would be said twice which way the offset goes.
+  r.toward = box_at("bowl1", {0.6, 0.2, 0.035}, 0.035);
+  EXPECT_EQ(resolve_goal(r).error, "arm_move(main): axes = hand and toward both say which way the offset goes: give one");
 }
 
 TEST(GoalResolver, AHandShapedToStrikePutsItsLeadingPointWhereTheGraspCentreWouldGo) {

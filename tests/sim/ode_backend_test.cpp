@@ -109,6 +109,27 @@ TEST(OdeSensors, ContactZRisesWhenTheHandTouchesTheTable) {
   EXPECT_TRUE(contact_z->read(b.arm(), b.hand()));
 }
 
+// A hand tipped a quarter turn about the line from the base to it (arm_rotate(…, axes = base))
+// approaches level, across that line: the posture for taking an object from the side. The arm
+// holds it anywhere in the workspace, down to 8 cm over the table. (Tipped along the line
+// instead, pointing back at the base or away from it, the LWR's wrist stops it 15 to 40° short.)
+TEST(OdeArm, HoldsAHandTippedLevelAcrossTheLineFromItsBase) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> x(0.40, 0.62), y(-0.25, 0.25), z(0.08, 0.25);
+  for (int i = 0; i < 8; ++i) {
+    auto w = world("");
+    const motion::Pose start = w->backend.arm().pose();
+    const Eigen::Vector3d at(x(rng), y(rng), z(rng));
+    const Eigen::Vector3d radial = Eigen::Vector3d(at.x(), at.y(), 0.0).normalized();
+    const double side = i % 2 == 0 ? 1.0 : -1.0;
+    const motion::Pose goal{at, Eigen::Quaterniond(Eigen::AngleAxisd(side * M_PI / 2, radial)) * start.orientation};
+    move_to(w->backend, goal, 3.0, 1.0);
+    const motion::Pose now = w->backend.arm().pose();
+    EXPECT_LT((now.position - goal.position).norm(), 0.005) << "goal " << i << ": " << at.transpose();
+    EXPECT_LT(angle_between(now.orientation, goal.orientation), 2 * kDeg) << "goal " << i;
+  }
+}
+
 TEST(OdeArm, APressingHandHeldWhereItIsKeepsPressing) {
   // The hand presses on the table with 8 N while its reference lies 3 cm under the surface (a
   // move that the table stopped): the force loop's integral takes most of the spring's 45 N off
@@ -418,3 +439,4 @@ TEST(OdeHand, KnowsHowFarItsFingersReach) {
 
 }  // namespace
 }  // namespace lam
+

@@ -139,6 +139,57 @@ TEST(OdePanda, TheGripperStallsOnACubeFeelsItByItsDriveAndLiftsIt) {
   EXPECT_TRUE(grasped->read(b.arm(), b.hand()));
 }
 
+/// Moves the set point to `to` along a minimum-jerk path, orientation too, then waits `settle`.
+void move_to(sim::OdeBackend& b, const motion::Pose& to, double seconds, double settle) {
+  const motion::Pose from = b.arm().pose();
+  const int n = static_cast<int>(seconds / sim::OdeBackend::kStep);
+  for (int k = 1; k <= n; ++k) {
+    const double s = static_cast<double>(k) / n, u = s * s * s * (10 - 15 * s + 6 * s * s);
+    b.arm().command_pose({from.position + u * (to.position - from.position), from.orientation.slerp(u, to.orientation)});
+    b.step(sim::OdeBackend::kStep);
+  }
+  for (int k = 0; k < static_cast<int>(settle / sim::OdeBackend::kStep); ++k) b.step(sim::OdeBackend::kStep);
+}
+
+// A grasp from the side (docs/dsl.md, arm_rotate's axes): the hand rolled a quarter turn and
+// tipped level across the line from the base, brought to a 9 cm cup from 14 cm back along its
+// approach, takes it, lifts it, rolls it over and sets it down upside down. (The SDH-2's fingers
+// meet the table with the grasp centre 6 to 7 cm up, over the middle of so low a cup: docs/results.md.)
+TEST(OdePanda, TakesACupFromTheSideAndSetsItDownUpsideDown) {
+  auto w = panda_world("object cup1 : yellow_cup at (0.52, 0.15)");
+  sim::OdeBackend& b = w->backend;
+  b.hand().command_positions(w->robot->preshape("power"), 1.0);
+  for (int k = 0; k < 1500; ++k) b.step(sim::OdeBackend::kStep);
+  const Eigen::Vector3d cup = b.object_pose("cup1")->position;
+  const Eigen::Vector3d radial = Eigen::Vector3d(cup.x(), cup.y(), 0.0).normalized();
+  const motion::Pose start = b.arm().pose();
+  const Eigen::Quaterniond rolled = Eigen::AngleAxisd(M_PI / 2, start.orientation * Eigen::Vector3d::UnitZ()) * start.orientation;
+  const Eigen::Quaterniond side(Eigen::AngleAxisd(-M_PI / 2, radial) * rolled);
+  const Eigen::Vector3d approach = side * Eigen::Vector3d::UnitZ();
+  ASSERT_NEAR(approach.z(), 0.0, 1e-3);  // level, as the measured start pose is upright
+  move_to(b, {cup - 0.14 * approach + Eigen::Vector3d(0, 0, 0.10), side}, 3.0, 0.5);
+  move_to(b, {cup - 0.14 * approach, side}, 1.5, 0.3);
+  move_to(b, {cup, side}, 2.0, 0.5);
+  b.hand().command_velocities(w->robot->closing("power", 1), HandDriver::Motion::closing);
+  for (int k = 0; k < 5000 && b.attached().empty(); ++k) b.step(sim::OdeBackend::kStep);
+  b.hand().stop_fingers();
+  ASSERT_EQ(b.attached(), "cup1");
+  move_to(b, {cup + Eigen::Vector3d(0, 0, 0.20), side}, 2.0, 0.3);
+  EXPECT_GT(b.object_pose("cup1")->position.z(), cup.z() + 0.15);
+  const Eigen::Quaterniond over(Eigen::AngleAxisd(-M_PI, approach) * side);
+  move_to(b, {cup + Eigen::Vector3d(0, 0, 0.20), over}, 3.0, 0.5);
+  move_to(b, {cup + Eigen::Vector3d(0, 0, 0.005), over}, 3.0, 0.5);
+  std::vector<double> open = w->robot->closing("power", 1);
+  open[0] = -open[0];
+  b.hand().command_velocities(open, HandDriver::Motion::opening);
+  for (int k = 0; k < 2000; ++k) b.step(sim::OdeBackend::kStep);
+  move_to(b, {cup - 0.14 * approach, over}, 2.0, 1.0);
+  const motion::Pose end = *b.object_pose("cup1");
+  EXPECT_LT((end.orientation * Eigen::Vector3d::UnitZ()).z(), -0.95) << "upside down";
+  EXPECT_NEAR(end.position.z(), cup.z(), 0.005) << "standing on its rim on the table";
+  EXPECT_LT((end.position - cup).head<2>().norm(), 0.05) << "where it was";
+}
+
 // The robot is a drop-in: core, the language, the plugins and the tools name no robot, hand,
 // or robot part; everything a robot is lives in robots/ (its URDF and its declaration).
 TEST(Embodiment, CoreTheLanguageThePluginsAndTheToolsNameNoRobot) {

@@ -29,7 +29,11 @@ struct GoalRequest {
   std::string from = "center";                   ///< the target's frame
   std::optional<std::string> held_point;         ///< center or bottom; default: bottom onto `top`, else center
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();
-  bool own_axes = false;                         ///< the offset in the frame's axes
+  /// The offset's axes: the world's, the target frame's own, or the hand's as it will be at the
+  /// goal (z its approach, from the palm out between the fingers: back off along it, a grasp from
+  /// the side).
+  enum class Axes { world, own, hand };
+  Axes axes = Axes::world;
   Eigen::Vector3d along = Eigen::Vector3d::Zero();  ///< a further offset along the target's major axis
   bool initial = false;                          ///< pose = initial
   std::optional<PerceivedObject> over, away_from, toward, facing, bearing;
