@@ -164,17 +164,25 @@ PrimitiveCatalog PrimitiveCatalog::standard() {
              role("toward", {}, false, "turn the offset's x axis to point from the target towards this object"),
              role("over", {}, false,
                   "take x and y from this object and z from the top of the target"),
-             role("bring", {}, false,
-                  "the hand moves this object (pushing or holding it) along the line from it to the "
-                  "target until the two meet: it aims at this object's frame `from`, moved that far, "
-                  "the offset in the line's axes (x along it); over and along do not apply"),
+             [] {
+               ParamSpec p = role("bring", {}, false,
+                                  "the hand moves this object (pushing or holding it) along the line from it to the "
+                                  "target until the two meet: it aims at this object's frame `from`, moved that far, "
+                                  "the offset in the line's axes (x along it); over and along do not apply");
+               p.excludes = {"over", "along"};
+               return p;
+             }(),
              optional("yaw", K::quantity, D::angle, qty(0, D::angle),
                       "a turn of the hand about the vertical, after any turn to the target's major axis"),
              optional("heading", K::quantity, D::angle, std::nullopt,
                       "turn the hand about the vertical so that its x axis points this way (from "
                       "the world's x axis), whatever way it pointed before; the turns below follow"),
-             role("bearing", {}, false,
-                  "measure the heading from the line from the robot's base to this object instead"),
+             [] {
+               ParamSpec p = role("bearing", {}, false,
+                                  "measure the heading from the line from the robot's base to this object instead");
+               p.needs = {"heading"};
+               return p;
+             }(),
              role("facing", {}, false,
                   "turn the hand about the vertical so that the open side between its fingers "
                   "(the hand's -y axis) faces this object"),
@@ -213,11 +221,15 @@ PrimitiveCatalog PrimitiveCatalog::standard() {
             role("along", {}, false,
                  "take the axis in this object's axes instead of the world's: x along it (from its "
                  "handle towards its head, or its major axis), z up"),
-            choice("axes", {"world", "hand", "base"}, "world",
-                   "the axes the axis is in: the world's; the hand's own (z its approach: a roll of "
-                   "what it holds); or the robot base's towards the hand (x along the horizontal line "
-                   "from the base to the hand, z up: a turn about x tips the hand to take an object "
-                   "from the side, across that line)"),
+            [] {
+              ParamSpec p = choice("axes", {"world", "hand", "base"}, "world",
+                                   "the axes the axis is in: the world's; the hand's own (z its approach: a roll of "
+                                   "what it holds); or the robot base's towards the hand (x along the horizontal line "
+                                   "from the base to the hand, z up: a turn about x tips the hand to take an object "
+                                   "from the side, across that line)");
+              p.excludes = {"along"};
+              return p;
+            }(),
             optional("duration", K::quantity, D::time, qty(0, D::time),
                      "0: chosen from the angle and the speed limits"),
             optional("max_force", K::quantity, D::force, std::nullopt,
@@ -338,10 +350,27 @@ std::vector<BindIssue> bind_call(const Call& call, const PrimitiveSignature& sig
     }
     out.args.push_back({spec->name, a.value});
   }
+  const bool all_bound = std::none_of(issues.begin(), issues.end(), [](const BindIssue& b) { return b.arg >= 0; });
   for (const ParamSpec& p : signature.params) {
-    if (p.required && !out.arg(p.name) &&
-        std::none_of(issues.begin(), issues.end(), [](const BindIssue& b) { return b.arg >= 0; }))
+    if (p.required && !out.arg(p.name) && all_bound)
       issues.push_back({-1, fmt::format("{} needs '{}'", signature.name, p.name)});
+  }
+  if (!all_bound) return issues;
+  // What a given parameter needs beside it, or leaves unused; reported where it is written.
+  // out.args are in the order the call writes them.
+  for (std::size_t i = 0; i < out.args.size(); ++i) {
+    const ParamSpec* spec = signature.param(out.args[i].name);
+    for (const std::string& needed : spec->needs) {
+      if (!out.arg(needed))
+        issues.push_back({static_cast<int>(i), fmt::format("'{}' needs '{}' beside it", spec->name, needed)});
+    }
+    for (const std::string& excluded : spec->excludes) {
+      const auto other = std::find_if(out.args.begin(), out.args.end(), [&](const Argument& a) { return a.name == excluded; });
+      if (other == out.args.end()) continue;
+      const auto j = static_cast<std::size_t>(other - out.args.begin());
+      issues.push_back({static_cast<int>(std::max(i, j)),
+                        fmt::format("'{}' and '{}' cannot both be given: one of them would go unused", spec->name, excluded)});
+    }
   }
   return issues;
 }

@@ -289,13 +289,8 @@ class ArmRotate : public Primitive {
   void start(const PrimitiveCall& given, PrimitiveContext& ctx) override {
     const PrimitiveCall call = completed(given);
     Eigen::Vector3d axis = vector3(call, "axis").normalized();
-    const std::string axes = call.symbol("axes");
-    error_.clear();
+    const std::string axes = call.symbol("axes");  // not given with along (the signature excludes it)
     if (const std::string along = call.symbol("along"); !along.empty()) {
-      if (axes != "world") {
-        error_ = fmt::format("arm_rotate: along = {} and axes = {} both say whose axes the axis is in: give one", along, axes);
-        return;
-      }
       // In the object's axes: x along it (a spoon's from its handle to its head), z up.
       axis = Eigen::AngleAxisd(axes_heading(now(ctx, along)), Eigen::Vector3d::UnitZ()) * axis;
     } else if (axes == "hand") {
@@ -314,25 +309,18 @@ class ArmRotate : public Primitive {
     guard_.start(call);
   }
   PrimitiveStatus tick(PrimitiveContext& ctx, double dt) override {
-    if (!error_.empty()) return PrimitiveStatus::failed(error_);
     if (guard_.tripped(ctx.arm())) {
       motion_.hold(ctx.arm());
       return PrimitiveStatus::done();
     }
     return motion_.tick(ctx.arm(), dt);
   }
-  void stop(PrimitiveContext& ctx) override {
-    if (error_.empty()) motion_.hold(ctx.arm());
-  }
-  std::optional<motion::Pose> goal_pose() const override {
-    if (!error_.empty()) return std::nullopt;
-    return motion_.goal();
-  }
+  void stop(PrimitiveContext& ctx) override { motion_.hold(ctx.arm()); }
+  std::optional<motion::Pose> goal_pose() const override { return motion_.goal(); }
 
  private:
   DmpMotion motion_;
   ForceGuard guard_;
-  std::string error_;
 };
 
 class ArmExert : public Primitive {

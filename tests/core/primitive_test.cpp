@@ -57,6 +57,30 @@ TEST(PrimitiveCall, APrimitiveReadsTheSignaturesDefaultsForWhatTheCallLeavesOut)
   EXPECT_DOUBLE_EQ(grasp.number("speed"), 0.5);
 }
 
+TEST(BindCall, AParameterThatNeedsAnotherOrExcludesOneIsReportedWhereItIsWritten) {
+  const auto catalog = PrimitiveCatalog::standard();
+  PrimitiveCall out;
+  // bearing measures a heading: alone it would do nothing.
+  auto issues = bind_call(Call{"arm_move", {{"", sym("main")}, {"bearing", sym("primary")}}}, *catalog.find("arm_move"), kRoles, out);
+  ASSERT_EQ(issues.size(), 1u);
+  EXPECT_EQ(issues[0].arg, 1);
+  EXPECT_EQ(issues[0].message, "'bearing' needs 'heading' beside it");
+  Value deg90{Quantity{M_PI / 2, Dimension::angle}};
+  EXPECT_TRUE(bind_call(Call{"arm_move", {{"", sym("main")}, {"bearing", sym("primary")}, {"heading", deg90}}},
+                        *catalog.find("arm_move"), kRoles, out).empty());
+  // bring sets where the hand goes along a line: over would go unused. Reported at the later one.
+  issues = bind_call(Call{"arm_move", {{"", sym("main")}, {"over", sym("primary")}, {"bring", sym("primary")}}},
+                     *catalog.find("arm_move"), kRoles, out);
+  ASSERT_EQ(issues.size(), 1u);
+  EXPECT_EQ(issues[0].arg, 2);
+  EXPECT_EQ(issues[0].message, "'bring' and 'over' cannot both be given: one of them would go unused");
+  // arm_rotate's axis in an object's axes (along) or in the hand's or the base's (axes), not both.
+  issues = bind_call(Call{"arm_rotate", {{"axis", Value{Vector{{{0, Dimension::none}, {0, Dimension::none}, {1, Dimension::none}}}}}, {"angle", deg90}, {"axes", sym("hand")}, {"along", sym("main")}}},
+                     *catalog.find("arm_rotate"), kRoles, out);
+  ASSERT_EQ(issues.size(), 1u);
+  EXPECT_EQ(issues[0].message, "'axes' and 'along' cannot both be given: one of them would go unused");
+}
+
 TEST(BindCall, ALengthWhereALengthIsExpected) {
   const auto catalog = PrimitiveCatalog::standard();
   PrimitiveCall out;

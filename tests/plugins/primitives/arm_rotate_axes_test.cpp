@@ -39,12 +39,12 @@ PrimitiveCall rotate(Eigen::Vector3d axis, double degrees, const std::string& ax
 }
 
 /// The hand's orientation once the turn is done.
-Eigen::Quaterniond turned(Context& ctx, const PrimitiveCall& call, PrimitiveStatus* end = nullptr) {
+Eigen::Quaterniond turned(Context& ctx, const PrimitiveCall& call) {
   auto p = primitives::make("arm_rotate");
   p->start(call, ctx);
   PrimitiveStatus s = PrimitiveStatus::running();
   for (int k = 0; k < 20000 && s.kind == PrimitiveStatus::Kind::running; ++k) s = p->tick(ctx, 0.001);
-  if (end) *end = s;
+  EXPECT_EQ(s.kind, PrimitiveStatus::Kind::done);
   return ctx.arm_.pose().orientation;
 }
 
@@ -70,16 +70,6 @@ TEST(ArmRotateAxes, AnAxisInTheHandsAxesRollsAboutItsApproach) {
   Context world({0.5, 0.2, 0.2});
   const Eigen::Quaterniond w = turned(world, rotate({0, 0, 1}, 90, "world"));
   EXPECT_NEAR((w * Eigen::Vector3d::UnitX() + after * Eigen::Vector3d::UnitX()).norm(), 0.0, 5e-3);
-}
-
-TEST(ArmRotateAxes, AlongAndAxesTogetherAreRefused) {
-  Context ctx({0.5, 0.0, 0.2});
-  PrimitiveCall call = rotate({1, 0, 0}, 90, "hand");
-  call.args.push_back({"along", Value{Symbol{"main"}}});
-  PrimitiveStatus end = PrimitiveStatus::running();
-  turned(ctx, call, &end);
-  EXPECT_EQ(end.kind, PrimitiveStatus::Kind::failed);
-  EXPECT_EQ(end.reason, "arm_rotate: along = main and axes = hand both say whose axes the axis is in: give one");
 }
 
 }  // namespace

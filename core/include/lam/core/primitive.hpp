@@ -35,6 +35,10 @@ struct ParamSpec {
   std::optional<Value> default_value;
   bool required = false;
   std::string doc;
+  /// Parameters that must be given with this one (arm_move's `bearing` measures a `heading`).
+  std::vector<std::string> needs;
+  /// Parameters that cannot be given with this one: one of the two would go unused.
+  std::vector<std::string> excludes;
 };
 
 /// A parameter with the given name, kind and dimension; the rest as the defaults above.
@@ -97,7 +101,8 @@ struct BindIssue {
 };
 
 /// Binds the arguments of `call` to `signature`: positional ones in order, named ones by name.
-/// Checks names, kinds, dimensions, vector sizes, symbol choices and required parameters.
+/// Checks names, kinds, dimensions, vector sizes, symbol choices, required parameters, and what
+/// each given parameter needs beside it or excludes.
 /// `roles` are the names a role parameter accepts besides its own choices.
 std::vector<BindIssue> bind_call(const Call& call, const PrimitiveSignature& signature,
                                  const std::vector<std::string>& roles, PrimitiveCall& out);
