@@ -13,21 +13,10 @@ namespace lam {
 namespace {
 
 /// A hand pointing down (its z axis, the approach, along −z) at `at`.
-class Context : public PrimitiveContext {
- public:
-  explicit Context(Eigen::Vector3d at) : arm_(at) {
+struct Context : test::BareContext {
+  explicit Context(const Eigen::Vector3d& at) {
     arm_.command_pose({at, Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitY()))});
   }
-  ArmDriver& arm() override { return arm_; }
-  HandDriver& hand() override { return hand_; }
-  const PerceivedObject* object(Role, bool) const override { return nullptr; }
-  std::vector<double> preshape(const std::string&) const override { return {}; }
-  std::optional<Eigen::Vector3d> goal() const override { return std::nullopt; }
-  std::string default_preshape() const override { return "power"; }
-  bool grasped() const override { return false; }
-
-  test::FollowingArm arm_;
-  test::NoHand hand_;
 };
 
 PrimitiveCall rotate(Eigen::Vector3d axis, double degrees, const std::string& axes) {

@@ -1,8 +1,9 @@
 #pragma once
-// Drivers for testing primitives without a world: an arm that is where it is told at once, and a
-// hand with no joints.
+// Drivers for testing primitives without a world: an arm that is where it is told at once, a
+// hand with no joints, and a context of the two with nothing to see.
 
 #include "lam/core/drivers.hpp"
+#include "lam/core/primitive_runtime.hpp"
 
 namespace lam::test {
 
@@ -30,6 +31,21 @@ class NoHand : public HandDriver {
   std::vector<double> efforts() const override { return {}; }
   std::vector<double> tactile() const override { return {}; }
   std::vector<int> pad_fingers() const override { return {}; }
+};
+
+/// What a primitive that only moves the arm sees: the arm above, no hand joints, no objects.
+class BareContext : public PrimitiveContext {
+ public:
+  ArmDriver& arm() override { return arm_; }
+  HandDriver& hand() override { return hand_; }
+  const PerceivedObject* object(Role, bool) const override { return nullptr; }
+  std::vector<double> preshape(const std::string&) const override { return {}; }
+  std::optional<Eigen::Vector3d> goal() const override { return std::nullopt; }
+  std::string default_preshape() const override { return "power"; }
+  bool grasped() const override { return false; }
+
+  FollowingArm arm_;
+  NoHand hand_;
 };
 
 }  // namespace lam::test

@@ -9,18 +9,7 @@
 namespace lam {
 namespace {
 
-class Context : public PrimitiveContext {
- public:
-  ArmDriver& arm() override { return arm_; }
-  HandDriver& hand() override { return hand_; }
-  const PerceivedObject* object(Role, bool) const override { return nullptr; }
-  std::vector<double> preshape(const std::string&) const override { return {}; }
-  std::optional<Eigen::Vector3d> goal() const override { return std::nullopt; }
-  std::string default_preshape() const override { return "power"; }
-  bool grasped() const override { return false; }
-  test::FollowingArm arm_;
-  test::NoHand hand_;
-};
+using Context = test::BareContext;
 
 PrimitiveCall call(std::string name, std::vector<std::pair<std::string, Value>> args) {
   PrimitiveCall c;
