@@ -94,6 +94,7 @@ void World::step_once() {
   break_bonds();
   turn_threads();
   cut();
+  draw_liquids();
   update_attachment();
   dJointGroupEmpty(contact_group);
   time += kStep;

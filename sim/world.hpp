@@ -215,6 +215,18 @@ struct World {
   /// liquid, what most of its particles are in or rest on.
   std::optional<std::string> support_of(const std::string& object) const;
 
+  // ---- pipettes.cpp
+  /// A held pipette draws in the liquid its tip is in: each drop (or one-body sample) of a liquid
+  /// whose centre is within its own radius and 5 mm of the tip, and that fits through the bore,
+  /// goes into the tube, stacked up from the tip, and is joined to it until the tube is full. The
+  /// bulb is not simulated; its suction is (docs/simulation.md, "Pipettes").
+  void draw_liquids();
+  struct Drawn {
+    int object = -1, pipette = -1;
+    dJointID joint = nullptr;
+  };
+  std::vector<Drawn> drawn;
+
   // ---- liquids.cpp
   /// A liquid: its class's `particles` bodies of its shape, the mass split among them, poured in at
   /// (x, y): layer on layer on what is there, inside a vessel whose opening is there.

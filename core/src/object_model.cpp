@@ -52,6 +52,8 @@ ObjectModel object_model(const SceneObject& o, const ClassLibrary& classes) {
   m.break_torque = quantity(o, classes, "break_torque");
   m.frame = declared_frame(o, classes);
   m.blade = classes.is_a(o.cls, "knife");
+  m.draws = classes.is_a(o.cls, "pipette");
+  m.flows = classes.is_a(o.cls, "liquid");
 
   const double particles = quantity(o, classes, "particles").value_or(1.0);
   if (particles < 1.0 || particles > ObjectModel::kMaxParticles || particles != std::floor(particles))

@@ -25,7 +25,7 @@ using sim_test::world_with_task;
 /// Runs the world's task with the library's primitives and the standard sensors.
 TaskResult run_task(World& w, const RunSettings& settings = {}) {
   const dsl::Program& p = w.program.program;
-  const RobotDecl& robot = p.robots.at("lwr_sdh");
+  const RobotDecl& robot = p.robots.at(p.scenes.at("s").robot.value_or("lwr_sdh"));
   SensorSet sensors{sensors::make("grasped"), sensors::make("contact_z")};
   sensors.grasped->configure(robot);
   sensors.contact_z->configure(robot);
@@ -183,6 +183,28 @@ TEST(OdeDropping, ABallAsWideAsTheHandFallsClearOfTheFingersAcrossTheWorkspace) 
 // the table from there, and the straight, low move to the plate met its edge, so a cup set down
 // half on it fell onto the table ("the end state did not hold"). The shake now rises from where
 // the lift left it, and the hand carries main over the plate before setting it down.
+// Pipettes (docs/simulation.md): the Franka Hand takes the glass pipette standing on the table,
+// dips its tip to the floor of the cup and lifts it; the water sample comes up in the tube, and
+// stays in it when the pipette is stood back where it was. Before, nothing drew liquid (0 of 10).
+// (The SDH-2's pinch does not take so thin a pipette standing up: docs/results.md.)
+TEST(OdePipettes, AHeldPipetteDrawsTheWaterItsTipIsInAcrossTheWorkspace) {
+  std::mt19937 rng(53);
+  std::uniform_real_distribution<double> x(0.40, 0.60), y(-0.25, -0.05), cup_x(0.45, 0.62), cup_y(0.05, 0.25);
+  for (int trial = 0; trial < 3; ++trial) {
+    const double px = x(rng), py = y(rng), cx = cup_x(rng), cy = cup_y(rng);
+    auto w = world_with_task(fmt::format("object pipette1 : glass_pipette at ({:.3f}, {:.3f})\nobject cup1 : yellow_cup at "
+                                         "({:.3f}, {:.3f})\nobject water1 : water_sample at ({:.3f}, {:.3f})",
+                                         px, py, cx, cy, cx, cy),
+                             "pipette(main = pipette1, load = water1, primary = cup1)", "", "panda");
+    const TaskResult r = run_task(*w);
+    EXPECT_TRUE(r.success) << "pipette at (" << px << ", " << py << "), cup at (" << cx << ", " << cy << "): " << r.reason;
+    const motion::Pose pipette = *w->backend.object_pose("pipette1"), water = *w->backend.object_pose("water1");
+    const Eigen::Vector3d in_tube = pipette.orientation.inverse() * (water.position - pipette.position);
+    EXPECT_LT(in_tube.head<2>().norm(), 0.005) << "in the tube";
+    EXPECT_LT(in_tube.z(), -0.05) << "at its tip";
+  }
+}
+
 TEST(OdeShaking, TallVesselsAreShakenAndSetDownOnThePlateAcrossTheWorkspace) {
   std::mt19937 rng(41);
   std::uniform_real_distribution<double> x(0.45, 0.60), y(-0.2, 0.0), yaw(-90, 90), plate_x(0.36, 0.45), plate_y(0.15, 0.29);

@@ -20,8 +20,8 @@ struct World {
   sim::OdeBackend backend;
 };
 
-/// `text` loaded with the library, its scene `s` put into the backend.
-inline std::unique_ptr<World> load_world(const std::string& text, unsigned seed) {
+/// `text` loaded with the library, its scene `s` put into the backend with `robot`.
+inline std::unique_ptr<World> load_world(const std::string& text, unsigned seed, const std::string& robot = "lwr_sdh") {
   auto w = std::make_unique<World>();
   dsl::LoadOptions options;
   options.act_path = {std::string(LAM_SOURCE_DIR) + "/actions", std::string(LAM_SOURCE_DIR) + "/robots"};
@@ -30,7 +30,7 @@ inline std::unique_ptr<World> load_world(const std::string& text, unsigned seed)
   for (const auto& d : w->program.diagnostics) diagnostics += dsl::format(d);
   if (!w->program.ok()) throw std::runtime_error(diagnostics);
   const dsl::Program& p = w->program.program;
-  w->backend.load({&p.scenes.at("s"), &p.classes, &p.robots.at("lwr_sdh"), seed});
+  w->backend.load({&p.scenes.at("s"), &p.classes, &p.robots.at(robot), seed});
   return w;
 }
 
@@ -42,10 +42,10 @@ inline std::unique_ptr<World> world(const std::string& scene_items, unsigned see
 /// A world of std.act and a scene with these items, and its task `t` of these lines.
 /// `declarations` (classes, say) go before the scene.
 inline std::unique_ptr<World> world_with_task(const std::string& scene_items, const std::string& task_lines,
-                                              const std::string& declarations = "") {
-  return load_world("import \"std.act\"\n" + declarations + "\nscene s {\n  robot lwr_sdh\n" + scene_items +
+                                              const std::string& declarations = "", const std::string& robot = "lwr_sdh") {
+  return load_world("import \"std.act\"\n" + declarations + "\nscene s {\n  robot " + robot + "\n" + scene_items +
                         "\n}\ntask t in s {\n" + task_lines + "\n}\n",
-                    1);
+                    1, robot);
 }
 
 /// Steps the world for this long.

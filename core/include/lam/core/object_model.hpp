@@ -41,6 +41,8 @@ struct ObjectModel {
   std::optional<DeclaredFrame> frame;              ///< a frame the class declares (`frame = grip(at = …)`)
   int particles = 1;                               ///< a liquid or grain: this many bodies
   bool blade = false;                              ///< a knife: it cuts what it is pressed and drawn across
+  bool draws = false;                              ///< a pipette: held, it draws in the liquid its tip is in
+  bool flows = false;                              ///< a liquid (a drop, a one-body sample): a pipette draws it
 
   bool liquid() const { return particles > 1; }
 };
