@@ -178,6 +178,9 @@ ResolvedGoal resolve_goal(const GoalRequest& r) {
   // centre, goes to the goal, the hand turned as it will be there.
   if (hand_rules && r.fingers_lead && !r.in_hand && r.target == Target::object)
     goal.position -= goal.orientation * *r.fingers_lead;
+  // A preshape whose fingers meet off the hand's axis puts where they meet on the target.
+  if (hand_rules && r.grasp_centre && !r.in_hand && r.target == Target::object)
+    goal.position -= goal.orientation * *r.grasp_centre;
   out.pose = goal;
   return out;
 }

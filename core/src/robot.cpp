@@ -165,6 +165,12 @@ std::vector<double> RobotDecl::narrowing(std::string_view name, std::size_t join
   return out;
 }
 
+std::optional<Eigen::Vector3d> RobotDecl::preshape_centre(std::string_view name) const {
+  const std::vector<double> c = preshape_vector(*this, name, "centre");
+  if (c.size() != 3) return std::nullopt;
+  return Eigen::Vector3d(c[0], c[1], c[2]);
+}
+
 std::optional<double> RobotDecl::preshape_height(std::string_view name) const {
   const Call* c = preshape_call(*this, name);
   const Value* h = c ? c->arg("height") : nullptr;

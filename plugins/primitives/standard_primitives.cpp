@@ -154,6 +154,7 @@ class ArmMove : public Primitive {
     if (const Value* heading = call.arg("heading"); heading && heading->quantity()) r.heading = heading->quantity()->value;
     if (const double extra = call.number("yaw"); extra != 0.0) r.yaw = extra;
     if (robot) r.grasp_height = robot->preshape_height(ctx.preshape_in_use());
+    if (robot) r.grasp_centre = robot->preshape_centre(ctx.preshape_in_use());
     r.fingers_deeper = ctx.preshape_deeper();
     r.fingers_lead = ctx.fingers_lead();
     r.aim_tcp = call.symbol("aim") == "tcp";

@@ -74,6 +74,16 @@ TEST(GoalResolver, AnOffsetInTheHandsAxesGoesAlongItsApproachAsItWillBeAtTheGoal
   EXPECT_EQ(resolve_goal(r).error, "arm_move(main): axes = hand and toward both say which way the offset goes: give one");
 }
 
+TEST(GoalResolver, APreshapeWhoseFingersMeetOffTheHandsAxisPutsWhereTheyMeetOnTheTarget) {
+  GoalRequest r = at_object(box_at("pipette1", {0.5, 0.0, 0.07}, 0.07));
+  const Eigen::Vector3d tcp_goal = resolve_goal(r).pose.position;
+  // The fingers meet 1.9 cm along the hand's −y (the world's y, the hand pointing down).
+  r.grasp_centre = Eigen::Vector3d(0.0, -0.019, 0.0);
+  const motion::Pose goal = resolve_goal(r).pose;
+  EXPECT_TRUE(goal.position.isApprox(tcp_goal + Eigen::Vector3d(0.0, 0.019, 0.0), kEps)) << goal.position.transpose();
+  EXPECT_TRUE((goal.position + goal.orientation * *r.grasp_centre).isApprox(tcp_goal, kEps)) << "where they meet is there";
+}
+
 TEST(GoalResolver, AHandShapedToStrikePutsItsLeadingPointWhereTheGraspCentreWouldGo) {
   GoalRequest r = at_object(box_at("box1", {0.5, 0.0, 0.05}, 0.05));
   r.from = "top";

@@ -183,21 +183,22 @@ TEST(OdeDropping, ABallAsWideAsTheHandFallsClearOfTheFingersAcrossTheWorkspace) 
 // the table from there, and the straight, low move to the plate met its edge, so a cup set down
 // half on it fell onto the table ("the end state did not hold"). The shake now rises from where
 // the lift left it, and the hand carries main over the plate before setting it down.
-// Pipettes (docs/simulation.md): the Franka Hand takes the glass pipette standing on the table,
-// dips its tip to the floor of the cup and lifts it; the water sample comes up in the tube, and
-// stays in it when the pipette is stood back where it was. Before, nothing drew liquid (0 of 10).
-// (The SDH-2's pinch does not take so thin a pipette standing up: docs/results.md.)
+// Pipettes (docs/simulation.md): the hand takes the glass pipette standing on the table by its
+// upper end with its `pinch`, dips its tip to the floor of the cup and lifts it; the water sample
+// comes up in the tube, and stays in it when the pipette is stood back where it was. Before,
+// nothing drew liquid, and the SDH-2's precision let the 2 cm tube slip between its fingers.
 TEST(OdePipettes, AHeldPipetteDrawsTheWaterItsTipIsInAcrossTheWorkspace) {
   std::mt19937 rng(53);
   std::uniform_real_distribution<double> x(0.40, 0.60), y(-0.25, -0.05), cup_x(0.45, 0.62), cup_y(0.05, 0.25);
-  for (int trial = 0; trial < 3; ++trial) {
+  for (int trial = 0; trial < 4; ++trial) {
+    const std::string robot = trial % 2 == 0 ? "panda" : "lwr_sdh";
     const double px = x(rng), py = y(rng), cx = cup_x(rng), cy = cup_y(rng);
     auto w = world_with_task(fmt::format("object pipette1 : glass_pipette at ({:.3f}, {:.3f})\nobject cup1 : yellow_cup at "
                                          "({:.3f}, {:.3f})\nobject water1 : water_sample at ({:.3f}, {:.3f})",
                                          px, py, cx, cy, cx, cy),
-                             "pipette(main = pipette1, load = water1, primary = cup1)", "", "panda");
+                             "pipette(main = pipette1, load = water1, primary = cup1)", "", robot);
     const TaskResult r = run_task(*w);
-    EXPECT_TRUE(r.success) << "pipette at (" << px << ", " << py << "), cup at (" << cx << ", " << cy << "): " << r.reason;
+    EXPECT_TRUE(r.success) << robot << ": pipette at (" << px << ", " << py << "), cup at (" << cx << ", " << cy << "): " << r.reason;
     const motion::Pose pipette = *w->backend.object_pose("pipette1"), water = *w->backend.object_pose("water1");
     const Eigen::Vector3d in_tube = pipette.orientation.inverse() * (water.position - pipette.position);
     EXPECT_LT(in_tube.head<2>().norm(), 0.005) << "in the tube";

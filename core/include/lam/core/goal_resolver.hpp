@@ -48,6 +48,9 @@ struct GoalRequest {
   /// A striking hand's leading point from the grasp centre, in the hand's axes: it goes to the
   /// goal instead of the grasp centre (PrimitiveContext::fingers_lead).
   std::optional<Eigen::Vector3d> fingers_lead;
+  /// The preshape's grasp centre from the tool centre point, in the hand's axes, when it is not
+  /// the tool centre point (RobotDecl::preshape_centre): it goes to the goal instead.
+  std::optional<Eigen::Vector3d> grasp_centre;
   /// aim = tcp: the tool centre point goes to the target point plus offset — not what the hand
   /// holds, and with none of the hand's own rules (lead point, grasp height, narrowed depth): a
   /// T_off learned from a recording (thesis 3.2.3.2: the manipulator's pose to the target).

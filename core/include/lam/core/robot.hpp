@@ -52,6 +52,10 @@ struct RobotDecl {
   /// The height above an object's bottom at which the grasp centre takes it from above
   /// (`height = …`): for flat objects, so that the fingertips clear what the object lies on.
   std::optional<double> preshape_height(std::string_view name) const;
+  /// Where that preshape's grasp centre is, from the tool centre point in the hand's axes
+  /// (`centre = (…)`): a pinch between two fingers that meet off the hand's axis. Unset: the tool
+  /// centre point.
+  std::optional<Eigen::Vector3d> preshape_centre(std::string_view name) const;
   /// The arm's base in the world (`base = (…)`; the origin when not set): the one place it is read.
   Eigen::Vector3d base() const { return vector3("base"); }
   /// The robot as a scene places it: `robot NAME at (x, y[, z])` sets the base; `at` empty: as declared.
