@@ -300,6 +300,12 @@ PrimitiveCall with_defaults(PrimitiveCall call, const PrimitiveSignature& signat
   return call;
 }
 
+PrimitiveCall with_standard_defaults(PrimitiveCall call) {
+  static const PrimitiveCatalog kStandard = PrimitiveCatalog::standard();
+  const PrimitiveSignature* signature = kStandard.find(call.name);
+  return signature ? with_defaults(std::move(call), *signature) : call;
+}
+
 std::string PrimitiveCall::symbol(std::string_view arg_name, std::string fallback) const {
   const Value* v = arg(arg_name);
   return v && v->symbol() ? v->symbol()->name : fallback;

@@ -218,8 +218,7 @@ class Fingers : public OperatorPrimitive {
   void start(const PrimitiveCall& call, PrimitiveContext& ctx) override {
     call_ = call;
     if (call.name != "hand_preshape") {
-      static const PrimitiveCatalog kStandard = PrimitiveCatalog::standard();  // the speed's default
-      const double speed = with_defaults(call, *kStandard.find(call.name)).number("speed");
+      const double speed = with_standard_defaults(call).number("speed");  // the signature's default
       call_ = with_arg(call, "speed", Value{Quantity{speed * s_->uniform(s_->model.finger_speed_min, 1.0)}});
     }
     t_ = 0.0;

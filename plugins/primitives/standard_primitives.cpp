@@ -15,14 +15,6 @@ namespace lam::primitives {
 
 namespace {
 
-/// The call as a standard primitive reads it: each parameter it leaves out at its signature's
-/// default (PrimitiveCatalog::standard(), the one place the defaults are written).
-PrimitiveCall completed(const PrimitiveCall& call) {
-  static const PrimitiveCatalog kStandard = PrimitiveCatalog::standard();
-  const PrimitiveSignature* signature = kStandard.find(call.name);
-  return signature ? with_defaults(call, *signature) : call;
-}
-
 Eigen::Vector3d vector3(const PrimitiveCall& c, std::string_view name) {
   const Value* v = c.arg(name);
   if (!v || !v->vector()) return Eigen::Vector3d::Zero();
@@ -92,7 +84,7 @@ class DmpMotion {
 class ArmMove : public Primitive {
  public:
   void start(const PrimitiveCall& given, PrimitiveContext& ctx) override {
-    const PrimitiveCall call = completed(given);
+    const PrimitiveCall call = with_standard_defaults(given);
     error_.clear();
     unreachable_ = false;
     main_to_.reset();
@@ -251,7 +243,7 @@ class ArmMove : public Primitive {
 class ArmMovePeriodic : public Primitive {
  public:
   void start(const PrimitiveCall& given, PrimitiveContext& ctx) override {
-    const PrimitiveCall call = completed(given);
+    const PrimitiveCall call = with_standard_defaults(given);
     Eigen::Vector3d a = vector3(call, "a"), b = vector3(call, "b");
     if (const std::string along = call.symbol("along"); !along.empty()) {
       // In the object's axes: a saw stroke along the blade, whichever way the knife lies.
@@ -288,7 +280,7 @@ class ArmMovePeriodic : public Primitive {
 class ArmRotate : public Primitive {
  public:
   void start(const PrimitiveCall& given, PrimitiveContext& ctx) override {
-    const PrimitiveCall call = completed(given);
+    const PrimitiveCall call = with_standard_defaults(given);
     Eigen::Vector3d axis = vector3(call, "axis").normalized();
     const std::string axes = call.symbol("axes");  // not given with along (the signature excludes it)
     if (const std::string along = call.symbol("along"); !along.empty()) {
@@ -327,7 +319,7 @@ class ArmRotate : public Primitive {
 class ArmExert : public Primitive {
  public:
   void start(const PrimitiveCall& given, PrimitiveContext& ctx) override {
-    const PrimitiveCall call = completed(given);
+    const PrimitiveCall call = with_standard_defaults(given);
     force_ = vector3(call, "force");
     duration_ = call.number("duration");
     t_ = 0.0;
@@ -473,7 +465,7 @@ class HandMove : public Primitive {
  public:
   explicit HandMove(bool close) : close_(close) {}
   void start(const PrimitiveCall& call, PrimitiveContext& ctx) override {
-    const double speed = completed(call).number("speed") * (close_ ? 1.0 : -1.0);
+    const double speed = with_standard_defaults(call).number("speed") * (close_ ? 1.0 : -1.0);
     joints_ = ctx.hand().joints();
     const std::vector<double> closing =
         ctx.robot() ? ctx.robot()->closing(ctx.preshape_in_use(), joints_.size()) : std::vector<double>(joints_.size(), 1.0);

@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "error_lines.hpp"
 #include "lam/dsl/load.hpp"
 
 namespace lam::dsl {
@@ -39,10 +40,7 @@ std::vector<std::string> errors(const std::string& column, const std::string& ap
       "scene s {\n  robot lwr_sdh\n  object apple : " + apple_class + " at (0.5, 0)\n}\n"
       "task t in s {\n  greet(main = apple)\n}\n";
   const LoadResult r = load_source(text, "greet.act", options);
-  std::vector<std::string> out;
-  for (const Diagnostic& d : r.diagnostics)
-    if (d.severity == Diagnostic::Severity::error) out.push_back(std::to_string(d.line) + ":" + std::to_string(d.column) + ": " + d.message);
-  return out;
+  return error_lines(r);
 }
 
 TEST(ParameterKinds, AGraspTypeParameterIsCheckedAgainstTheRobotWhereItIsWritten) {

@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "error_lines.hpp"
 #include "lam/dsl/load.hpp"
 
 namespace lam::dsl {
@@ -20,10 +21,7 @@ std::vector<std::string> errors(const std::string& objects, const std::string& t
   const std::string text = "import \"std.act\"\nscene s {\n  " + robot_line + "\n" + objects + "}\n" +
                            (task.empty() ? "" : "task t in s {\n" + task + "}\n");
   const LoadResult r = load_source(text, "scene.act", options);
-  std::vector<std::string> out;
-  for (const Diagnostic& d : r.diagnostics)
-    if (d.severity == Diagnostic::Severity::error) out.push_back(std::to_string(d.line) + ":" + std::to_string(d.column) + ": " + d.message);
-  return out;
+  return error_lines(r);
 }
 
 TEST(SceneChecks, AnObjectOffTheTableIsAnErrorAtItsPosition) {

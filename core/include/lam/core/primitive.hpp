@@ -87,6 +87,8 @@ struct PrimitiveCall {
 /// `call` with the signature's default for each parameter it leaves out: how a primitive reads its
 /// call, so that each default is written once, in the signature.
 PrimitiveCall with_defaults(PrimitiveCall call, const PrimitiveSignature& signature);
+/// with_defaults against the standard seven's signatures (a call of another primitive as it is).
+PrimitiveCall with_standard_defaults(PrimitiveCall call);
 
 /// Why `value` does not fit `spec` (a sentence), or "" when it does. `roles` are the names a
 /// role parameter accepts besides its own choices.
