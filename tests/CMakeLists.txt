@@ -131,7 +131,8 @@ lam_test_program(sensor_tests plugins/sensors/standard_sensors_test.cpp)
 target_link_libraries(sensor_tests PRIVATE lam_sensors)
 
 lam_test_program(primitive_tests plugins/primitives/guards_test.cpp plugins/primitives/preshape_test.cpp
-                 plugins/primitives/arm_move_goal_test.cpp plugins/primitives/arm_rotate_axes_test.cpp)
+                 plugins/primitives/arm_move_goal_test.cpp plugins/primitives/arm_move_forms_test.cpp
+                 plugins/primitives/arm_rotate_axes_test.cpp)
 target_link_libraries(primitive_tests PRIVATE lam_primitives)
 
 find_package(urdfdom REQUIRED)

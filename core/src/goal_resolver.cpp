@@ -61,6 +61,19 @@ std::optional<Eigen::Vector3d> brought_position(const GoalRequest& r, std::strin
   return frame->origin + x * (line->travel + r.offset.x()) + y * r.offset.y() + Eigen::Vector3d::UnitZ() * r.offset.z();
 }
 
+/// A horizontal direction, unit length; nullopt when there is none (straight up or nothing).
+std::optional<Eigen::Vector3d> horizontal_direction(Eigen::Vector3d v) {
+  v.z() = 0.0;
+  if (v.norm() < 1e-9) return std::nullopt;
+  return v.normalized();
+}
+
+/// An offset given in a horizontal line's axes (x along `dir`, y to its left, z up), in the world's.
+Eigen::Vector3d in_line_axes(const Eigen::Vector3d& dir, const Eigen::Vector3d& offset) {
+  const Eigen::Vector3d side(-dir.y(), dir.x(), 0.0);
+  return dir * offset.x() + side * offset.y() + Eigen::Vector3d::UnitZ() * offset.z();
+}
+
 }  // namespace
 
 ResolvedGoal resolve_goal(const GoalRequest& r) {
@@ -70,7 +83,12 @@ ResolvedGoal resolve_goal(const GoalRequest& r) {
   motion::Pose goal = r.hand;
   std::optional<double> yaw;     // an elongated target's major axis (not for one brought to)
   Eigen::Vector3d facing_from;   // where `facing` turns the hand from
+  double axes_heading = 0.0;     // the x axis of the call's axes about the vertical: a heading's zero
   if (r.bring) {
+    if (r.over) {
+      out.error = fmt::format("arm_move({}): bring and over(…) both say where the hand goes: give one", r.target_name);
+      return out;
+    }
     const std::optional<Eigen::Vector3d> at = brought_position(r, out.error);
     if (!at) return out;
     goal.position = facing_from = *at;
@@ -113,24 +131,34 @@ ResolvedGoal resolve_goal(const GoalRequest& r) {
     // Over another object at the target's top: what the hand holds still goes there by the point
     // asked for (its bottom onto a `top`).
     if (r.over) point = {r.over->position.x(), r.over->position.y(), top + held_above};
-    if (r.axes == GoalRequest::Axes::hand && (r.away_from || r.toward)) {
-      out.error = fmt::format("arm_move({}): axes = hand and {} both say which way the offset goes: give one",
-                              r.target_name, r.toward ? "toward" : "away_from");
+    if ((r.axes == GoalRequest::Axes::hand || r.axes == GoalRequest::Axes::line) && (r.away_from || r.toward)) {
+      out.error = fmt::format("arm_move({}): axes = {} and {} both say which way the offset goes: give one",
+                              r.target_name, r.axes == GoalRequest::Axes::hand ? "hand" : r.line ? r.line->text : "line",
+                              r.toward ? "toward" : "away_from");
       return out;
     }
     // In the hand's axes, the offset is added once the hand's turns are known (below).
     Eigen::Vector3d offset = r.axes == GoalRequest::Axes::hand ? Eigen::Vector3d::Zero() : r.offset;
     if (frame && r.axes == GoalRequest::Axes::own) offset = frame->direction(offset);
+    if (r.axes == GoalRequest::Axes::line) {
+      const std::optional<Eigen::Vector3d> dir = r.line ? horizontal_direction(r.line->to - r.line->from) : std::nullopt;
+      if (!dir) {
+        out.error = fmt::format("arm_move({}): axes = {} has no direction: the two are at the same place",
+                                r.target_name, r.line ? r.line->text : "line");
+        return out;
+      }
+      offset = in_line_axes(*dir, offset);
+      const Eigen::Vector3d d = r.line->to - r.line->from;
+      axes_heading = std::atan2(d.y(), d.x());
+    } else if (frame && r.axes == GoalRequest::Axes::own) {
+      axes_heading = frame->heading;
+    }
     // away_from / toward: the offset's x axis along the line between the two objects.
     for (const auto* other : {&r.away_from, &r.toward}) {
       if (!*other) continue;
-      Eigen::Vector3d dir = point - (*other)->position;
-      if (other == &r.toward) dir = -dir;
-      dir.z() = 0.0;
-      if (dir.norm() < 1e-9) continue;
-      dir.normalize();
-      const Eigen::Vector3d side(-dir.y(), dir.x(), 0.0);
-      offset = dir * offset.x() + side * offset.y() + Eigen::Vector3d::UnitZ() * offset.z();
+      const Eigen::Vector3d away = point - (*other)->position;
+      if (const auto dir = horizontal_direction(other == &r.toward ? Eigen::Vector3d(-away) : away))
+        offset = in_line_axes(*dir, offset);
     }
     // An offset along the target's major axis: a part of a long object.
     if (!r.along.isZero()) offset += Eigen::AngleAxisd(yaw.value_or(0.0), Eigen::Vector3d::UnitZ()) * r.along;
@@ -149,8 +177,9 @@ ResolvedGoal resolve_goal(const GoalRequest& r) {
   }
   if (r.heading) {
     // A known heading, whatever the hand did before: the arm then takes the same posture. From
-    // the world's x axis, or from the line from the robot's base to an object.
-    const double from_axis = r.bearing ? std::atan2(r.bearing->position.y() - r.base.y(), r.bearing->position.x() - r.base.x()) : 0.0;
+    // the x axis of the call's axes, or (bearing) from the line from the robot's base to an object.
+    const double from_axis =
+        r.bearing ? std::atan2(r.bearing->position.y() - r.base.y(), r.bearing->position.x() - r.base.x()) : axes_heading;
     // What is turned: the hand's x axis, or a held object's way from its handle to its head.
     double held_turn = 0.0;
     if (r.in_hand && r.in_hand->now.handle && (r.in_hand->now.position - *r.in_hand->now.handle).head<2>().norm() >= 1e-6)
@@ -158,10 +187,10 @@ ResolvedGoal resolve_goal(const GoalRequest& r) {
     const double turn = from_axis + *r.heading - held_turn - heading_of(goal.orientation, Eigen::Vector3d::UnitX());
     goal.orientation = turned(goal.orientation, std::remainder(turn, 2 * M_PI));
   }
-  if (yaw) {
+  if (yaw && !r.heading) {
     // Turn the hand about the vertical so that its x axis lies along an elongated target (thesis
     // 2.1.2.1): the fingers then close across it; with something in the hand (a knife), across
-    // the target, to cut it. A half turn either way will do.
+    // the target, to cut it. A half turn either way will do. A heading given says otherwise.
     const double along = *yaw + (r.in_hand ? M_PI / 2 : 0.0);
     const double turn = along - heading_of(goal.orientation, Eigen::Vector3d::UnitX());
     goal.orientation = turned(goal.orientation, std::remainder(turn, M_PI));
@@ -169,7 +198,7 @@ ResolvedGoal resolve_goal(const GoalRequest& r) {
   if (r.facing && (r.facing->position - facing_from).head<2>().norm() > 1e-6) {
     // The open side between the fingers towards a neighbour, so that no finger comes down on it.
     const Eigen::Vector3d to = r.facing->position - facing_from;
-    const double turn = std::atan2(to.y(), to.x()) - heading_of(goal.orientation, -Eigen::Vector3d::UnitY());
+    const double turn = std::atan2(to.y(), to.x()) - heading_of(goal.orientation, r.open_side);
     goal.orientation = turned(goal.orientation, std::remainder(turn, 2 * M_PI));
   }
   if (r.yaw && *r.yaw != 0.0) goal.orientation = turned(goal.orientation, *r.yaw);

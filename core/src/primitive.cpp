@@ -43,10 +43,47 @@ ParamSpec role(std::string name, std::vector<std::string> extra, bool is_require
   return p;
 }
 
+/// A form as it is written: line(ROLE, ROLE).
+std::string form_text(const RoleForm& form) {
+  std::vector<std::string> args(form.roles, "ROLE");
+  return fmt::format("{}({})", form.name, fmt::join(args, ", "));
+}
+
+std::string check_form(const ParamSpec& spec, const Call& c, const std::vector<std::string>& roles) {
+  const auto form = std::find_if(spec.forms.begin(), spec.forms.end(), [&](const RoleForm& f) { return f.name == c.name; });
+  if (form == spec.forms.end()) {
+    std::vector<std::string> texts, names;
+    for (const RoleForm& f : spec.forms) {
+      texts.push_back(form_text(f));
+      names.push_back(f.name);
+    }
+    std::vector<std::string> plain = spec.choices;
+    if (plain.empty()) plain.push_back(spec.kind == ParamKind::frame ? "a frame" : "a role");
+    return fmt::format("'{}' must be {} or {}, not '{}(…)'{}", spec.name, fmt::join(plain, ", "), fmt::join(texts, " or "),
+                       c.name, did_you_mean(c.name, names));
+  }
+  if (c.args.size() != form->roles)
+    return fmt::format("{} names {} role{}, not {}", form_text(*form), form->roles, form->roles == 1 ? "" : "s",
+                       c.args.size());
+  std::vector<std::string> accepted = roles;
+  accepted.insert(accepted.end(), form->also.begin(), form->also.end());
+  for (const Argument& a : c.args) {
+    if (!a.name.empty()) return fmt::format("{} takes its roles in order, without names ('{} = …')", form_text(*form), a.name);
+    if (!a.value.symbol()) return fmt::format("{} takes roles, not {}", form_text(*form), kind_name(a.value));
+    const std::string& name = a.value.symbol()->name;
+    if (std::find(accepted.begin(), accepted.end(), name) == accepted.end())
+      return fmt::format("'{}' in {}(…) is not a role of this action{}{}", name, form->name,
+                         form->also.empty() ? "" : fmt::format(" nor {}", fmt::join(form->also, ", ")),
+                         did_you_mean(name, accepted));
+  }
+  return {};
+}
+
 }  // namespace
 
 std::string check_value(const ParamSpec& spec, const Value& v,
                           const std::vector<std::string>& roles) {
+  if (const Call* c = v.call(); c && !spec.forms.empty()) return check_form(spec, *c, roles);
   auto dimension_problem = [&](Dimension given) -> std::string {
     if (dimension_fits(spec.dimension, given)) return {};
     return fmt::format("'{}' must be {}, not {}", spec.name, dimension_name(spec.dimension),
@@ -136,15 +173,28 @@ PrimitiveCatalog PrimitiveCatalog::standard() {
              optional("along", K::vector, D::length, vec(0, 0, 0, D::length),
                       "a further offset in the target's own axes, x along its major axis: where "
                       "on a long object (a knife's handle) the hand goes"),
-             optional("from", K::frame, D::none, sym("center"),
-                      "the target's frame the move aims at (docs/dsl.md, Frames): center, top, bottom, "
-                      "rest (where a held object put on it comes to rest: an open vessel's floor), "
-                      "handle, head, or the frame its class declares; a handle on an object without "
-                      "one is its centre"),
-             choice("axes", {"world", "own", "hand"}, "world",
-                    "the axes of the offset: the world's, the target frame's own (x along the "
-                    "object's heading, z up), or the hand's as it will be at the goal (z its approach, "
-                    "from the palm out between the fingers: (0, 0, -14 cm) stops 14 cm short along it)"),
+             [] {
+               ParamSpec p = optional("from", K::frame, D::none, sym("center"),
+                                      "the target's frame the move aims at (docs/dsl.md, Frames): center, top, "
+                                      "bottom, rest (where a held object put on it comes to rest: an open vessel's "
+                                      "floor), handle, head, or the frame its class declares; a handle on an object "
+                                      "without one is its centre; over(ROLE): that object's x and y at the target's "
+                                      "top (a place over one object at the height of another)");
+               p.forms = {{"over", 1, {}}};
+               p.excludes = {"over"};
+               return p;
+             }(),
+             [] {
+               ParamSpec p = choice("axes", {"world", "own", "hand"}, "world",
+                                    "the axes of the offset and the heading: the world's, the target frame's own "
+                                    "(x along the object's heading, z up), the hand's as it will be at the goal (z "
+                                    "its approach, from the palm out between the fingers: (0, 0, -14 cm) stops "
+                                    "14 cm short along it), or line(A, B): x along the horizontal line from role A "
+                                    "(or the robot's base) to role B, y to its left, z up");
+               p.forms = {{"line", 2, {"base"}}};
+               p.excludes = {"away_from", "toward"};
+               return p;
+             }(),
              [] {
                ParamSpec p = optional("held", K::symbol, D::none, std::nullopt,
                                       "which point of what the hand holds goes to the target: center or "
@@ -159,11 +209,16 @@ PrimitiveCatalog PrimitiveCatalog::standard() {
                     "striking hand's fingertip or knuckles, a flat object's grasp height) or what it "
                     "holds, or the tool centre point itself, the point the trace records (a T_off "
                     "learned from a recording)"),
-             role("away_from", {}, false,
-                  "turn the offset's x axis to point from this object towards the target"),
-             role("toward", {}, false, "turn the offset's x axis to point from the target towards this object"),
-             role("over", {}, false,
-                  "take x and y from this object and z from the top of the target"),
+             [] {
+               ParamSpec p = role("away_from", {}, false,
+                                  "older form of axes = line(this, target): the offset's x axis from this object "
+                                  "towards the target");
+               p.excludes = {"toward"};
+               return p;
+             }(),
+             role("toward", {}, false,
+                  "older form of axes = line(target, this): the offset's x axis from the target towards this object"),
+             role("over", {}, false, "older form of from = over(this): this object's x and y at the target's top"),
              [] {
                ParamSpec p = role("bring", {}, false,
                                   "the hand moves this object (pushing or holding it) along the line from it to the "
@@ -175,17 +230,33 @@ PrimitiveCatalog PrimitiveCatalog::standard() {
              optional("yaw", K::quantity, D::angle, qty(0, D::angle),
                       "a turn of the hand about the vertical, after any turn to the target's major axis"),
              optional("heading", K::quantity, D::angle, std::nullopt,
-                      "turn the hand about the vertical so that its x axis points this way (from "
-                      "the world's x axis), whatever way it pointed before; the turns below follow"),
+                      "turn the hand about the vertical so that its x axis points this way, from the x "
+                      "axis of `axes` (the world's with axes = hand), whatever way it pointed before: a "
+                      "heading given wins over the turn to an elongated target"),
+             [] {
+               ParamSpec p = choice("prefer", {"tip"}, "",
+                                    "turn the hand to a heading the robot declares: tip, its tip_heading, with which "
+                                    "its wrist can tip what the hand holds about the hand's y axis, from the line "
+                                    "of axes = line(…), else from the line from its base to the target (a posture "
+                                    "preference of the robot, not the action's)");
+               p.default_value.reset();
+               p.excludes = {"heading"};
+               return p;
+             }(),
              [] {
                ParamSpec p = role("bearing", {}, false,
-                                  "measure the heading from the line from the robot's base to this object instead");
+                                  "older form of axes = line(base, this) for the heading: the heading from the "
+                                  "line from the robot's base to this object");
                p.needs = {"heading"};
                return p;
              }(),
-             role("facing", {}, false,
-                  "turn the hand about the vertical so that the open side between its fingers "
-                  "(the hand's -y axis) faces this object"),
+             [] {
+               ParamSpec p = role("facing", {}, false,
+                                  "older form of axes = line(target, this), heading = 90 deg: the open side "
+                                  "between the fingers (the hand's -y axis) faces this object");
+               p.excludes = {"heading"};
+               return p;
+             }(),
              optional("max_force", K::quantity, D::force, std::nullopt,
                       "a guarded move: it stops where the force from outside on the hand (or on "
                       "what it holds) passes this"),

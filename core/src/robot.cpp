@@ -1,6 +1,7 @@
 #include "lam/core/robot.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
@@ -39,6 +40,10 @@ std::span<const ParamSpec> robot_property_specs() {
              "and the redundant elbow is held near the posture found", 0),
         with_default(spec("reach", K::quantity, D::length, "how far from the base, horizontally, the hand can go"),
                      quantity(0.85, D::length)),
+        with_default(spec("tip_heading", K::quantity, D::angle, "a posture preference: the hand's heading, from the line from "
+                          "the base to what it takes, with which its wrist can tip what it holds about the hand's y axis "
+                          "(arm_move(…, prefer = tip)); 180 deg: the hand's x axis towards the base"),
+                     quantity(M_PI, D::angle)),
         spec("preshape", K::call, D::none, "a grasp type's hand posture and closing: power(q = (…) deg, close = (…)); repeatable"),
         with_default(spec("grasp_threshold", K::quantity, D::force, "for 'grasped': the mean tactile force of every finger, or on a "
                           "hand without tactile pads the force of its finger drives"),
@@ -169,6 +174,12 @@ std::optional<Eigen::Vector3d> RobotDecl::preshape_centre(std::string_view name)
   const std::vector<double> c = preshape_vector(*this, name, "centre");
   if (c.size() != 3) return std::nullopt;
   return Eigen::Vector3d(c[0], c[1], c[2]);
+}
+
+Eigen::Vector3d RobotDecl::preshape_opens(std::string_view name) const {
+  const std::vector<double> o = preshape_vector(*this, name, "opens");
+  if (o.size() != 3) return -Eigen::Vector3d::UnitY();
+  return Eigen::Vector3d(o[0], o[1], o[2]).normalized();
 }
 
 std::optional<double> RobotDecl::preshape_height(std::string_view name) const {

@@ -89,7 +89,7 @@ bool component_ok(ErrorHandler& h, const ast::Property& prop, const Call& c) {
 }
 
 /// NAME(q = (joint positions)[, close = (relative joint speeds)][, narrow = (relative joint speeds)][, height = length]
-///      [, centre = (x, y, z) lengths]).
+///      [, centre = (x, y, z) lengths][, opens = (x, y, z)]).
 bool preshape_ok(ErrorHandler& h, const ast::Property& prop, const Call& c) {
   auto all = [](const Value* v, Dimension d) {
     return v && v->vector() && std::all_of(v->vector()->elements.begin(), v->vector()->elements.end(),
@@ -100,21 +100,26 @@ bool preshape_ok(ErrorHandler& h, const ast::Property& prop, const Call& c) {
   const Value* narrow = c.arg("narrow");
   const Value* height = c.arg("height");
   const Value* centre = c.arg("centre");
+  const Value* opens = c.arg("opens");
   // A revolute joint's position is an angle, a prismatic one's a length (a gripper's fingers).
   bool ok = q && q->vector() && std::all_of(q->vector()->elements.begin(), q->vector()->elements.end(), [](const Quantity& x) {
     return dimension_fits(Dimension::angle, x.dimension) || dimension_fits(Dimension::length, x.dimension);
   });
   for (const Argument& a : c.args)
-    ok = ok && (a.name == "q" || a.name == "close" || a.name == "narrow" || a.name == "height" || a.name == "centre");
+    ok = ok && (a.name == "q" || a.name == "close" || a.name == "narrow" || a.name == "height" || a.name == "centre" ||
+               a.name == "opens");
   for (const Value* v : {close, narrow})
     if (v) ok = ok && all(v, Dimension::none) && v->vector()->elements.size() == q->vector()->elements.size();
   if (height) ok = ok && height->quantity() && dimension_fits(Dimension::length, height->quantity()->dimension);
   if (centre) ok = ok && all(centre, Dimension::length) && centre->vector()->elements.size() == 3;
+  if (opens)
+    ok = ok && all(opens, Dimension::none) && opens->vector()->elements.size() == 3 &&
+         std::any_of(opens->vector()->elements.begin(), opens->vector()->elements.end(), [](const Quantity& x) { return x.value != 0.0; });
   if (!ok)
     h.error(h.where(prop.value),
             fmt::format("preshape '{}' needs q = (joint positions: angles, or lengths for prismatic joints), and may "
                         "have close = (a relative speed per joint), narrow = (a relative speed per joint), height = (a length) "
-                        "and centre = (x, y, z) (lengths)",
+                        "centre = (x, y, z) (lengths) and opens = (x, y, z) (a direction)",
                         c.name));
   return ok;
 }

@@ -131,22 +131,70 @@ class ArmMove : public Primitive {
       r.declared = ctx.declared_frame(*role);
       r.target_in_hand = r.in_hand && r.in_hand->role == *role;
     }
-    r.from = call.symbol("from");
+    const auto seen_role = [&](const Value& v) -> std::optional<PerceivedObject> {
+      const std::optional<Role> role = v.symbol() ? role_from_name(v.symbol()->name) : std::nullopt;
+      const PerceivedObject* o = role ? ctx.object(*role, false) : nullptr;
+      return o ? std::optional<PerceivedObject>(*o) : std::nullopt;
+    };
+    r.over = seen("over");
+    if (const Call* over = call.arg("from")->call()) {
+      // from = over(R): R's x and y at the target's top, from the target's centre frame.
+      if (r.over) {
+        error_ = fmt::format("arm_move({}): over = {} and from = {} both say where: give one", target,
+                             call.symbol("over"), to_string(*over));
+        return;
+      }
+      r.over = seen_role(over->args.at(0).value);
+      if (!r.over) {
+        error_ = fmt::format("arm_move({}, from = {}): the {} object is not seen", target, to_string(*over),
+                             to_string(over->args.at(0).value));
+        return;
+      }
+      r.from = "center";
+    } else {
+      r.from = call.symbol("from");
+    }
     if (const std::string held = call.symbol("held"); !held.empty()) r.held_point = held;
     r.offset = vector3(call, "offset");
-    const std::string axes = call.symbol("axes");
-    r.axes = axes == "own" ? GoalRequest::Axes::own : axes == "hand" ? GoalRequest::Axes::hand : GoalRequest::Axes::world;
+    if (const Call* line = call.arg("axes")->call()) {
+      // axes = line(A, B): the line from A's centre (or the base) to B's, as perceived now.
+      r.axes = GoalRequest::Axes::line;
+      GoalRequest::Line l;
+      l.text = to_string(*line);
+      for (std::size_t end = 0; end < 2; ++end) {
+        const Value& v = line->args.at(end).value;
+        const std::optional<PerceivedObject> o = seen_role(v);
+        if (!o && to_string(v) != "base") {
+          error_ = fmt::format("arm_move({}, axes = {}): the {} object is not seen", target, l.text, to_string(v));
+          return;
+        }
+        (end == 0 ? l.from : l.to) = o ? o->position : base;
+      }
+      r.line = l;
+    } else {
+      const std::string axes = call.symbol("axes");
+      r.axes = axes == "own" ? GoalRequest::Axes::own : axes == "hand" ? GoalRequest::Axes::hand : GoalRequest::Axes::world;
+    }
     r.along = vector3(call, "along");
-    r.over = seen("over");
     r.away_from = seen("away_from");
     r.toward = seen("toward");
     r.bring = seen("bring");
     r.facing = seen("facing");
     r.bearing = seen("bearing");
     if (const Value* heading = call.arg("heading"); heading && heading->quantity()) r.heading = heading->quantity()->value;
+    if (call.symbol("prefer") == "tip") {
+      // The robot's posture preference: from the call's line (axes = line(base, secondary): for
+      // a tip over the secondary), else from the line from its base to the target.
+      r.heading = (robot ? *robot : RobotDecl{}).tip_heading();
+      if (r.axes != GoalRequest::Axes::line) {
+        r.bearing = r.object ? *r.object : PerceivedObject{};
+        if (!r.object) r.bearing->position = r.place;
+      }
+    }
     if (const double extra = call.number("yaw"); extra != 0.0) r.yaw = extra;
     if (robot) r.grasp_height = robot->preshape_height(ctx.preshape_in_use());
     if (robot) r.grasp_centre = robot->preshape_centre(ctx.preshape_in_use());
+    if (robot) r.open_side = robot->preshape_opens(ctx.preshape_in_use());
     r.fingers_deeper = ctx.preshape_deeper();
     r.fingers_lead = ctx.fingers_lead();
     r.aim_tcp = call.symbol("aim") == "tcp";

@@ -178,6 +178,48 @@ TEST(GoalResolver, OverAndAwayFromPlaceTheGoalByTwoObjects) {
   EXPECT_TRUE(resolve_goal(push).pose.position.isApprox(Eigen::Vector3d(0.5, 0.2, 0.04), kEps));
 }
 
+TEST(GoalResolver, ALineBetweenTwoObjectsGivesTheOffsetsAndTheHeadingsAxes) {
+  // axes = line(primary, main): x from box1 to the apple (+y), y to its left (−x), z up — the
+  // older away_from = primary gives the same place.
+  const PerceivedObject box = box_at("box1", {0.5, 0.0, 0.05}, 0.05);
+  GoalRequest r = at_object(box_at("apple1", {0.5, 0.1, 0.04}, 0.04));
+  r.axes = GoalRequest::Axes::line;
+  r.line = GoalRequest::Line{box.position, r.object->position, "line(primary, main)"};
+  r.offset = {0.1, 0.02, 0.03};
+  EXPECT_TRUE(resolve_goal(r).pose.position.isApprox(Eigen::Vector3d(0.48, 0.2, 0.07), kEps));
+  GoalRequest older = at_object(*r.object);
+  older.away_from = box;
+  older.offset = r.offset;
+  EXPECT_TRUE(resolve_goal(older).pose.position.isApprox(resolve_goal(r).pose.position, kEps));
+  // A heading is from the line's x: 0 points the hand's x axis from box1 to the apple.
+  r.heading = 0.0;
+  EXPECT_NEAR(heading_of(resolve_goal(r).pose.orientation, Eigen::Vector3d::UnitX()), M_PI / 2, 1e-9);
+  // From the robot's base, as the older bearing: the same heading.
+  GoalRequest bearing = at_object(*r.object);
+  bearing.heading = 0.0;
+  bearing.bearing = box_at("bowl1", {0.0, 0.5, 0.04}, 0.04);
+  r.line = GoalRequest::Line{Eigen::Vector3d::Zero(), bearing.bearing->position, "line(base, secondary)"};
+  EXPECT_NEAR(heading_of(resolve_goal(r).pose.orientation, Eigen::Vector3d::UnitX()),
+              heading_of(resolve_goal(bearing).pose.orientation, Eigen::Vector3d::UnitX()), 1e-12);
+  // A line of no length has no direction; with toward beside it, the offset's way is said twice.
+  r.line = GoalRequest::Line{box.position, box.position + Eigen::Vector3d(0, 0, 0.1), "line(primary, main)"};
+  EXPECT_EQ(resolve_goal(r).error, "arm_move(main): axes = line(primary, main) has no direction: the two are at the same place");
+  r.line->to = r.object->position;
+  r.toward = box;
+  EXPECT_EQ(resolve_goal(r).error, "arm_move(main): axes = line(primary, main) and toward both say which way the offset goes: give one");
+}
+
+TEST(GoalResolver, AHeadingGivenWinsOverTheTurnToAnElongatedTarget) {
+  PerceivedObject cucumber = box_at("cucumber1", {0.5, 0.0, 0.02}, 0.02);
+  cucumber.yaw = 0.4;
+  GoalRequest r = at_object(cucumber);
+  r.heading = 1.2;
+  EXPECT_NEAR(heading_of(resolve_goal(r).pose.orientation, Eigen::Vector3d::UnitX()), 1.2, 1e-9);
+  // In the target's own axes, from the cucumber's major axis.
+  r.axes = GoalRequest::Axes::own;
+  EXPECT_NEAR(heading_of(resolve_goal(r).pose.orientation, Eigen::Vector3d::UnitX()), 1.6, 1e-9);
+}
+
 TEST(GoalResolver, BringMovesTheHandUntilWhatItBringsMeetsTheTarget) {
   // An apple (a 4 cm box to vision) pushed to a cube 30 cm away along +y: their boxes meet after
   // 30 − 4 − 5 = 21 cm; the hand aims at the apple's frame (`from`: its centre, or its top) moved
@@ -234,6 +276,9 @@ TEST(GoalResolver, TheHandTurnsAlongAnElongatedTargetOrToAHeading) {
   r.bearing.reset();
   r.facing = box_at("box1", {0.5, -0.3, 0.05}, 0.05);  // the open side (−y of the hand) towards −y
   EXPECT_NEAR(heading_of(resolve_goal(r).pose.orientation, -Eigen::Vector3d::UnitY()), -M_PI / 2, 1e-9);
+  // A preshape open along the hand's x (a parallel gripper's fingers at ±y): that side faces it.
+  r.open_side = Eigen::Vector3d::UnitX();
+  EXPECT_NEAR(heading_of(resolve_goal(r).pose.orientation, Eigen::Vector3d::UnitX()), -M_PI / 2, 1e-9);
 }
 
 TEST(GoalResolver, AFlatObjectIsTakenAtThePreshapesHeight) {

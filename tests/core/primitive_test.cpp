@@ -81,6 +81,33 @@ TEST(BindCall, AParameterThatNeedsAnotherOrExcludesOneIsReportedWhereItIsWritten
   EXPECT_EQ(issues[0].message, "'axes' and 'along' cannot both be given: one of them would go unused");
 }
 
+TEST(BindCall, AFrameOrAxesOfTwoObjectsNamesRolesOfTheAction) {
+  const auto catalog = PrimitiveCatalog::standard();
+  const PrimitiveSignature& move = *catalog.find("arm_move");
+  const auto call = [](std::string name, std::vector<std::string> roles) {
+    Call c{std::move(name), {}};
+    for (std::string& r : roles) c.args.push_back({"", sym(std::move(r))});
+    return Value{CallBox(std::move(c))};
+  };
+  const auto issues_of = [&](const std::string& param, Value v) {
+    PrimitiveCall out;
+    const auto issues = bind_call(Call{"arm_move", {{"", sym("main")}, {param, std::move(v)}}}, move, kRoles, out);
+    return issues.empty() ? std::string() : issues[0].message;
+  };
+  EXPECT_EQ(issues_of("axes", call("line", {"primary", "main"})), "");
+  EXPECT_EQ(issues_of("axes", call("line", {"base", "main"})), "");
+  EXPECT_EQ(issues_of("from", call("over", {"main"})), "");
+  EXPECT_EQ(issues_of("axes", call("line", {"primary"})), "line(ROLE, ROLE) names 2 roles, not 1");
+  EXPECT_EQ(issues_of("axes", call("lien", {"primary", "main"})), "'axes' must be world, own, hand or line(ROLE, ROLE), not 'lien(…)' (did you mean 'line'?)");
+  EXPECT_EQ(issues_of("from", call("above", {"main"})), "'from' must be a frame or over(ROLE), not 'above(…)'");
+  EXPECT_EQ(issues_of("axes", call("line", {"primary", "tool"})), "'tool' in line(…) is not a role of this action nor base");
+  EXPECT_EQ(issues_of("from", call("over", {"base"})), "'base' in over(…) is not a role of this action");
+  Value named{CallBox(Call{"over", {{"role", sym("main")}}})};
+  EXPECT_EQ(issues_of("from", named), "over(ROLE) takes its roles in order, without names ('role = …')");
+  // A parameter without call forms refuses a call as before.
+  EXPECT_EQ(issues_of("pose", call("line", {"primary", "main"})), "'pose' must be a name, not a call");
+}
+
 TEST(BindCall, ALengthWhereALengthIsExpected) {
   const auto catalog = PrimitiveCatalog::standard();
   PrimitiveCall out;

@@ -39,7 +39,7 @@ Eigen::Quaterniond turned(Context& ctx, const PrimitiveCall& call) {
 
 TEST(ArmRotateAxes, AQuarterTurnAboutTheLineFromTheBaseTipsTheHandToApproachAcrossIt) {
   // Wherever the hand is, it ends pointing level and square to the line from the base to it.
-  for (const Eigen::Vector3d at : {Eigen::Vector3d(0.5, 0.0, 0.2), Eigen::Vector3d(0.4, 0.3, 0.2), Eigen::Vector3d(0.45, -0.25, 0.1)}) {
+  for (const Eigen::Vector3d& at : {Eigen::Vector3d(0.5, 0.0, 0.2), Eigen::Vector3d(0.4, 0.3, 0.2), Eigen::Vector3d(0.45, -0.25, 0.1)}) {
     Context ctx(at);
     const Eigen::Vector3d approach = turned(ctx, rotate({1, 0, 0}, -90, "base")) * Eigen::Vector3d::UnitZ();
     const Eigen::Vector3d radial = Eigen::Vector3d(at.x(), at.y(), 0).normalized();

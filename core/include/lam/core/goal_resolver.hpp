@@ -29,14 +29,25 @@ struct GoalRequest {
   std::string from = "center";                   ///< the target's frame
   std::optional<std::string> held_point;         ///< center or bottom; default: bottom onto `top`, else center
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();
-  /// The offset's axes: the world's, the target frame's own, or the hand's as it will be at the
-  /// goal (z its approach, from the palm out between the fingers: back off along it, a grasp from
-  /// the side).
-  enum class Axes { world, own, hand };
+  /// The axes of the offset and the heading: the world's, the target frame's own, the hand's as it
+  /// will be at the goal (z its approach, from the palm out between the fingers: back off along
+  /// it, a grasp from the side), or a horizontal line's (`line`).
+  enum class Axes { world, own, hand, line };
   Axes axes = Axes::world;
+  /// axes = line(A, B): from A's centre (or the robot's base) to B's; x along it, y to its left, z up.
+  struct Line {
+    Eigen::Vector3d from = Eigen::Vector3d::Zero(), to = Eigen::Vector3d::Zero();
+    std::string text;  ///< as written, for messages
+  };
+  std::optional<Line> line;
   Eigen::Vector3d along = Eigen::Vector3d::Zero();  ///< a further offset along the target's major axis
   bool initial = false;                          ///< pose = initial
-  std::optional<PerceivedObject> over, away_from, toward, facing, bearing;
+  /// from = over(R) (or the older over = R): R's x and y at the target's top.
+  std::optional<PerceivedObject> over;
+  /// Older forms: away_from / toward turn a world offset to the line between the target and that
+  /// object; bearing measures the heading from the line from the base to it; facing turns the
+  /// hand's open side towards it.
+  std::optional<PerceivedObject> away_from, toward, facing, bearing;
   /// bring = OBJ: the hand moves OBJ (pushes it, or holds it) along the line from OBJ's centre to
   /// the target's until their boxes meet: it aims at OBJ's frame `from`, moved that far, the
   /// offset in the line's axes (x along it, y to its left, z up); `over`, `along` and the turn to
@@ -44,6 +55,8 @@ struct GoalRequest {
   std::optional<PerceivedObject> bring;
   std::optional<double> heading, yaw;            ///< yaw: a further turn
   std::optional<double> grasp_height;            ///< the preshape's height over a flat object's bottom
+  /// The side the preshape leaves open, in the hand's axes: what `facing` turns to the object.
+  Eigen::Vector3d open_side = -Eigen::Vector3d::UnitY();
   double fingers_deeper = 0.0;                   ///< how much deeper a narrowed preshape's fingers reach
   /// A striking hand's leading point from the grasp centre, in the hand's axes: it goes to the
   /// goal instead of the grasp centre (PrimitiveContext::fingers_lead).

@@ -26,6 +26,14 @@ enum class ParamKind {
                ///< handled object's class
 };
 
+/// A call form that a parameter accepts beside its plain values, its arguments roles of the
+/// action (or one of `also`): arm_move's `axes = line(primary, main)` and `from = over(main)`.
+struct RoleForm {
+  std::string name;
+  std::size_t roles = 1;           ///< how many role arguments, positional
+  std::vector<std::string> also;   ///< names accepted beside the action's roles (`base`)
+};
+
 struct ParamSpec {
   std::string name;
   ParamKind kind = ParamKind::quantity;
@@ -39,6 +47,8 @@ struct ParamSpec {
   std::vector<std::string> needs;
   /// Parameters that cannot be given with this one: one of the two would go unused.
   std::vector<std::string> excludes;
+  /// Call forms accepted beside the kind's own values (a symbol's choices, a frame's names).
+  std::vector<RoleForm> forms;
 };
 
 /// A parameter with the given name, kind and dimension; the rest as the defaults above.

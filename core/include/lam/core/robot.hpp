@@ -56,6 +56,9 @@ struct RobotDecl {
   /// (`centre = (…)`): a pinch between two fingers that meet off the hand's axis. Unset: the tool
   /// centre point.
   std::optional<Eigen::Vector3d> preshape_centre(std::string_view name) const;
+  /// Which side that preshape leaves open between its fingers, a unit direction in the hand's axes
+  /// (`opens = (…)`): what arm_move's `facing` turns towards an object. Unset: the hand's −y.
+  Eigen::Vector3d preshape_opens(std::string_view name) const;
   /// The arm's base in the world (`base = (…)`; the origin when not set): the one place it is read.
   Eigen::Vector3d base() const { return vector3("base"); }
   /// The robot as a scene places it: `robot NAME at (x, y[, z])` sets the base; `at` empty: as declared.
@@ -66,6 +69,9 @@ struct RobotDecl {
   RuleThresholds thresholds() const;
   /// How far from the base, horizontally, the hand can go (`reach = …`).
   double reach() const { return number("reach"); }
+  /// The hand's heading, from the line from the base to what it takes, with which the wrist can
+  /// tip a held object about the hand's y axis (`tip_heading = …`): a posture preference.
+  double tip_heading() const { return number("tip_heading"); }
   /// `mount = floating`: no arm carries the hand (a virtual-reality demonstration's hand).
   bool floating() const;
   /// The number of fingers the hand declares (`hand = NAME(…, fingers = 3)`); 0 when it does not.
