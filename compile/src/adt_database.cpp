@@ -69,6 +69,21 @@ std::vector<std::pair<std::string, std::string>> split_arguments(const std::stri
   return out;
 }
 
+namespace {
+/// The roles an argument's value names: a role (over = main), or the roles of a call form
+/// (from = over(main), axes = line(primary, main)).
+void add_roles_named(const std::string& value, std::vector<Role>& out) {
+  if (auto role = role_from_name(value)) {
+    out.push_back(*role);
+    return;
+  }
+  const auto open = value.find('(');
+  if (open == std::string::npos || value.back() != ')') return;
+  for (const auto& [name, inner] : split_arguments(value.substr(open + 1, value.size() - open - 2)))
+    if (auto role = role_from_name(inner); role && name.empty()) out.push_back(*role);
+}
+}  // namespace
+
 std::string target_of(const std::string& arguments) {
   for (const auto& [name, value] : split_arguments(arguments))
     if (name == "target") return value;
@@ -95,7 +110,7 @@ void AdtDatabase::add(adt::ActionDataTable table, std::filesystem::path source) 
       e.name = p.name;
       for (const auto& [name, value] : split_arguments(p.arguments)) {
         if (name == "target") e.target = value;
-        else if (auto role = role_from_name(value)) e.roles_named.push_back(*role);
+        else add_roles_named(value, e.roles_named);
       }
       e.ordinal = ++seen[{e.name, e.target}];
       e.arguments = p.arguments;

@@ -123,6 +123,15 @@ TEST(CompiledAction, ACandidateNamingARoleTheTemplateLacksIsNone) {
   const ActionDef& shake = action("shake");
   const CompiledAction c = compile_action(shake, "s", {}, {{Role::main, "glass_bottle"}}, db, library().classes);
   EXPECT_TRUE(c.steps[1][0].candidates.empty());
+  // Named inside a frame or axes of two objects, as the library writes it, the same.
+  for (const char* arguments : {"target = primary, from = over(tool), offset = (0, 0, 0.15) m",
+                                "target = primary, axes = line(base, tool), offset = (0, 0, 0.15) m"}) {
+    stir.chunks[1].primitives[0].arguments = arguments;
+    AdtDatabase with_form;
+    with_form.add(stir, "tool.xml");
+    EXPECT_TRUE(compile_action(shake, "s", {}, {{Role::main, "glass_bottle"}}, with_form, library().classes)
+                    .steps[1][0].candidates.empty()) << arguments;
+  }
 }
 
 TEST(CompiledAction, AFailureRetriesItsColumnAndTheOneThatMadeALostRelation) {
