@@ -112,11 +112,12 @@ for example in examples/benchmarks/*.act; do
 done
 # The second standard robot runs the same files with no edit (--robot panda). In the simulation,
 # the Table 2.6 actions its gripper can do succeed with their SECs (docs/robots.md has the table,
-# and why 8 cm apples do not fit an 8 cm gripper); on the kinematic backend all of them.
-for name in cut poke put_on_top stir take_down; do
+# and why 8 cm apples do not fit an 8 cm gripper); on the kinematic backend all of them. The
+# pushes by holding turn the side its hold leaves open (opens = (1, 0, 0)) to the neighbour.
+for name in cut poke push_apart push_together put_on_top stir take_down; do
   expect "panda_ode_$name" 0 "$name: success in" -- "$lamrun" --robot panda --out "$tmp/panda/$name" "examples/benchmarks/$name.act"
 done
-expect panda_ode_secs   0 "^5$" -- bash -c "grep -l '\"sec_match\": true' $tmp/panda/*/report.json | wc -l"
+expect panda_ode_secs   0 "^7$" -- bash -c "grep -l '\"sec_match\": true' $tmp/panda/*/report.json | wc -l"
 # Its fingertips (no rubber pads: the table's friction) slide over the box's top: it stays behind.
 expect panda_ode_push_by_holding 1 "arm_move\(goal\): box1 is [0-9.]+ cm from the goal, it did not come with the hand" -- "$lamrun" --robot panda --out "$tmp/panda_pbh" examples/benchmarks/push_by_holding.act
 expect panda_ode_trace  0 "^t,.*,hand_q0,grasped," -- head -1 "$tmp/panda/cut/trace.csv"
