@@ -236,9 +236,8 @@ PrimitiveCatalog PrimitiveCatalog::standard() {
              [] {
                ParamSpec p = choice("prefer", {"tip"}, "",
                                     "turn the hand to a heading the robot declares: tip, its tip_heading, with which "
-                                    "its wrist can tip what the hand holds about the hand's y axis, from the line "
-                                    "of axes = line(…), else from the line from its base to the target (a posture "
-                                    "preference of the robot, not the action's)");
+                                    "its wrist can tip what the hand holds about the hand's y axis, measured as a "
+                                    "heading is (a posture preference of the robot, not the action's)");
                p.default_value.reset();
                p.excludes = {"heading"};
                return p;

@@ -40,9 +40,9 @@ std::span<const ParamSpec> robot_property_specs() {
              "and the redundant elbow is held near the posture found", 0),
         with_default(spec("reach", K::quantity, D::length, "how far from the base, horizontally, the hand can go"),
                      quantity(0.85, D::length)),
-        with_default(spec("tip_heading", K::quantity, D::angle, "a posture preference: the hand's heading, from the line from "
-                          "the base to what it takes, with which its wrist can tip what it holds about the hand's y axis "
-                          "(arm_move(…, prefer = tip)); 180 deg: the hand's x axis towards the base"),
+        with_default(spec("tip_heading", K::quantity, D::angle, "a posture preference: the hand's heading (as arm_move's heading: "
+                          "from the x axis of its axes, the world's by default) with which its wrist can tip what it holds "
+                          "about the hand's y axis (arm_move(…, prefer = tip)); 180 deg: the hand's x axis along the world's -x"),
                      quantity(M_PI, D::angle)),
         spec("preshape", K::call, D::none, "a grasp type's hand posture and closing: power(q = (…) deg, close = (…)); repeatable"),
         with_default(spec("grasp_threshold", K::quantity, D::force, "for 'grasped': the mean tactile force of every finger, or on a "

@@ -97,11 +97,15 @@ class ArmMove : public Primitive {
     r.hand = ctx.arm().pose();
     r.in_hand = ctx.held();
     r.base = base;
-    const auto seen = [&](std::string_view key) -> std::optional<PerceivedObject> {
-      const std::string name = call.symbol(key);
-      const std::optional<Role> role = name.empty() ? std::nullopt : role_from_name(name);
+    // The object a role names (a value, or the argument `key`), as perceived now.
+    const auto seen_role = [&](const Value& v) -> std::optional<PerceivedObject> {
+      const std::optional<Role> role = v.symbol() ? role_from_name(v.symbol()->name) : std::nullopt;
       const PerceivedObject* o = role ? ctx.object(*role, false) : nullptr;
       return o ? std::optional<PerceivedObject>(*o) : std::nullopt;
+    };
+    const auto seen = [&](std::string_view key) -> std::optional<PerceivedObject> {
+      const Value* v = call.arg(key);
+      return v ? seen_role(*v) : std::nullopt;
     };
     if (target == "free") {
       // arm_move(free) goes back to where the hand starts, above the middle of the workspace.
@@ -131,11 +135,6 @@ class ArmMove : public Primitive {
       r.declared = ctx.declared_frame(*role);
       r.target_in_hand = r.in_hand && r.in_hand->role == *role;
     }
-    const auto seen_role = [&](const Value& v) -> std::optional<PerceivedObject> {
-      const std::optional<Role> role = v.symbol() ? role_from_name(v.symbol()->name) : std::nullopt;
-      const PerceivedObject* o = role ? ctx.object(*role, false) : nullptr;
-      return o ? std::optional<PerceivedObject>(*o) : std::nullopt;
-    };
     r.over = seen("over");
     if (const Call* over = call.arg("from")->call()) {
       // from = over(R): R's x and y at the target's top, from the target's centre frame.
@@ -182,15 +181,8 @@ class ArmMove : public Primitive {
     r.facing = seen("facing");
     r.bearing = seen("bearing");
     if (const Value* heading = call.arg("heading"); heading && heading->quantity()) r.heading = heading->quantity()->value;
-    if (call.symbol("prefer") == "tip") {
-      // The robot's posture preference: from the call's line (axes = line(base, secondary): for
-      // a tip over the secondary), else from the line from its base to the target.
-      r.heading = (robot ? *robot : RobotDecl{}).tip_heading();
-      if (r.axes != GoalRequest::Axes::line) {
-        r.bearing = r.object ? *r.object : PerceivedObject{};
-        if (!r.object) r.bearing->position = r.place;
-      }
-    }
+    // The robot's posture preference: a heading as any other, from the x axis of the call's axes.
+    if (call.symbol("prefer") == "tip") r.heading = (robot ? *robot : RobotDecl{}).tip_heading();
     if (const double extra = call.number("yaw"); extra != 0.0) r.yaw = extra;
     if (robot) r.grasp_height = robot->preshape_height(ctx.preshape_in_use());
     if (robot) r.grasp_centre = robot->preshape_centre(ctx.preshape_in_use());

@@ -214,15 +214,15 @@ TEST(KinematicRunLibrary, Pour) {
 }
 TEST(KinematicRunLibrary, PourTakesTheBottleWithTheHandHeadingOneWayWhateverCameBefore) {
   // The cucumber, lying across the scene, turns the hand a quarter turn; pour's `prefer = tip`
-  // turns it to the robot's tip_heading (180 deg) from the line from the base to the bowl, so the
-  // bottle is held (and put back) with the hand's x axis towards the base as seen from the bowl.
+  // turns it to the robot's tip_heading (180 deg), so the bottle is held (and put back) with the
+  // hand's x axis along -x.
   auto r = run("object c : cucumber at (0.35, 0.25) yaw 90 deg\nobject b : glass_bottle at (0.45, -0.2)\n"
                "object d : small_cube at (0.45, -0.2)\nobject w : white_bowl at (0.55, 0.15)",
                "pick_and_place(main = c, primary = table, secondary = table, goal = (0.3, 0.3))\n"
                "pour(main = b, load = d, secondary = w)");
   expect_success(*r);
   const Eigen::Vector3d x = r->backend.arm().pose().orientation * Eigen::Vector3d::UnitX();
-  EXPECT_NEAR(std::abs(std::remainder(std::atan2(x.y(), x.x()) - std::atan2(0.15, 0.55) - M_PI, 2 * M_PI)), 0.0, 0.05);
+  EXPECT_NEAR(std::abs(std::remainder(std::atan2(x.y(), x.x()) - M_PI, 2 * M_PI)), 0.0, 0.05);
 }
 TEST(KinematicRunLibrary, BreakOff) {
   // The kinematic world breaks nothing: the part (a cube against the box) only has to be pulled clear.

@@ -90,20 +90,25 @@ TEST(ArmMoveForms, OverAnotherObjectAtTheTargetsTop) {
   EXPECT_EQ(f.reason, "arm_move(main): over = primary and from = over(primary) both say where: give one");
 }
 
-TEST(ArmMoveForms, PreferTipTurnsTheHandToTheRobotsTipHeadingFromTheLineFromItsBase) {
+TEST(ArmMoveForms, PreferTipTurnsTheHandToTheRobotsTipHeadingMeasuredAsAHeadingIs) {
   const double line = std::atan2(0.3, 0.5);  // from the base at the origin to main
   for (const double tip : {M_PI, 0.0, M_PI / 2}) {
     Context ctx;
     ctx.robot_.properties.push_back({"tip_heading", Value{Quantity{tip, Dimension::angle}}});
     const PrimitiveStatus s = run(ctx, {{"prefer", sym("tip")}});
     ASSERT_EQ(s.kind, PrimitiveStatus::Kind::done) << s.reason;
-    EXPECT_NEAR(std::remainder(heading_of(ctx.arm_.pose().orientation, Eigen::Vector3d::UnitX()) - line - tip, 2 * M_PI), 0.0, 1e-3)
+    EXPECT_NEAR(std::remainder(heading_of(ctx.arm_.pose().orientation, Eigen::Vector3d::UnitX()) - tip, 2 * M_PI), 0.0, 1e-3)
         << "tip_heading " << tip;
+    // In a line's axes, from that line.
+    Context along;
+    along.robot_.properties = ctx.robot_.properties;
+    ASSERT_EQ(run(along, {{"prefer", sym("tip")}, {"axes", roles("line", {"base", "main"})}}).kind, PrimitiveStatus::Kind::done);
+    EXPECT_NEAR(std::remainder(heading_of(along.arm_.pose().orientation, Eigen::Vector3d::UnitX()) - line - tip, 2 * M_PI), 0.0, 1e-3);
   }
-  // A robot that does not declare one tips with the hand's x towards its base.
+  // A robot that does not declare one tips with the hand's x along the world's −x.
   Context plain;
   ASSERT_EQ(run(plain, {{"prefer", sym("tip")}}).kind, PrimitiveStatus::Kind::done);
-  EXPECT_NEAR(std::remainder(heading_of(plain.arm_.pose().orientation, Eigen::Vector3d::UnitX()) - line - M_PI, 2 * M_PI), 0.0, 1e-3);
+  EXPECT_NEAR(std::remainder(heading_of(plain.arm_.pose().orientation, Eigen::Vector3d::UnitX()) - M_PI, 2 * M_PI), 0.0, 1e-3);
 }
 
 }  // namespace

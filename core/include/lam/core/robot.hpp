@@ -69,8 +69,8 @@ struct RobotDecl {
   RuleThresholds thresholds() const;
   /// How far from the base, horizontally, the hand can go (`reach = …`).
   double reach() const { return number("reach"); }
-  /// The hand's heading, from the line from the base to what it takes, with which the wrist can
-  /// tip a held object about the hand's y axis (`tip_heading = …`): a posture preference.
+  /// The hand's heading (measured as arm_move's heading is) with which the wrist can tip a held
+  /// object about the hand's y axis (`tip_heading = …`): a posture preference.
   double tip_heading() const { return number("tip_heading"); }
   /// `mount = floating`: no arm carries the hand (a virtual-reality demonstration's hand).
   bool floating() const;
