@@ -117,12 +117,16 @@ bool World::in_vessel(int vessel, int object) const {
   const Object& o = objects[object];
   if (!o.body || !v.is_vessel()) return false;
   const bool was = in_vessel_.count({vessel, object}) > 0;
-  // Its centre in the vessel, or, for a long object without a handle that the hand holds, its
-  // lower end: a knife dipped into a bowl to stir is in it with its middle still above the rim.
-  // What has a handle has its working end where its centre is (a spoon's head); what lies loose
-  // (pieces sliding off a board) goes in by its centre.
+  // Its centre in the vessel, or, for a long object without a handle, its lower end — while the
+  // hand holds it, while the vessel bears it, and from then on until that end leaves: a knife
+  // dipped into a bowl to stir is in it with its middle still above the rim, and so is one let go
+  // standing in a cup (it drops the last millimetre onto the floor, then leans on the rim). What
+  // has a handle has its working end where its centre is (a spoon's head); what lies loose on
+  // something else (a piece sliding off a board) goes in by its centre.
   const double margin = was ? kLeaveVessel : 0.0;
-  const bool dipped = object == attached && o.shape().elongated() && !o.shape().handle && inside(v, lowest_point(o), margin);
+  const auto borne = support.find(object);
+  const bool by_its_end = was || object == attached || (borne != support.end() && borne->second == vessel);
+  const bool dipped = by_its_end && o.shape().elongated() && !o.shape().handle && inside(v, lowest_point(o), margin);
   const bool now = inside(v, vec(dBodyGetPosition(o.body)), margin) || dipped;
   if (now != was) now ? (void)in_vessel_.insert({vessel, object}) : (void)in_vessel_.erase({vessel, object});
   return now;

@@ -281,6 +281,22 @@ TEST(GoalResolver, TheHandTurnsAlongAnElongatedTargetOrToAHeading) {
   EXPECT_NEAR(heading_of(resolve_goal(r).pose.orientation, Eigen::Vector3d::UnitX()), -M_PI / 2, 1e-9);
 }
 
+// A heading with a knife in the hand turns the knife's own x (towards its tip), not the hand's:
+// the hand holds it along its x one way or the other, and insert tips it tip down by its own axes.
+TEST(GoalResolver, AHeadingTurnsWhatTheHandHoldsAlongItsOwnAxis) {
+  const PerceivedObject cup = box_at("cup1", {0.5, 0.2, 0.045}, 0.045);
+  GoalRequest r = at_object(cup);
+  r.from = "top";
+  PerceivedObject knife = box_at("knife1", {0.4, 0.0, 0.35}, 0.006);
+  for (const double held_at : {0.0, M_PI}) {  // the knife's tip along the hand's +x, then its −x
+    knife.yaw = heading_of(r.hand.orientation, Eigen::Vector3d::UnitX()) + held_at;
+    r.in_hand = PrimitiveContext::Held{Role::main, knife, r.hand.orientation};
+    r.heading = -M_PI / 2;
+    const double hand = heading_of(resolve_goal(r).pose.orientation, Eigen::Vector3d::UnitX());
+    EXPECT_NEAR(std::remainder(hand + held_at - (-M_PI / 2), 2 * M_PI), 0.0, 1e-9) << "held at " << held_at;
+  }
+}
+
 TEST(GoalResolver, AFlatObjectIsTakenAtThePreshapesHeight) {
   GoalRequest r = at_object(box_at("spoon1", {0.5, 0.0, 0.006}, 0.006));
   r.grasp_height = 0.035;  // the grasp centre 3.5 cm over its bottom, so the fingertips clear the table

@@ -1,7 +1,7 @@
 // The library's actions run by the engine in the ODE simulation (docs/simulation.md), each at
 // poses drawn across the workspace where the action allows: stir and unload, taking out of and
-// putting into vessels, pushing by holding, dropping, shaking and punching. Each test names the
-// failure it pinned.
+// putting into vessels, inserting, pushing by holding, dropping, shaking and punching. Each test
+// names the failure it pinned.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -206,6 +206,34 @@ TEST(OdePipettes, AHeldPipetteDrawsTheWaterItsTipIsInAcrossTheWorkspace) {
   }
 }
 
+// Insert: the knife, taken by its grip, is turned across the line from the robot's base over the
+// cup, tipped upright about that line, lowered onto the cup's floor and let go standing there, on
+// both robots, whichever way it lay. Before, it was tipped about the world's y (upright only when
+// it lay along x, and in postures the LWR could not hold near the cup) and let go as its tip
+// passed the rim; and a knife standing in a cup, its middle above the rim, was seen touching the
+// table through the cup's bottom (docs/simulation.md, "Vessels").
+TEST(OdeInsertion, AKnifeIsLeftStandingInTheCupAcrossTheWorkspace) {
+  std::mt19937 rng(61);
+  std::uniform_real_distribution<double> x(0.40, 0.60), y(-0.25, -0.05), cup_x(0.45, 0.62), cup_y(0.05, 0.25),
+      yaw(-0.35, 0.35);
+  for (int trial = 0; trial < 4; ++trial) {
+    const std::string robot = trial % 2 == 0 ? "lwr_sdh" : "panda";
+    const double kx = x(rng), ky = y(rng), kyaw = yaw(rng), cx = cup_x(rng), cy = cup_y(rng);
+    auto w = world_with_task(fmt::format("object knife1 : red_knife at ({:.3f}, {:.3f}) yaw {:.3f} rad\nobject cup1 : "
+                                         "yellow_cup at ({:.3f}, {:.3f})",
+                                         kx, ky, kyaw, cx, cy),
+                             "insert(main = knife1, primary = table, secondary = cup1)", "", robot);
+    const TaskResult r = run_task(*w);
+    const std::string where = fmt::format("{}: knife at ({:.3f}, {:.3f}) yaw {:.2f}, cup at ({:.3f}, {:.3f})", robot, kx, ky,
+                                          kyaw, cx, cy);
+    EXPECT_TRUE(r.success) << where << ": " << r.reason;
+    const motion::Pose knife = *w->backend.object_pose("knife1");
+    const Eigen::Vector3d along = knife.orientation * Eigen::Vector3d::UnitX();
+    EXPECT_GT(std::abs(along.z()), std::cos(0.8)) << where << ": the knife lies at a slant";
+    EXPECT_LT((knife.position - Eigen::Vector3d(cx, cy, knife.position.z())).head<2>().norm(), 0.06) << where;
+  }
+}
+
 TEST(OdeShaking, TallVesselsAreShakenAndSetDownOnThePlateAcrossTheWorkspace) {
   std::mt19937 rng(41);
   std::uniform_real_distribution<double> x(0.45, 0.60), y(-0.2, 0.0), yaw(-90, 90), plate_x(0.36, 0.45), plate_y(0.15, 0.29);
@@ -328,6 +356,45 @@ TEST(OdeBonds, APartLightlyGluedIsPickedApartAcrossTheWorkspace) {
     } else {
       EXPECT_TRUE(r.success) << "box at (" << bx << ", " << by << "): " << r.reason;
       EXPECT_EQ(w->backend.support_of("part1"), "table");
+    }
+  }
+}
+
+// Cut away saws along the blade, as cut does, wherever the fruit lies: before, its stroke was a
+// fixed one in the world's axes, across the blade when the banana lay turned, and it sawed the
+// knife loose in the pinch (docs/results.md).
+TEST(OdeCutting, CutAwaySawsAlongTheBladeWhereverTheFruitLies) {
+  std::mt19937 rng(67);
+  std::uniform_real_distribution<double> x(0.42, 0.55), y(-0.05, 0.15), yaw(-0.35, 0.35), knife_x(0.40, 0.55),
+      knife_y(-0.25, -0.15);
+  for (int trial = 0; trial < 2; ++trial) {
+    const std::string robot = trial % 2 == 0 ? "lwr_sdh" : "panda";
+    const double cx = x(rng), cy = y(rng), a = yaw(rng), kx = knife_x(rng), ky = knife_y(rng);
+    const double apart = 0.02 + 0.018;  // side by side, touching: the cucumber's radius and the banana's
+    auto w = world_with_task(
+        fmt::format("object knife1 : yellow_knife at ({:.3f}, {:.3f})\nobject cucumber1 : cucumber at ({:.3f}, {:.3f}) yaw "
+                    "{:.3f} rad\nobject banana1 : banana at ({:.3f}, {:.3f}) yaw {:.3f} rad",
+                    kx, ky, cx, cy, a, cx - apart * std::sin(a), cy + apart * std::cos(a), a),
+        "cut_away(tool = knife1, main = banana1, primary = cucumber1)", "", robot);
+    // The knife's place and its axis once a simulated second while it saws (column 3).
+    std::vector<Eigen::Vector3d> at;
+    Eigen::Vector3d blade = Eigen::Vector3d::Zero();
+    RunSettings settings;
+    settings.engine.max_retries = 0;
+    settings.on_progress = [&](const Progress& p) {
+      if (p.column != 3 || p.primitive != "arm_move_periodic") return;
+      const motion::Pose knife = *w->backend.object_pose("knife1");
+      at.push_back(knife.position);
+      blade = knife.orientation * Eigen::Vector3d::UnitX();
+    };
+    run_task(*w, settings);
+    ASSERT_GE(at.size(), 4u) << robot << ": the saw ran " << at.size() << " samples";
+    // Where it went between samples, against the blade's own axis, horizontally.
+    for (std::size_t k = 1; k < at.size(); ++k) {
+      const Eigen::Vector2d moved = (at[k] - at[k - 1]).head<2>();
+      if (moved.norm() < 0.004) continue;
+      EXPECT_GT(std::abs(moved.normalized().dot(blade.head<2>().normalized())), 0.9)
+          << robot << ": cucumber at (" << cx << ", " << cy << ") yaw " << a << ", sample " << k;
     }
   }
 }
