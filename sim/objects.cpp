@@ -124,9 +124,12 @@ bool World::in_vessel(int vessel, int object) const {
   // has a handle has its working end where its centre is (a spoon's head); what lies loose on
   // something else (a piece sliding off a board) goes in by its centre.
   const double margin = was ? kLeaveVessel : 0.0;
-  const auto borne = support.find(object);
-  const bool by_its_end = was || object == attached || (borne != support.end() && borne->second == vessel);
-  const bool dipped = by_its_end && o.shape().elongated() && !o.shape().handle && inside(v, lowest_point(o), margin);
+  const auto borne_by_vessel = [&] {
+    const auto it = support.find(object);
+    return it != support.end() && it->second == vessel;
+  };
+  const bool dipped = o.shape().elongated() && !o.shape().handle && (was || object == attached || borne_by_vessel()) &&
+                      inside(v, lowest_point(o), margin);
   const bool now = inside(v, vec(dBodyGetPosition(o.body)), margin) || dipped;
   if (now != was) now ? (void)in_vessel_.insert({vessel, object}) : (void)in_vessel_.erase({vessel, object});
   return now;

@@ -183,9 +183,11 @@ ResolvedGoal resolve_goal(const GoalRequest& r) {
     // What is turned: the hand's x axis, or what it holds along its own heading — from its handle
     // to its head, or along the x axis of a long object seen with a yaw (a knife's, towards its tip).
     double held_turn = 0.0;
-    if (r.in_hand && ((r.in_hand->now.handle && (r.in_hand->now.position - *r.in_hand->now.handle).head<2>().norm() >= 1e-6) ||
-                      (!r.in_hand->now.handle && r.in_hand->now.yaw)))
-      held_turn = own_heading(r.in_hand->now) - heading_of(r.hand.orientation, Eigen::Vector3d::UnitX());
+    if (r.in_hand) {
+      const PerceivedObject& o = r.in_hand->now;
+      const bool seen_handle = o.handle && (o.position - *o.handle).head<2>().norm() >= 1e-6;
+      if (seen_handle || (!o.handle && o.yaw)) held_turn = own_heading(o) - heading_of(r.hand.orientation, Eigen::Vector3d::UnitX());
+    }
     const double turn = from_axis + *r.heading - held_turn - heading_of(goal.orientation, Eigen::Vector3d::UnitX());
     goal.orientation = turned(goal.orientation, std::remainder(turn, 2 * M_PI));
   }

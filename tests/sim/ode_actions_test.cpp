@@ -206,9 +206,9 @@ TEST(OdePipettes, AHeldPipetteDrawsTheWaterItsTipIsInAcrossTheWorkspace) {
   }
 }
 
-// Insert: the knife, taken by its grip, is turned across the line from the robot's base over the
-// cup, tipped upright about that line, lowered onto the cup's floor and let go standing there, on
-// both robots, whichever way it lay. Before, it was tipped about the world's y (upright only when
+// Insert: the knife is turned across the line from the robot's base over the cup, tipped upright
+// about that line, lowered towards the cup's floor and let go standing there, on both robots,
+// whichever way it lay. Before, it was tipped about the world's y (upright only when
 // it lay along x, and in postures the LWR could not hold near the cup) and let go as its tip
 // passed the rim; and a knife standing in a cup, its middle above the rim, was seen touching the
 // table through the cup's bottom (docs/simulation.md, "Vessels").
