@@ -187,6 +187,11 @@ expect bench_rerun      0 "trial: success" -- "$lamrun" --out "$tmp/rerun" "$tmp
 expect bench_same_draw  0 "^$" -- bash -c "\"$lamrun\" bench examples/campaigns/table_2_6.act --trials 1 --backend kinematic -q --out \"$tmp/bench_k2\" && diff -r --exclude='*.json' --exclude='*.csv' --exclude='*.svg' --exclude='*.html' --exclude='log.txt' --exclude='*.md' \"$tmp/bench_k/trials\" \"$tmp/bench_k2/trials\""
 expect bench_json       0 '^\{"campaign":"table_2_6","event":"result","outcome":"done","outputs":.*"total":10\}$' -- bash -c "\"$lamrun\" bench examples/campaigns/table_2_6.act --trials 1 --backend kinematic --json --out \"$tmp/bench_json\" 2>/dev/null | tail -1"
 expect bench_json_only  0 "^0$" -- bash -c "\"$lamrun\" bench examples/campaigns/table_2_6.act --trials 1 --backend kinematic --json --out \"$tmp/bench_json2\" 2>/dev/null | grep -v '^{.*}$' | wc -l"
+# --retries overrides the campaign's: 0 measures without error handling, as thesis Appendix B did.
+expect bench_retries    0 "^Seed 1, without recoveries \(retries = 0\), " -- bash -c "\"$lamrun\" bench examples/campaigns/table_2_6.act --trials 1 --backend kinematic --retries 0 -q --out \"$tmp/bench_r0\" && cat \"$tmp/bench_r0/summary.md\""
+expect bench_retries_trial 0 "; seed = [0-9]+; retries = 0$" -- cat "$tmp/bench_r0/trials/c01-t001/trial.act"
+expect bench_retries_json 0 '"retries": 0,' -- cat "$tmp/bench_r0/results.json"
+expect bench_retries_bad 2 "--retries: Value -1 not in range 0 to 100" -- "$lamrun" bench examples/campaigns/table_2_6.act --retries -1
 expect bench_no_campaign 2 "poke.act has no campaign; write one" -- "$lamrun" bench examples/benchmarks/poke.act
 expect bench_unknown    2 "has no campaign 'table26' \(did you mean 'table_2_6'\?\)" -- "$lamrun" bench examples/campaigns/table_2_6.act table26
 

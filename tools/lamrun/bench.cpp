@@ -145,6 +145,7 @@ nlohmann::json results_json(const Campaign& c, const std::string& robot, const s
   }
   nlohmann::json out{{"campaign", c.name}, {"robot", robot}, {"seed", c.seed}, {"wall_time", wall},
                      {"trials", trials}, {"cases", cases}};
+  if (c.retries) out["retries"] = *c.retries;
   if (compared > 0) out["agreement"] = {{"agree", agree}, {"cases", compared}};
   return out;
 }
@@ -206,8 +207,13 @@ nlohmann::json affordances_json(const Campaign& c, const std::vector<TrialRun>& 
 
 void write_markdown(const fs::path& dir, const nlohmann::json& results, const nlohmann::json& affordances) {
   std::ofstream s(dir / "summary.md");
-  s << fmt::format("# Campaign {} on {}\n\nSeed {}, {:.1f} s wall.\n\n", results["campaign"].get<std::string>(),
-                   results["robot"].get<std::string>(), results["seed"].get<unsigned>(), results["wall_time"].get<double>());
+  const int recoveries = results.contains("retries") ? results["retries"].get<int>() : -1;
+  const std::string retries = recoveries == 0  ? ", without recoveries (retries = 0)"
+                              : recoveries > 0 ? fmt::format(", up to {} recoveries a trial", recoveries)
+                                               : "";
+  s << fmt::format("# Campaign {} on {}\n\nSeed {}{}, {:.1f} s wall.\n\n", results["campaign"].get<std::string>(),
+                   results["robot"].get<std::string>(), results["seed"].get<unsigned>(), retries,
+                   results["wall_time"].get<double>());
   s << "| # | case | successes | expected |\n|---|---|---|---|\n";
   for (const auto& k : results["cases"])
     s << fmt::format("| {} | `{}` | {} of {} | {} |\n", k["case"].get<int>(), k["label"].get<std::string>(),
@@ -339,6 +345,7 @@ int bench(const fs::path& file_arg, const CommonOptions& options_arg, const RunO
     bench_options.campaign = b.value("campaign", "");
     bench_options.trials = b.value("trials", 0);
     bench_options.seed = b.value("seed", 1u);
+    if (b.contains("retries") && b["retries"].is_number_integer()) bench_options.retries = b["retries"].get<int>();
     options.robot = b.value("robot", "");
     run_options.backend = b.value("backend", "ode");
     run_options.out = bench_options.merge;
@@ -372,6 +379,7 @@ int bench(const fs::path& file_arg, const CommonOptions& options_arg, const RunO
   Campaign campaign = *found;
   if (bench_options.trials > 0) campaign.trials = bench_options.trials;
   if (bench_options.seed) campaign.seed = *bench_options.seed;
+  if (bench_options.retries) campaign.retries = *bench_options.retries;
   const std::string robot = !options.robot.empty() ? options.robot : campaign.robot.value_or("");
   if (robot.empty() || !program.robots.count(robot)) {
     std::cerr << (robot.empty() ? fmt::format("lamrun bench: campaign {} names no robot; add `robot NAME` or pass --robot NAME\n", campaign.name)
@@ -386,7 +394,9 @@ int bench(const fs::path& file_arg, const CommonOptions& options_arg, const RunO
     std::ofstream(out / "bench.json") << nlohmann::json{{"file", fs::absolute(file).lexically_normal().string()},
                                                         {"campaign", campaign.name}, {"trials", campaign.trials},
                                                         {"seed", campaign.seed}, {"robot", robot},
-                                                        {"backend", run_options.backend}}.dump(2)
+                                                        {"backend", run_options.backend},
+                                                        {"retries", campaign.retries ? nlohmann::json(*campaign.retries)
+                                                                                     : nlohmann::json()}}.dump(2)
                                       << "\n";
   if (ec) {
     std::cerr << fmt::format("lamrun bench: cannot create {}: {}\n", out.string(), ec.message());

@@ -115,6 +115,7 @@ struct BenchOptions {
   std::string campaign;
   int jobs = 0;             ///< parallel trials; 0: every core
   int trials = 0;           ///< per case; 0: the campaign's
+  std::optional<int> retries;  ///< recoveries a trial may make; unset: the campaign's
   std::optional<unsigned> seed;
   double trial_timeout = 600;  ///< wall seconds a trial may take before it is killed
   bool slurm = false;          ///< submit the trials as a Slurm job array and merge when it ends

@@ -188,7 +188,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 65535));
   view_cmd->add_option("--speed", view_options.speed,
                        "with --live: simulated seconds per wall-clock second (default 1, real time; 0: as fast as it runs)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 100));
 
   std::filesystem::path bench_file;
   BenchOptions bench_options;
@@ -197,6 +197,10 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("campaign", bench_options.campaign, "the campaign, when the file has several")->type_name("CAMPAIGN");
   bench_cmd->add_option("-j,--jobs", bench_options.jobs, "trials run at once (default: every core)")->check(CLI::PositiveNumber);
   bench_cmd->add_option("--trials", bench_options.trials, "trials per case (default: the campaign's)")->check(CLI::PositiveNumber);
+  bench_cmd->add_option("--retries", bench_options.retries,
+                        "recoveries each trial may make, whatever the campaign says (0: without error handling, "
+                        "as thesis Appendix B measured)")
+      ->check(CLI::Range(0, 100));
   bench_cmd->add_option("--trial-timeout", bench_options.trial_timeout,
                         "wall seconds a trial may take before it is stopped and recorded as a timeout")
       ->capture_default_str()
