@@ -90,6 +90,7 @@ void World::step_once() {
   if (pressing) dWorldSetQuickStepNumIterations(world, kPressingSolverSweeps);
   dWorldQuickStep(world, kStep);
   if (pressing) dWorldSetQuickStepNumIterations(world, kSolverSweeps);
+  watch_divergence();
   sense();
   break_bonds();
   turn_threads();

@@ -74,6 +74,10 @@ void OdeBackend::step(double dt) {
 }
 
 double OdeBackend::time() const { return world_ ? world_->time : 0.0; }
+
+std::optional<std::string> OdeBackend::divergence() const {
+  return world_ ? world_->divergence : std::nullopt;
+}
 ArmDriver& OdeBackend::arm() { return *world_->arm_driver; }
 HandDriver& OdeBackend::hand() { return *world_->hand_driver; }
 Perception& OdeBackend::perception() { return *world_->vision; }

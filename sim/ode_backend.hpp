@@ -37,6 +37,7 @@ class OdeBackend : public Backend, public SimulationControl {
   void apply_fault(const Call& operation) override;
   std::vector<ViewPose> view_poses() const override;
   ViewBody view_body(int id) const override;
+  std::optional<std::string> divergence() const override;
 
   /// What an object rests on (or is in), from the contacts: what the perception reports.
   std::optional<std::string> support_of(const std::string& object) const;

@@ -64,6 +64,9 @@ inline constexpr double kBehindVessel = 0.05;     // m vision reports between wh
 inline constexpr double kNearGap = 0.05;          // m: bounding boxes nearer than this are looked at shape by shape
 inline constexpr double kSawFilter = 0.05;        // s, the low-pass on the blade's force and stroke speed
 inline constexpr double kMaxSawSpeed = 0.2;       // m/s
+/// m/s: no body on a table goes this fast (a thing dropped from a metre lands at 4.4 m/s); one that
+/// does is the solver blowing up, not physics.
+inline constexpr double kDivergedSpeed = 10.0;
 
 struct World {
   struct GeomInfo {
@@ -245,6 +248,12 @@ struct World {
   /// Whether this step's contacts have the hand on an object it does not hold (pressing, pushing,
   /// closing on it): the steps the solver sweeps kPressingSolverSweeps times.
   bool hand_touches_loose_object() const;
+
+  // ---- divergence.cpp
+  /// Set, once, when a body moved faster than kDivergedSpeed or left the numbers: the sentence that
+  /// says when and which. The world steps on, but what it does is no longer physics.
+  std::optional<std::string> divergence;
+  void watch_divergence();
 
   // ---- contacts.cpp
   static void near_callback(void* data, dGeomID a, dGeomID b) { static_cast<World*>(data)->collide(a, b); }

@@ -70,6 +70,7 @@ TaskResult run_task(const RunInputs& in, Backend& backend, const PrimitiveFactor
     int last_column = 0;
     std::string last_primitive;
     double next_report = backend.time();
+    std::optional<std::string> diverged;  // the simulation's physics broke down: the run ends there
     while (!engine.finished()) {
       if (settings.stop && settings.stop->load()) {
         result.interrupted = true;
@@ -81,6 +82,7 @@ TaskResult run_task(const RunInputs& in, Backend& backend, const PrimitiveFactor
         faults.apply_due(i + 1, engine.current_column(), backend.time());
       faults.apply_due(0, 0, backend.time());  // timed faults
       engine.tick(settings.dt);
+      if (simulation && (diverged = simulation->divergence())) break;
       const std::string& prim = world.primitive_name();
       if (settings.on_progress &&
           (engine.current_column() != last_column || prim != last_primitive || backend.time() >= next_report)) {
@@ -110,13 +112,14 @@ TaskResult run_task(const RunInputs& in, Backend& backend, const PrimitiveFactor
     // last column by itself (the object fell where it was to go); an action succeeds only with
     // its SEC.
     const bool not_through_its_sec = engine.state() == EngineState::Success && !sec.equal;
-    if (engine.state() == EngineState::Success && !not_through_its_sec) {
+    if (engine.state() == EngineState::Success && !not_through_its_sec && !diverged) {
       r.outcome = "success";
       if (i + 1 < count || settings.retract_after_last) world.retract(kRetractHeight, kRetractClearance, kRetractDuration);
       continue;
     }
     r.outcome = "failure";
     r.reason = result.interrupted ? "the run was interrupted"
+               : diverged             ? fmt::format("action {}: {}", action->id, *diverged)
                : not_through_its_sec
                    ? fmt::format("action {}: the relations reached its last column, but not through its SEC ({})",
                                  action->id, sec.differences.empty() ? "it differs" : sec.differences.front())

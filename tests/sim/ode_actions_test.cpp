@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
+#include <iterator>
 #include <random>
 
 #include <fmt/format.h>
@@ -397,6 +399,34 @@ TEST(OdeCutting, CutAwaySawsAlongTheBladeWhereverTheFruitLies) {
           << robot << ": cucumber at (" << cx << ", " << cy << ") yaw " << a << ", sample " << k;
     }
   }
+}
+
+// A simulation that blows up says so and ends there (docs/simulation.md, "When the simulation
+// diverges"). A robot declared with a Cartesian stiffness of 10^7 N/m, far beyond what the
+// explicit impedance law holds at a 1 ms step, shakes its fingers apart within seconds; what
+// follows is not physics, so the action fails with that sentence and is not retried.
+TEST(OdeDivergence, ASolverThatBlowsUpEndsTheRunAndSaysSo) {
+  std::ifstream in(std::string(LAM_SOURCE_DIR) + "/robots/lwr_sdh.act");
+  std::string robot((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto replace = [&](const std::string& from, const std::string& to) {
+    for (std::size_t at = robot.find(from); at != std::string::npos; at = robot.find(from, at + to.size()))
+      robot.replace(at, from.size(), to);
+  };
+  replace("robot lwr_sdh {", "robot stiff {");
+  replace("urdf = \"", "urdf = \"" + std::string(LAM_SOURCE_DIR) + "/robots/");
+  replace("stiffness = (1500, 1500, 1500) N/m", "stiffness = (1e7, 1e7, 1e7) N/m");
+  ASSERT_NE(robot.find("1e7"), std::string::npos);
+  auto w = world_with_task("object b : box at (0.5, 0.1)", "poke(main = b)", robot, "stiff");
+  const TaskResult r = run_task(*w);
+  ASSERT_EQ(r.actions.size(), 1u);
+  EXPECT_EQ(r.actions[0].outcome, "failure");
+  EXPECT_THAT(r.actions[0].reason, ::testing::HasSubstr("the simulation diverged at t = "));
+  EXPECT_THAT(r.actions[0].reason, ::testing::HasSubstr("nothing after this is physics"));
+  EXPECT_TRUE(r.actions[0].recoveries.empty());
+  EXPECT_LT(r.sim_time, 10.0);
+  // The same robot, stiff as the LWR is declared, pokes the box.
+  auto fine = world_with_task("object b : box at (0.5, 0.1)", "poke(main = b)");
+  EXPECT_TRUE(run_task(*fine).success);
 }
 
 }  // namespace

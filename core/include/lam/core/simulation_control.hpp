@@ -3,6 +3,7 @@
 // the fault operations of a task (thesis chapter 4's disturbances) and the true state, for the
 // fault scheduler, the replay, tests and benchmarks. The engine and the primitives never use it.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,10 @@ class BOOST_SYMBOL_VISIBLE SimulationControl {
   virtual std::vector<ViewPose> view_poses() const = 0;
   /// The shapes of a body view_poses() reported.
   virtual ViewBody view_body(int id) const = 0;
+  /// Once the simulated physics has broken down (a body flung faster than anything on a table
+  /// moves: the solver blew up), a sentence saying when and which body; the run ends there, since
+  /// nothing after it is physics. A world that cannot diverge never says so.
+  virtual std::optional<std::string> divergence() const { return std::nullopt; }
 };
 
 }  // namespace lam
