@@ -34,11 +34,8 @@ void World::watch_divergence() {
   };
   for (const Group& g : groups)
     if (g.body && check(g.body, "the robot's " + model.links[static_cast<std::size_t>(g.root)].name)) return;
-  for (const Object& o : objects) {
-    if (!o.body || o.removed) continue;
-    const std::string name = o.liquid >= 0 ? "a particle of " + objects[static_cast<std::size_t>(o.liquid)].name : o.name;
-    if (check(o.body, name)) return;
-  }
+  for (const Object& o : objects)
+    if (o.solid() && !o.removed && check(o.body, o.name)) return;
 }
 
 }  // namespace lam::sim

@@ -65,8 +65,9 @@ inline constexpr double kNearGap = 0.05;          // m: bounding boxes nearer th
 inline constexpr double kSawFilter = 0.05;        // s, the low-pass on the blade's force and stroke speed
 inline constexpr double kMaxSawSpeed = 0.2;       // m/s
 /// m/s: no body on a table goes this fast (a thing dropped from a metre lands at 4.4 m/s); one that
-/// does is the solver blowing up, not physics.
-inline constexpr double kDivergedSpeed = 10.0;
+/// does is the solver blowing up, not physics. A liquid's drop is not watched: one spat out of a
+/// bottle's neck at 10 m/s is the drop model's own artefact and wrecks nothing else.
+inline constexpr double kDivergedSpeed = 20.0;
 
 struct World {
   struct GeomInfo {

@@ -114,12 +114,10 @@ done
 # the Table 2.6 actions its gripper can do succeed with their SECs (docs/robots.md has the table,
 # and why 8 cm apples do not fit an 8 cm gripper); on the kinematic backend all of them. The
 # pushes by holding turn the side its hold leaves open (opens = (1, 0, 0)) to the neighbour.
-for name in cut poke push_apart push_together put_on_top stir take_down; do
+for name in cut poke push_apart push_by_holding push_together put_on_top stir take_down; do
   expect "panda_ode_$name" 0 "$name: success in" -- "$lamrun" --robot panda --out "$tmp/panda/$name" "examples/benchmarks/$name.act"
 done
-expect panda_ode_secs   0 "^7$" -- bash -c "grep -l '\"sec_match\": true' $tmp/panda/*/report.json | wc -l"
-# Its fingertips (no rubber pads: the table's friction) slide over the box's top: it stays behind.
-expect panda_ode_push_by_holding 1 "arm_move\(goal\): box1 is [0-9.]+ cm from the goal, it did not come with the hand" -- "$lamrun" --robot panda --out "$tmp/panda_pbh" examples/benchmarks/push_by_holding.act
+expect panda_ode_secs   0 "^8$" -- bash -c "grep -l '\"sec_match\": true' $tmp/panda/*/report.json | wc -l"
 expect panda_ode_trace  0 "^t,.*,hand_q0,grasped," -- head -1 "$tmp/panda/cut/trace.csv"
 for example in examples/benchmarks/*.act; do
   name=$(basename "$example" .act)
@@ -173,10 +171,10 @@ if [[ $rc -eq 130 ]] && grep -q '"outcome": "interrupted"' "$tmp/interrupted/rep
 
 # Campaigns (docs/campaigns.md): trials in parallel processes, results as the contract says.
 expect bench_kinematic  0 "^table_2_6: [0-9]+ of 10 trials succeeded" -- "$lamrun" bench examples/campaigns/table_2_6.act --trials 1 --backend kinematic -j 2 --out "$tmp/bench_k"
-# Of the ten, the box pushed by holding 42 cm from a turned pose fails: the pads slide over its top
-# (docs/results.md, "push by holding").
-expect bench_ode        0 "^table_2_6: 9 of 10 trials succeeded" -- "$lamrun" bench examples/campaigns/table_2_6.act --trials 1 -j 2 --out "$tmp/bench"
-expect bench_box_push   0 "case 9 trial 1 .*push_by_holding\) failed: .*box1 is .* cm from the goal, it did not come with the hand" -- cat "$tmp/bench/summary.md"
+# All ten, the box pushed by holding 42 cm from a turned pose too: pressed with 15 N, the pads
+# drag it (with 8 N they slid over its top; docs/simulation.md, "Holding from the top").
+expect bench_ode        0 "^table_2_6: 10 of 10 trials succeeded" -- "$lamrun" bench examples/campaigns/table_2_6.act --trials 1 -j 2 --out "$tmp/bench"
+expect bench_box_push   0 "^\| 9 \| \`push_by_holding\(main = box, goal = free\)\` \| 1 of 1 \|" -- cat "$tmp/bench/summary.md"
 expect bench_results    0 '"campaign": "table_2_6"' -- cat "$tmp/bench/results.json"
 expect bench_trial_keys 0 '"outcome": "success"' -- cat "$tmp/bench/results.json"
 expect bench_csv        0 "^case,action,trial,seed,outcome,cause,sim_time,wall_time$" -- cat "$tmp/bench/results.csv"
