@@ -182,13 +182,15 @@ expect bench_summary    0 "^\| 3 \| \`cut\(tool = yellow_knife, main = cucumber 
 expect bench_affordance 0 "^\| cutting_board \| cut \| \(placed under\) \| 1 of 1 \|" -- cat "$tmp/bench/affordances.md"
 expect bench_trial_dir  0 '"task": "trial"' -- cat "$tmp/bench/trials/c03-t001/report.json"
 expect bench_rerun      0 "trial: success" -- "$lamrun" --out "$tmp/rerun" "$tmp/bench/trials/c03-t001/trial.act"
-expect bench_same_draw  0 "^$" -- bash -c "\"$lamrun\" bench examples/campaigns/table_2_6.act --trials 1 --backend kinematic -q --out \"$tmp/bench_k2\" && diff -r --exclude='*.json' --exclude='*.csv' --exclude='*.svg' --exclude='*.html' --exclude='log.txt' --exclude='*.md' \"$tmp/bench_k/trials\" \"$tmp/bench_k2/trials\""
+expect bench_same_draw  0 "^$" -- bash -c "\"$lamrun\" bench examples/campaigns/table_2_6.act --trials 1 --backend kinematic -q --out \"$tmp/bench_k2\" && diff -r --exclude='*.json' --exclude='*.csv' --exclude='*.svg' --exclude='*.html' --exclude='log.txt' --exclude='wall_time' --exclude='*.md' \"$tmp/bench_k/trials\" \"$tmp/bench_k2/trials\""
 expect bench_json       0 '^\{"campaign":"table_2_6","event":"result","outcome":"done","outputs":.*"total":10\}$' -- bash -c "\"$lamrun\" bench examples/campaigns/table_2_6.act --trials 1 --backend kinematic --json --out \"$tmp/bench_json\" 2>/dev/null | tail -1"
 expect bench_json_only  0 "^0$" -- bash -c "\"$lamrun\" bench examples/campaigns/table_2_6.act --trials 1 --backend kinematic --json --out \"$tmp/bench_json2\" 2>/dev/null | grep -v '^{.*}$' | wc -l"
 # --retries overrides the campaign's: 0 measures without error handling, as thesis Appendix B did.
 expect bench_retries    0 "^Seed 1, without recoveries \(retries = 0\), " -- bash -c "\"$lamrun\" bench examples/campaigns/table_2_6.act --trials 1 --backend kinematic --retries 0 -q --out \"$tmp/bench_r0\" && cat \"$tmp/bench_r0/summary.md\""
 expect bench_retries_trial 0 "; seed = [0-9]+; retries = 0$" -- cat "$tmp/bench_r0/trials/c01-t001/trial.act"
 expect bench_retries_json 0 '"retries": 0,' -- cat "$tmp/bench_r0/results.json"
+# A local campaign's directory can be merged again (each trial left its exit code, as on Slurm).
+expect bench_merge_local 0 "^$" -- bash -c "cp \"$tmp/bench_r0/results.csv\" \"$tmp/bench_r0.csv\" && \"$lamrun\" bench --merge \"$tmp/bench_r0\" -q && diff \"$tmp/bench_r0.csv\" \"$tmp/bench_r0/results.csv\""
 expect bench_retries_bad 2 "--retries: Value -1 not in range 0 to 100" -- "$lamrun" bench examples/campaigns/table_2_6.act --retries -1
 expect bench_no_campaign 2 "poke.act has no campaign; write one" -- "$lamrun" bench examples/benchmarks/poke.act
 expect bench_unknown    2 "has no campaign 'table26' \(did you mean 'table_2_6'\?\)" -- "$lamrun" bench examples/campaigns/table_2_6.act table26

@@ -265,6 +265,14 @@ void read_exit_codes(std::vector<TrialRun>& runs) {
   }
 }
 
+/// What a finished trial leaves beside its outputs, as a Slurm task does (slurm_script): its exit
+/// code (124: stopped at its time limit; 128 + N: killed by signal N) and wall time, so that
+/// --merge can write a local campaign's outputs again from its directory.
+void leave_exit_code(const TrialRun& t, int code) {
+  std::ofstream(t.dir / "exit_code") << code << "\n";
+  std::ofstream(t.dir / "wall_time") << t.wall_time << "\n";
+}
+
 /// The job array's script: chunk i runs the trials (i-1)·N+1 … i·N of trials.txt, each in a lamrun
 /// process of its own under timeout(1), and leaves its exit code and wall time beside its outputs.
 std::string slurm_script(const Campaign& c, const fs::path& out, std::size_t trials, int chunk, double timeout,
@@ -507,6 +515,10 @@ int bench(const fs::path& file_arg, const CommonOptions& options_arg, const RunO
       running.erase(pid);
       t.wall_time = std::chrono::duration<double>(Clock::now() - t.started).count();
       finish(t, WIFEXITED(status) ? WEXITSTATUS(status) : -1, WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+      if (t.outcome != "interrupted")
+        leave_exit_code(t, t.outcome == "timeout"   ? 124
+                           : WIFSIGNALED(status) ? 128 + WTERMSIG(status)
+                                                 : WEXITSTATUS(status));
       ++finished;
       successes += t.outcome == "success";
       progress();
