@@ -23,19 +23,22 @@ double speed(dBodyID body) {
 
 void World::watch_divergence() {
   if (divergence) return;  // the first says where it began
-  auto check = [&](dBodyID body, const std::string& name) {
-    const double v = speed(body);
-    if (v <= kDivergedSpeed) return false;
+  // Every step looks at speeds only; the sentence is written once, when a body is past the limit.
+  auto report = [&](double v, const std::string& name) {
     divergence = fmt::format(
         "the simulation diverged at t = {:.3f} s: {} {}, faster than anything on a table moves (ODE's solver "
         "blew up; nothing after this is physics)",
         time, name, std::isfinite(v) ? fmt::format("moved at {:.0f} m/s", v) : std::string("left the numbers"));
-    return true;
   };
-  for (const Group& g : groups)
-    if (g.body && check(g.body, "the robot's " + model.links[static_cast<std::size_t>(g.root)].name)) return;
-  for (const Object& o : objects)
-    if (o.solid() && !o.removed && check(o.body, o.name)) return;
+  for (const Group& g : groups) {
+    if (!g.body) continue;
+    if (const double v = speed(g.body); v > kDivergedSpeed)
+      return report(v, "the robot's " + model.links[static_cast<std::size_t>(g.root)].name);
+  }
+  for (const Object& o : objects) {
+    if (!o.solid() || o.removed) continue;
+    if (const double v = speed(o.body); v > kDivergedSpeed) return report(v, o.name);
+  }
 }
 
 }  // namespace lam::sim
