@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Geometry>
 #include <fmt/format.h>
@@ -20,31 +21,94 @@ Eigen::Quaterniond turned(const Eigen::Quaterniond& hand, double angle) {
 
 namespace {
 
+/// How far a box reaches from its centre along a horizontal direction: its half widths projected
+/// on it.
+double reach_along(const PerceivedObject& o, const Eigen::Vector3d& dir) {
+  return std::abs(dir.x()) * o.extent.x() + std::abs(dir.y()) * o.extent.y();
+}
+
 /// The line from what the hand brings to the target, and how far along it the hand goes: until
-/// their boxes meet (a box reaches along a horizontal direction its half widths projected on it).
+/// their boxes meet.
 struct BringLine {
   Eigen::Vector3d dir;
   double travel = 0.0;
 };
 
-std::optional<BringLine> bring_line(const PerceivedObject& brought, const PerceivedObject& target) {
-  Eigen::Vector3d line = target.position - brought.position;
+std::optional<BringLine> bring_line(const Eigen::Vector3d& from, const PerceivedObject& brought,
+                                    const PerceivedObject& target) {
+  Eigen::Vector3d line = target.position - from;
   line.z() = 0.0;
   const double apart = line.norm();
   if (apart < 1e-6) return std::nullopt;
   const Eigen::Vector3d dir = line / apart;
-  const auto reach = [&](const PerceivedObject& o) { return std::abs(dir.x()) * o.extent.x() + std::abs(dir.y()) * o.extent.y(); };
-  return BringLine{dir, std::max(0.0, apart - reach(brought) - reach(target))};
+  return BringLine{dir, std::max(0.0, apart - reach_along(brought, dir) - reach_along(target, dir))};
+}
+
+/// The room kept between a brought object (or the fingers round it) going round another and
+/// that object: vision's noise and the sway of a dragged object.
+constexpr double kRoundClearance = 0.03;  // m
+
+/// Where the brought object's centre passes when another object stands in its straight way:
+/// beside that object, far enough for the brought object and the fingers round it, the shorter
+/// way round that keeps out of the arm's inner ring, first level with its near side (before
+/// the brought one reaches it), then past its far side; the nearest such object only. Empty when
+/// the way is clear. An object counts when its near side is ahead of the brought object's centre,
+/// before the meeting, and it is nearer the line than their half widths across it plus the room.
+std::vector<Eigen::Vector3d> way_round(const PerceivedObject& brought, const BringLine& line,
+                                       const std::vector<PerceivedObject>& others, double hand_out,
+                                       const Eigen::Vector3d& base, double inner_reach) {
+  const Eigen::Vector3d& x = line.dir;
+  const Eigen::Vector3d y(-x.y(), x.x(), 0.0);
+  const double brought_along = reach_along(brought, x);
+  const double brought_across = std::max(reach_along(brought, y), hand_out);  // the hand's fingers pass too
+  std::vector<Eigen::Vector3d> via;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const PerceivedObject& o : others) {
+    Eigen::Vector3d rel = o.position - brought.position;
+    rel.z() = 0.0;
+    const double along = rel.dot(x), across = rel.dot(y);
+    const double o_along = reach_along(o, x), room = brought_across + reach_along(o, y) + kRoundClearance;
+    const double near_side = along - o_along;
+    const bool ahead = near_side > 0.0 && near_side < line.travel + brought_along;
+    if (!ahead || std::abs(across) >= room || along >= nearest) continue;
+    nearest = along;
+    // The shorter way round, to the meeting point beyond it, of those that keep out of the ring
+    // round the base where the arm does not reach down to the table; else the one farther out.
+    const Eigen::Vector3d end = brought.position + x * line.travel;
+    std::vector<Eigen::Vector3d> best;
+    double best_score = std::numeric_limits<double>::infinity();
+    for (const double side : {-1.0, 1.0}) {
+      const Eigen::Vector3d beside = y * (across + side * room);
+      const std::vector<Eigen::Vector3d> way = {brought.position + x * std::max(0.0, near_side - brought_along) + beside,
+                                                brought.position + x * (along + o_along + brought_along) + beside};
+      const double length = (way[0] - brought.position).norm() + (way[1] - way[0]).norm() + (end - way[1]).norm();
+      const double out = std::min((way[0] - base).head<2>().norm(), (way[1] - base).head<2>().norm());
+      // Ways within reach rank by length, before any that goes inside the ring (by how far out).
+      const double score = out >= inner_reach ? length : 1e3 - out;
+      if (score < best_score) {
+        best_score = score;
+        best = way;
+      }
+    }
+    via = best;
+  }
+  return via;
 }
 
 /// bring = OBJ: where the hand goes — OBJ's frame `from`, moved along the line to the target
-/// until the two meet, plus the offset in the line's axes; nullopt with `error` set when it cannot.
-std::optional<Eigen::Vector3d> brought_position(const GoalRequest& r, std::string& error) {
+/// until the two meet, plus the offset in the line's axes — and where it passes first when an
+/// object the action names is in the way; nullopt with `error` set when it cannot.
+struct BroughtTo {
+  Eigen::Vector3d goal;
+  std::vector<Eigen::Vector3d> via;
+};
+
+std::optional<BroughtTo> brought_position(const GoalRequest& r, std::string& error) {
   if (r.target != GoalRequest::Target::object || !r.object) {
     error = fmt::format("arm_move({}, bring = {}): bring needs an object to bring it to", r.target_name, r.bring->name);
     return std::nullopt;
   }
-  const std::optional<BringLine> line = bring_line(*r.bring, *r.object);
+  std::optional<BringLine> line = bring_line(r.bring->position, *r.bring, *r.object);
   if (!line) {
     error = fmt::format("arm_move({}, bring = {}): {} is where {} is", r.target_name, r.bring->name, r.bring->name,
                         r.object->name);
@@ -56,9 +120,22 @@ std::optional<Eigen::Vector3d> brought_position(const GoalRequest& r, std::strin
                         r.bring->name, r.from, fmt::join(frame_names(*r.bring, std::nullopt), ", "));
     return std::nullopt;
   }
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ() * r.offset.z();
+  BroughtTo out;
+  Eigen::Vector3d moved = Eigen::Vector3d::Zero();  // how far the brought object has gone at the via point
+  for (const Eigen::Vector3d& via : way_round(*r.bring, *line, r.in_the_way, r.hand_out, r.base, r.inner_reach)) {
+    moved = via - r.bring->position;
+    moved.z() = 0.0;
+    out.via.push_back(frame->origin + moved + up);
+  }
+  if (!out.via.empty()) {
+    line = bring_line(r.bring->position + moved, *r.bring, *r.object);
+    if (!line) line = BringLine{Eigen::Vector3d::UnitX(), 0.0};  // the target is where it passed
+  }
   const Eigen::Vector3d& x = line->dir;
   const Eigen::Vector3d y(-x.y(), x.x(), 0.0);
-  return frame->origin + x * (line->travel + r.offset.x()) + y * r.offset.y() + Eigen::Vector3d::UnitZ() * r.offset.z();
+  out.goal = frame->origin + moved + x * (line->travel + r.offset.x()) + y * r.offset.y() + up;
+  return out;
 }
 
 /// A horizontal direction, unit length; nullopt when there is none (straight up or nothing).
@@ -89,9 +166,10 @@ ResolvedGoal resolve_goal(const GoalRequest& r) {
       out.error = fmt::format("arm_move({}): bring and over(…) both say where the hand goes: give one", r.target_name);
       return out;
     }
-    const std::optional<Eigen::Vector3d> at = brought_position(r, out.error);
+    const std::optional<BroughtTo> at = brought_position(r, out.error);
     if (!at) return out;
-    goal.position = facing_from = *at;
+    goal.position = facing_from = at->goal;
+    out.via = at->via;  // moved below as the goal is, by the hand's own rules
   } else {
     // With an object in the hand, the target says where that object goes, wherever in the hand it
     // sits — unless the target is that object itself, not taken back where it was.
@@ -214,6 +292,15 @@ ResolvedGoal resolve_goal(const GoalRequest& r) {
   // A preshape whose fingers meet off the hand's axis puts where they meet on the target.
   if (hand_rules && r.grasp_centre && !r.in_hand && r.target == Target::object)
     goal.position -= goal.orientation * *r.grasp_centre;
+  if (r.bring && r.in_hand && r.in_hand->now.name == r.bring->name) {
+    // Held, what is brought moves with the hand as gripped, turned as the hand turns: the hand
+    // goes where it puts the brought object's frame on the point, wherever in the hand it sits.
+    if (const std::optional<Frame> frame = object_frame(*r.bring, r.from, std::nullopt)) {
+      const Eigen::Vector3d grip = r.hand.orientation.inverse() * (frame->origin - r.hand.position);
+      goal.position = facing_from - goal.orientation * grip;
+    }
+  }
+  for (Eigen::Vector3d& via : out.via) via += goal.position - facing_from;
   out.pose = goal;
   return out;
 }

@@ -73,6 +73,8 @@ class DmpMotion {
     return settled ? PrimitiveStatus::done() : PrimitiveStatus::running();
   }
   void hold(ArmDriver& arm) const { arm.command_pose(arm.pose()); }
+  /// The motion's own time is up (it may still be settling).
+  bool elapsed() const { return dmp_ && dmp_->time() >= duration_; }
   const motion::Pose& goal() const { return goal_; }
 
  private:
@@ -88,6 +90,7 @@ class ArmMove : public Primitive {
     error_.clear();
     unreachable_ = false;
     main_to_.reset();
+    legs_.clear();
     const std::string target = call.symbol("target");
     const RobotDecl* robot = ctx.robot();
     const Eigen::Vector3d base = robot ? robot->base() : Eigen::Vector3d::Zero();
@@ -177,7 +180,21 @@ class ArmMove : public Primitive {
     r.along = vector3(call, "along");
     r.away_from = seen("away_from");
     r.toward = seen("toward");
-    r.bring = seen("bring");
+    if (const Value* v = call.arg("bring"); v && v->symbol()) {
+      // What the hand brings, from this tick's picture: an earlier column may have moved it
+      // (push_from_to pushes the apple off the box first). The other objects the action names
+      // may stand in its way.
+      const std::optional<Role> role = role_from_name(v->symbol()->name);
+      if (const PerceivedObject* o = role ? ctx.seen(*role) : nullptr) r.bring = *o;
+      const std::optional<Role> to = role_from_name(target);
+      for (const Role other : kAllRoles) {
+        if (other == role || other == to || other == Role::manipulator || is_support(other)) continue;
+        if (r.in_hand && r.in_hand->role == other) continue;
+        if (const PerceivedObject* o = ctx.seen(other)) r.in_the_way.push_back(*o);
+      }
+      if (const std::optional<HandDriver::FingerReach> reach = ctx.hand().finger_reach()) r.hand_out = reach->out;
+      if (robot) r.inner_reach = robot->start().head<2>().norm();
+    }
     r.facing = seen("facing");
     r.bearing = seen("bearing");
     if (const Value* heading = call.arg("heading"); heading && heading->quantity()) r.heading = heading->quantity()->value;
@@ -211,7 +228,24 @@ class ArmMove : public Primitive {
     const double distance = (goal.position - ctx.arm().pose().position).norm();
     double duration = call.number("duration");
     if (duration <= 0.0) duration = std::max(0.8, distance / 0.15);  // about 15 cm/s
-    motion_.start(ctx.arm().pose(), goal, duration, call.symbol("dmp") == "half_sine", ctx.arm());
+    const bool bulge = call.symbol("dmp") == "half_sine";
+    // Round what stands in the way (bring): through the via points, the duration shared between
+    // the legs by their lengths.
+    std::vector<Eigen::Vector3d> points = resolved.via;
+    points.push_back(goal.position);
+    double length = 0.0;
+    Eigen::Vector3d from = ctx.arm().pose().position;
+    for (const Eigen::Vector3d& p : points) {
+      length += (p - from).norm();
+      from = p;
+    }
+    from = ctx.arm().pose().position;
+    for (const Eigen::Vector3d& p : points) {
+      const double share = length > 1e-9 ? (p - from).norm() / length : 1.0 / static_cast<double>(points.size());
+      legs_.push_back({{p, goal.orientation}, points.size() > 1 ? std::max(duration * share, 0.3) : duration, bulge});
+      from = p;
+    }
+    next_leg(ctx.arm());
     guard_.start(call);
     const Value* enter = call.arg("enter");  // no default: a move that need not go in
     enter_ = enter && enter->quantity() ? enter->quantity()->value : 0.0;
@@ -220,6 +254,7 @@ class ArmMove : public Primitive {
   }
   PrimitiveStatus tick(PrimitiveContext& ctx, double dt) override {
     if (!error_.empty()) return unreachable_ ? PrimitiveStatus::impossible(error_) : PrimitiveStatus::failed(error_);
+    if (!legs_.empty() && motion_.elapsed()) next_leg(ctx.arm());  // at a via point: on without settling
     PrimitiveStatus status = motion_.tick(ctx.arm(), dt);
     // A guarded move stops where something pushes back harder than it may.
     const double force = ctx.arm().external_force().norm();
@@ -252,7 +287,7 @@ class ArmMove : public Primitive {
   }
   std::optional<motion::Pose> goal_pose() const override {
     if (!error_.empty()) return std::nullopt;
-    return motion_.goal();
+    return legs_.empty() ? motion_.goal() : legs_.back().to;
   }
   std::optional<std::string> unfinished(const PrimitiveContext& ctx) const override { return off_goal(ctx); }
 
@@ -266,7 +301,19 @@ class ArmMove : public Primitive {
     return fmt::format("{} is {:.1f} cm from the goal, it did not come with the hand", main->name, off * 100);
   }
 
+  /// A straight leg of a move through via points; each starts when the one before's time is up.
+  struct Leg {
+    motion::Pose to;
+    double duration = 0.0;
+    bool bulge = false;
+  };
+  void next_leg(ArmDriver& arm) {
+    const Leg leg = legs_.front();
+    legs_.erase(legs_.begin());
+    motion_.start(arm.pose(), leg.to, leg.duration, leg.bulge, arm);
+  }
   DmpMotion motion_;
+  std::vector<Leg> legs_;  ///< the legs still to go, after the one running
   std::string error_;
   bool unreachable_ = false;
   ForceGuard guard_;

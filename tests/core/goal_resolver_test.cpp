@@ -220,6 +220,48 @@ TEST(GoalResolver, AHeadingGivenWinsOverTheTurnToAnElongatedTarget) {
   EXPECT_NEAR(heading_of(resolve_goal(r).pose.orientation, Eigen::Vector3d::UnitX()), 1.6, 1e-9);
 }
 
+TEST(GoalResolver, BringGoesRoundAnObjectInTheWay) {
+  // An apple brought along +y to a cube 30 cm away, a 12 cm box halfway: the apple's centre goes
+  // beside the box with 3 cm between them (4 + 6 + 3 cm from the box's centre), the shorter way
+  // round (the side the apple is on) — first level with the box's near side before the apple reaches it (y 0.05),
+  // then until the apple is past its far side (y 0.25) — and then on to the cube until they meet.
+  GoalRequest r = at_object(box_at("cube1", {0.52, 0.3, 0.025}, 0.025));
+  r.object->extent = {0.025, 0.025, 0.025};
+  r.target_name = "secondary";
+  r.bring = box_at("apple1", {0.52, 0.0, 0.04}, 0.04);
+  r.bring->extent = {0.04, 0.04, 0.04};
+  PerceivedObject box = box_at("box1", {0.5, 0.15, 0.05}, 0.05);
+  box.extent = {0.06, 0.06, 0.05};
+  r.in_the_way = {box};
+  const ResolvedGoal g = resolve_goal(r);
+  ASSERT_EQ(g.error, "");
+  ASSERT_EQ(g.via.size(), 2u);
+  EXPECT_TRUE(g.via[0].isApprox(Eigen::Vector3d(0.5 + 0.13, 0.05, 0.04), kEps)) << g.via[0].transpose();
+  EXPECT_TRUE(g.via[1].isApprox(Eigen::Vector3d(0.5 + 0.13, 0.25, 0.04), kEps)) << g.via[1].transpose();
+  const Eigen::Vector3d to_cube = Eigen::Vector3d(0.52, 0.3, 0.0) - Eigen::Vector3d(0.63, 0.25, 0.0);
+  const Eigen::Vector3d dir = to_cube.normalized();
+  const double reach = std::abs(dir.x()) + std::abs(dir.y());  // a box's half widths along dir, per metre of them
+  const Eigen::Vector3d meet = Eigen::Vector3d(0.63, 0.25, 0.04) + dir * (to_cube.norm() - 0.04 * reach - 0.025 * reach);
+  EXPECT_TRUE(g.pose.position.isApprox(meet, kEps)) << g.pose.position.transpose();
+  // Not through the ring round the robot's base where the arm does not reach down to the table:
+  // a base 37 cm from the shorter way (at x 1.0) and 40 cm of ring send it round the other side.
+  r.base = {1.0, 0.15, 0.0};
+  r.inner_reach = 0.4;
+  EXPECT_NEAR(resolve_goal(r).via.at(0).x(), 0.5 - 0.13, kEps);
+  r.base = Eigen::Vector3d::Zero();
+  r.inner_reach = 0.0;
+  // The box on the other side of the line: round the other side.
+  r.in_the_way.front().position.x() = 0.54;
+  EXPECT_NEAR(resolve_goal(r).via.at(0).x(), 0.54 - 0.13, kEps);
+  // Beside the way with room to pass, behind the apple, beside it (its near side not ahead), or
+  // beyond the cube: the straight way.
+  for (const Eigen::Vector3d& at : {Eigen::Vector3d(0.66, 0.15, 0.05), Eigen::Vector3d(0.52, -0.15, 0.05),
+                                   Eigen::Vector3d(0.38, 0.05, 0.05), Eigen::Vector3d(0.52, 0.45, 0.05)}) {
+    r.in_the_way.front().position = at;
+    EXPECT_TRUE(resolve_goal(r).via.empty()) << at.transpose();
+  }
+}
+
 TEST(GoalResolver, BringMovesTheHandUntilWhatItBringsMeetsTheTarget) {
   // An apple (a 4 cm box to vision) pushed to a cube 30 cm away along +y: their boxes meet after
   // 30 − 4 − 5 = 21 cm; the hand aims at the apple's frame (`from`: its centre, or its top) moved
@@ -245,6 +287,19 @@ TEST(GoalResolver, BringMovesTheHandUntilWhatItBringsMeetsTheTarget) {
   const Eigen::Vector3d open_side = resolve_goal(r).pose.orientation * -Eigen::Vector3d::UnitY();
   EXPECT_NEAR(std::atan2(open_side.y(), open_side.x()), 0.0, 1e-6);
   r.facing.reset();
+  // Held by a hand 2 cm off the apple's top and turned a quarter turn on the way (facing), the
+  // apple's top, not the hand, goes there.
+  r.in_hand = PrimitiveContext::Held{Role::main, *r.bring};
+  r.hand.position = Eigen::Vector3d(0.5, 0.0, 0.08) + Eigen::Vector3d(0.02, 0.0, 0.0);
+  r.facing = box_at("box1", {1.0, 0.23, 0.05}, 0.05);  // the open side (−y) to +x: a quarter turn
+  const ResolvedGoal held = resolve_goal(r);
+  const Eigen::Vector3d grip = held.pose.orientation * (r.hand.orientation.inverse() * Eigen::Vector3d(0.02, 0.0, 0.0));
+  EXPECT_GT(std::abs(grip.y()), 0.019);  // turned: the hand is 2 cm off along y now
+  EXPECT_TRUE((held.pose.position - grip).isApprox(Eigen::Vector3d(0.5 - 0.01, 0.23, 0.075), kEps))
+      << held.pose.position.transpose();
+  r.in_hand.reset();
+  r.facing.reset();
+  r.hand.position = {0.5, -0.03, 0.10};
   // Already touching: the frame stays where it is, but for the offset.
   r.bring->position = {0.5, 0.21, 0.04};
   r.bring->top = 0.08;

@@ -160,6 +160,24 @@ TEST(OdePushing, ABoxPressedFromAboveIsDraggedToItsGoalAcrossTheWorkspace) {
   }
 }
 
+// Push from A to B: the apple, touching the box on the side away from the cube, is taken, slid
+// off the box and brought round it to the cube. Before, the hand pressed it from the top and it
+// rolled out of the cage at half the hand's speed (1 of 10 in the library campaign); brought
+// straight, it pushed the box into the cube. Without recoveries, across the workspace.
+TEST(OdePushing, AnAppleIsBroughtRoundTheBoxToTheCubeAcrossTheWorkspace) {
+  std::mt19937 rng(41);
+  std::uniform_real_distribution<double> x(0.48, 0.56), y(-0.12, -0.04), side(-0.06, 0.06), yaw(-10, 10);
+  for (int trial = 0; trial < 3; ++trial) {
+    const double bx = x(rng), by = y(rng), cx = bx + side(rng), cy = by + 0.26, turn = yaw(rng);
+    const std::string scene = fmt::format("object box1 : box at ({:.3f}, {:.3f}) yaw {:.0f} deg\nobject apple1 : green_apple at "
+                                          "({:.3f}, {:.3f})\nobject cube1 : small_cube at ({:.3f}, {:.3f})",
+                                          bx, by, turn, bx, by - 0.105, cx, cy);
+    auto w = world_with_task(scene, "push_from_to(main = apple1, primary = box1, secondary = cube1)");
+    const TaskResult r = run_task_once(*w);
+    EXPECT_TRUE(r.success) << scene << ": " << r.reason;
+  }
+}
+
 // Drop (thesis Tables 3.5–3.6): a ball nearly as wide as the open power grasp (5.2 cm radius) let
 // go over the bucket falls into it clear of the fingers. Before, the engine ended hand_release as
 // soon as the pads let go, the fingers stopped barely open, and the ball, still between them,

@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -53,6 +54,16 @@ struct GoalRequest {
   /// offset in the line's axes (x along it, y to its left, z up); `over`, `along` and the turn to
   /// an elongated target do not apply.
   std::optional<PerceivedObject> bring;
+  /// With bring: the other objects the action names (not the brought one, the target or what it
+  /// rests on), as perceived now. One that stands in the brought object's straight way makes the
+  /// hand go round it (ResolvedGoal::via).
+  std::vector<PerceivedObject> in_the_way;
+  /// How far the hand's fingers reach out from the grasp axis now (HandDriver::FingerReach): going
+  /// round, the hand must pass as well as what it brings. 0 when the hand does not say.
+  double hand_out = 0.0;
+  /// Going round, the hand keeps at least this far from the base horizontally where it can
+  /// (an arm does not reach down to the table close to its base): the robot's `start`.
+  double inner_reach = 0.0;
   std::optional<double> heading, yaw;            ///< yaw: a further turn
   std::optional<double> grasp_height;            ///< the preshape's height over a flat object's bottom
   /// The side the preshape leaves open, in the hand's axes: what `facing` turns to the object.
@@ -78,6 +89,9 @@ struct GoalRequest {
 struct ResolvedGoal {
   motion::Pose pose;
   std::string error;  ///< why there is none (a frame the target lacks)
+  /// Where the hand passes first, in order, turned as at `pose`: bringing an object round one in
+  /// its way.
+  std::vector<Eigen::Vector3d> via;
 };
 
 ResolvedGoal resolve_goal(const GoalRequest& request);
