@@ -300,6 +300,10 @@ PrimitiveCatalog PrimitiveCatalog::standard() {
               p.excludes = {"along"};
               return p;
             }(),
+            role("toward", {}, false,
+                 "of the turn and its mirror (the opposite angle), the one after which the hand's "
+                 "approach points more towards this object: a hand tipped to take something from "
+                 "the side comes from the side away from it"),
             optional("duration", K::quantity, D::time, qty(0, D::time),
                      "0: chosen from the angle and the speed limits"),
             optional("max_force", K::quantity, D::force, std::nullopt,

@@ -381,7 +381,21 @@ class ArmRotate : public Primitive {
       const Eigen::Vector3d out = ctx.arm().pose().position - (robot ? robot->base() : Eigen::Vector3d::Zero());
       axis = Eigen::AngleAxisd(std::atan2(out.y(), out.x()), Eigen::Vector3d::UnitZ()) * axis;
     }
-    const double angle = call.number("angle");
+    double angle = call.number("angle");
+    error_.clear();
+    if (const std::string toward = call.symbol("toward"); !toward.empty()) {
+      // Of the turn and its mirror, the one after which the hand's approach points more towards
+      // that object: the hand tipped to take something from the side comes from away from it.
+      const std::optional<PerceivedObject> o = now(ctx, toward);
+      if (!o) {
+        error_ = fmt::format("arm_rotate(toward = {}): the {} object is not seen", toward, toward);
+        return;
+      }
+      const motion::Pose& hand = ctx.arm().pose();
+      const Eigen::Vector3d to = o->position - hand.position;
+      const auto approach = [&](double a) { return Eigen::AngleAxisd(a, axis) * (hand.orientation * Eigen::Vector3d::UnitZ()); };
+      if (approach(-angle).dot(to) > approach(angle).dot(to)) angle = -angle;
+    }
     double duration = call.number("duration");
     if (duration <= 0.0) duration = std::max(0.8, std::abs(angle) / (M_PI / 3));  // 60°/s
     // The whole angle, the way it says: a lid is turned 200° anticlockwise, not 160° back.
@@ -389,6 +403,7 @@ class ArmRotate : public Primitive {
     guard_.start(call);
   }
   PrimitiveStatus tick(PrimitiveContext& ctx, double dt) override {
+    if (!error_.empty()) return PrimitiveStatus::failed(error_);
     if (guard_.tripped(ctx.arm())) {
       motion_.hold(ctx.arm());
       return PrimitiveStatus::done();
@@ -396,11 +411,15 @@ class ArmRotate : public Primitive {
     return motion_.tick(ctx.arm(), dt);
   }
   void stop(PrimitiveContext& ctx) override { motion_.hold(ctx.arm()); }
-  std::optional<motion::Pose> goal_pose() const override { return motion_.goal(); }
+  std::optional<motion::Pose> goal_pose() const override {
+    if (!error_.empty()) return std::nullopt;
+    return motion_.goal();
+  }
 
  private:
   DmpMotion motion_;
   ForceGuard guard_;
+  std::string error_;  ///< why it cannot turn (an object it names is not seen)
 };
 
 class ArmExert : public Primitive {

@@ -178,6 +178,28 @@ TEST(OdePushing, AnAppleIsBroughtRoundTheBoxToTheCubeAcrossTheWorkspace) {
   }
 }
 
+// Put over: the hand takes the 22 cm beaker from the side (rolled a quarter turn, tipped level
+// across the line from the base, from the side away from the cube), lifts it, rolls it over and
+// lowers it over the cube until its rim stands on the table. Before, put_over took a cup from the
+// top, and a hand holding an upturned cup from the top is under it (0 of 10 in the library
+// campaign). Without recoveries, across the workspace.
+TEST(OdeCovering, ABeakerTakenFromTheSideIsPutOverTheCubeAcrossTheWorkspace) {
+  std::mt19937 rng(43);
+  std::uniform_real_distribution<double> x(0.42, 0.60), y(-0.22, 0.22), turn(-M_PI, M_PI), far(0.2, 0.3);
+  for (int trial = 0; trial < 3; ++trial) {
+    const double bx = x(rng), by = y(rng), a = turn(rng), d = far(rng);
+    const double cx = std::clamp(bx + d * std::cos(a), 0.4, 0.62), cy = std::clamp(by + d * std::sin(a), -0.25, 0.25);
+    const std::string scene = fmt::format("object beaker1 : tall_beaker at ({:.3f}, {:.3f})\nobject cube1 : small_cube at ({:.3f}, {:.3f})",
+                                          bx, by, cx, cy);
+    auto w = world_with_task(scene, "put_over(main = beaker1, primary = table, secondary = cube1)");
+    const TaskResult r = run_task_once(*w);
+    EXPECT_TRUE(r.success) << scene << ": " << r.reason;
+    const std::optional<motion::Pose> beaker = w->backend.object_pose("beaker1");
+    ASSERT_TRUE(beaker.has_value());
+    EXPECT_LT((beaker->orientation * Eigen::Vector3d::UnitZ()).z(), -0.95) << scene << ": upside down";
+  }
+}
+
 // Drop (thesis Tables 3.5–3.6): a ball nearly as wide as the open power grasp (5.2 cm radius) let
 // go over the bucket falls into it clear of the fingers. Before, the engine ended hand_release as
 // soon as the pads let go, the fingers stopped barely open, and the ball, still between them,
