@@ -72,25 +72,27 @@ std::vector<Eigen::Vector3d> way_round(const PerceivedObject& brought, const Bri
     const bool ahead = near_side > 0.0 && near_side < line.travel + brought_along;
     if (!ahead || std::abs(across) >= room || along >= nearest) continue;
     nearest = along;
-    // The shorter way round, to the meeting point beyond it, of those that keep out of the ring
-    // round the base where the arm does not reach down to the table; else the one farther out.
+    // Either side: the shorter way to the meeting point beyond it, of those that keep out of the
+    // ring round the base where the arm does not reach down to the table; else the one farther out.
+    struct Way {
+      std::vector<Eigen::Vector3d> points;
+      double length = 0.0, out = 0.0;  // out: how near the base it comes
+    };
     const Eigen::Vector3d end = brought.position + x * line.travel;
-    std::vector<Eigen::Vector3d> best;
-    double best_score = std::numeric_limits<double>::infinity();
-    for (const double side : {-1.0, 1.0}) {
+    const auto way = [&](double side) {
       const Eigen::Vector3d beside = y * (across + side * room);
-      const std::vector<Eigen::Vector3d> way = {brought.position + x * std::max(0.0, near_side - brought_along) + beside,
-                                                brought.position + x * (along + o_along + brought_along) + beside};
-      const double length = (way[0] - brought.position).norm() + (way[1] - way[0]).norm() + (end - way[1]).norm();
-      const double out = std::min((way[0] - base).head<2>().norm(), (way[1] - base).head<2>().norm());
-      // Ways within reach rank by length, before any that goes inside the ring (by how far out).
-      const double score = out >= inner_reach ? length : 1e3 - out;
-      if (score < best_score) {
-        best_score = score;
-        best = way;
-      }
-    }
-    via = best;
+      Way w{{brought.position + x * std::max(0.0, near_side - brought_along) + beside,
+             brought.position + x * (along + o_along + brought_along) + beside}};
+      w.length = (w.points[0] - brought.position).norm() + (w.points[1] - w.points[0]).norm() + (end - w.points[1]).norm();
+      w.out = std::min((w.points[0] - base).head<2>().norm(), (w.points[1] - base).head<2>().norm());
+      return w;
+    };
+    const Way left = way(1.0), right = way(-1.0);
+    const bool left_clear = left.out >= inner_reach, right_clear = right.out >= inner_reach;
+    const bool take_left = left_clear != right_clear ? left_clear
+                           : left_clear              ? left.length < right.length
+                                                     : left.out > right.out;
+    via = take_left ? left.points : right.points;
   }
   return via;
 }
@@ -101,6 +103,7 @@ std::vector<Eigen::Vector3d> way_round(const PerceivedObject& brought, const Bri
 struct BroughtTo {
   Eigen::Vector3d goal;
   std::vector<Eigen::Vector3d> via;
+  Eigen::Vector3d frame_now;  ///< the brought object's frame `from` where it is now
 };
 
 std::optional<BroughtTo> brought_position(const GoalRequest& r, std::string& error) {
@@ -122,6 +125,7 @@ std::optional<BroughtTo> brought_position(const GoalRequest& r, std::string& err
   }
   const Eigen::Vector3d up = Eigen::Vector3d::UnitZ() * r.offset.z();
   BroughtTo out;
+  out.frame_now = frame->origin;
   Eigen::Vector3d moved = Eigen::Vector3d::Zero();  // how far the brought object has gone at the via point
   for (const Eigen::Vector3d& via : way_round(*r.bring, *line, r.in_the_way, r.hand_out, r.base, r.inner_reach)) {
     moved = via - r.bring->position;
@@ -160,6 +164,7 @@ ResolvedGoal resolve_goal(const GoalRequest& r) {
   motion::Pose goal = r.hand;
   std::optional<double> yaw;     // an elongated target's major axis (not for one brought to)
   Eigen::Vector3d facing_from;   // where `facing` turns the hand from
+  std::optional<Eigen::Vector3d> brought_from;  // bring: the brought object's frame where it is now
   double axes_heading = 0.0;     // the x axis of the call's axes about the vertical: a heading's zero
   if (r.bring) {
     if (r.over) {
@@ -170,6 +175,7 @@ ResolvedGoal resolve_goal(const GoalRequest& r) {
     if (!at) return out;
     goal.position = facing_from = at->goal;
     out.via = at->via;  // moved below as the goal is, by the hand's own rules
+    brought_from = at->frame_now;
   } else {
     // With an object in the hand, the target says where that object goes, wherever in the hand it
     // sits — unless the target is that object itself, not taken back where it was.
@@ -292,13 +298,11 @@ ResolvedGoal resolve_goal(const GoalRequest& r) {
   // A preshape whose fingers meet off the hand's axis puts where they meet on the target.
   if (hand_rules && r.grasp_centre && !r.in_hand && r.target == Target::object)
     goal.position -= goal.orientation * *r.grasp_centre;
-  if (r.bring && r.in_hand && r.in_hand->now.name == r.bring->name) {
+  if (brought_from && r.in_hand && r.in_hand->now.name == r.bring->name) {
     // Held, what is brought moves with the hand as gripped, turned as the hand turns: the hand
     // goes where it puts the brought object's frame on the point, wherever in the hand it sits.
-    if (const std::optional<Frame> frame = object_frame(*r.bring, r.from, std::nullopt)) {
-      const Eigen::Vector3d grip = r.hand.orientation.inverse() * (frame->origin - r.hand.position);
-      goal.position = facing_from - goal.orientation * grip;
-    }
+    const Eigen::Vector3d grip = r.hand.orientation.inverse() * (*brought_from - r.hand.position);
+    goal.position = facing_from - goal.orientation * grip;
   }
   for (Eigen::Vector3d& via : out.via) via += goal.position - facing_from;
   out.pose = goal;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <optional>
 
 #include <fmt/format.h>
@@ -233,17 +234,14 @@ class ArmMove : public Primitive {
     // the legs by their lengths.
     std::vector<Eigen::Vector3d> points = resolved.via;
     points.push_back(goal.position);
-    double length = 0.0;
-    Eigen::Vector3d from = ctx.arm().pose().position;
-    for (const Eigen::Vector3d& p : points) {
-      length += (p - from).norm();
-      from = p;
-    }
-    from = ctx.arm().pose().position;
-    for (const Eigen::Vector3d& p : points) {
-      const double share = length > 1e-9 ? (p - from).norm() / length : 1.0 / static_cast<double>(points.size());
-      legs_.push_back({{p, goal.orientation}, points.size() > 1 ? std::max(duration * share, 0.3) : duration, bulge});
-      from = p;
+    std::vector<double> lengths;
+    for (std::size_t k = 0; k < points.size(); ++k)
+      lengths.push_back((points[k] - (k == 0 ? ctx.arm().pose().position : points[k - 1])).norm());
+    const double length = std::accumulate(lengths.begin(), lengths.end(), 0.0);
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const double share = length < 1e-9 ? 1.0 / static_cast<double>(points.size()) : lengths[k] / length;
+      const double leg = points.size() == 1 ? duration : std::max(duration * share, 0.3);
+      legs_.push_back({{points[k], goal.orientation}, leg, bulge});
     }
     next_leg(ctx.arm());
     guard_.start(call);
