@@ -70,6 +70,8 @@ int World::add_object(const SceneObject& o, ObjectModel model, const Eigen::Vect
             Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix());
       }
       dMassSetCylinderTotal(&dm, mass, 3, r, h);
+      // A scoop's handle, flush with the rim; as a box's, it adds no mass.
+      if (shape.handle) add(dCreateBox(space, shape.handle->x(), shape.handle->y(), shape.handle->z()), *shape.handle_centre());
       break;
     }
   }

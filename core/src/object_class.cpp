@@ -34,7 +34,10 @@ std::span<const PrimitiveSignature> shape_signatures() {
         req("length", K::quantity, D::length, "length of the cylindrical part")}},
       {"vessel", "an open container (cup, bowl, bucket, bottle body) with its opening up",
        {req("radius", K::quantity, D::length, "outer radius"), req("height", K::quantity, D::length, "outer height"),
-        req("wall", K::quantity, D::length, "wall and bottom thickness")}},
+        req("wall", K::quantity, D::length, "wall and bottom thickness"),
+        spec("handle", K::vector, D::length,
+             "a handle of these edge lengths sticking out of the -x side, its top flush with the rim "
+             "(a scoop's, a saucepan's)")}},
   };
   return kShapes;
 }

@@ -42,6 +42,7 @@ ObjectShape ObjectShape::from(const Call& call) {
     s.radius = length_arg(call, "radius");
     s.height = length_arg(call, "height");
     s.wall = length_arg(call, "wall");
+    if (const Value* h = call.arg("handle")) s.handle = vector_arg(*h, call, "handle");
   } else {
     throw std::invalid_argument(fmt::format("there is no shape '{}' (box, sphere, cylinder, capsule, vessel)", call.name));
   }
@@ -72,7 +73,12 @@ Eigen::Vector3d ObjectShape::half_extents() const {
 
 std::optional<Eigen::Vector3d> ObjectShape::handle_centre() const {
   if (!handle) return std::nullopt;
-  return Eigen::Vector3d(-size.x() / 2 - handle->x() / 2, 0.0, -size.z() / 2 + handle->z() / 2 + kHandleClearance);
+  const Eigen::Vector3d half = half_extents();
+  const double x = -half.x() - handle->x() / 2;
+  // A box's handle stands just over its bottom (a paddle board's); a vessel's is flush with its
+  // rim (a saucepan's, a scoop's), so that the open vessel hangs under it.
+  if (kind == Kind::vessel) return Eigen::Vector3d(x, 0.0, half.z() - handle->z() / 2);
+  return Eigen::Vector3d(x, 0.0, -half.z() + handle->z() / 2 + kHandleClearance);
 }
 
 Eigen::Vector3d ObjectShape::bounds_half_extents() const {

@@ -304,6 +304,9 @@ PrimitiveCatalog PrimitiveCatalog::standard() {
                  "of the turn and its mirror (the opposite angle), the one after which the hand's "
                  "approach points more towards this object: a hand tipped to take something from "
                  "the side comes from the side away from it"),
+            role("about", {}, false,
+                 "turn about this object's middle instead of the grasp centre, the hand going round "
+                 "it: a scoop held by its handle tips up where it lies"),
             optional("duration", K::quantity, D::time, qty(0, D::time),
                      "0: chosen from the angle and the speed limits"),
             optional("max_force", K::quantity, D::force, std::nullopt,

@@ -68,6 +68,13 @@ class DmpMotion {
     duration_ = duration;
     goal_ = {from.position, Eigen::Quaterniond(turn) * from.orientation};
   }
+  /// A turn by the whole of `turn` about `pivot`: the hand goes round it.
+  void start_turn(const motion::Pose& from, const Eigen::AngleAxisd& turn, const Eigen::Vector3d& pivot,
+                  double duration) {
+    dmp_.emplace(from, turn, pivot, duration);
+    duration_ = duration;
+    goal_ = {pivot + turn * (from.position - pivot), Eigen::Quaterniond(turn) * from.orientation};
+  }
   PrimitiveStatus tick(ArmDriver& arm, double dt) {
     arm.command_pose(dmp_->step(dt));
     const bool settled = dmp_->time() >= duration_ && (dmp_->reached(1e-3) || dmp_->time() >= duration_ + 1.0);
@@ -397,7 +404,19 @@ class ArmRotate : public Primitive {
     double duration = call.number("duration");
     if (duration <= 0.0) duration = std::max(0.8, std::abs(angle) / (M_PI / 3));  // 60°/s
     // The whole angle, the way it says: a lid is turned 200° anticlockwise, not 160° back.
-    motion_.start_turn(ctx.arm().pose(), Eigen::AngleAxisd(angle, axis), duration, ctx.arm());
+    const Eigen::AngleAxisd turn(angle, axis);
+    if (const std::string about = call.symbol("about"); !about.empty()) {
+      // About that object's middle: a scoop lying in a bowl tips up in place instead of swinging
+      // round the hand that holds it by its handle.
+      const std::optional<PerceivedObject> o = now(ctx, about);
+      if (!o) {
+        error_ = fmt::format("arm_rotate(about = {}): the {} object is not seen", about, about);
+        return;
+      }
+      motion_.start_turn(ctx.arm().pose(), turn, o->position, duration);
+    } else {
+      motion_.start_turn(ctx.arm().pose(), turn, duration, ctx.arm());
+    }
     guard_.start(call);
   }
   PrimitiveStatus tick(PrimitiveContext& ctx, double dt) override {

@@ -31,6 +31,18 @@ TEST(ObjectShape, ABoxsHandleSticksOutOfItsMinusXEndAndMakesItLieAlongX) {
   EXPECT_TRUE(s.flat_top());
 }
 
+TEST(ObjectShape, AVesselsHandleSticksOutOfItsSideFlushWithTheRim) {
+  // The red scoop: 3.5 cm across the middle, 5 cm high, a 14 cm handle 1.2 cm thick.
+  const ObjectShape s = shape_of(call("vessel", {{"radius", length(0.035)}, {"height", length(0.05)}, {"wall", length(0.003)},
+                                                 {"handle", lengths(0.14, 0.024, 0.012)}}));
+  ASSERT_TRUE(s.handle_centre());
+  EXPECT_TRUE(s.handle_centre()->isApprox(Eigen::Vector3d(-0.035 - 0.07, 0.0, 0.025 - 0.006)));
+  EXPECT_TRUE(s.bounds_half_extents().isApprox(Eigen::Vector3d(0.105, 0.035, 0.025)));
+  EXPECT_TRUE(s.bounds_centre().isApprox(Eigen::Vector3d(-0.07, 0.0, 0.0)));
+  EXPECT_TRUE(s.elongated());  // its heading is seen from its handle to its head
+  EXPECT_DOUBLE_EQ(s.inner_radius(), 0.032);
+}
+
 TEST(ObjectShape, ElongatedIsAlongXOnly) {
   EXPECT_TRUE(shape_of(call("capsule", {{"radius", length(0.02)}, {"length", length(0.18)}})).elongated());
   EXPECT_TRUE(shape_of(call("box", {{"size", lengths(0.26, 0.1, 0.02)}})).elongated());    // 2.6 × as long as wide

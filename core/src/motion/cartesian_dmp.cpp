@@ -35,6 +35,14 @@ CartesianDmp::CartesianDmp(const Pose& start, const Eigen::AngleAxisd& turn, dou
       start_orientation_(start.orientation),
       goal_(start.position) {}
 
+CartesianDmp::CartesianDmp(const Pose& start, const Eigen::AngleAxisd& turn, const Eigen::Vector3d& pivot,
+                           double duration, DmpParams params)
+    : CartesianDmp(start, turn, duration, params) {
+  pivot_ = pivot;
+  start_position_ = start.position;
+  goal_ = pivot + Eigen::AngleAxisd(turn.angle(), axis_) * (start.position - pivot);
+}
+
 void CartesianDmp::join(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity) {
   for (int i = 0; i < 3; ++i) axes_[i].join(position[i], velocity[i]);
 }
@@ -48,11 +56,13 @@ Pose CartesianDmp::step(double dt) {
 Pose CartesianDmp::pose() const {
   Pose p;
   p.position = {axes_[0].position(), axes_[1].position(), axes_[2].position()};
+  if (pivot_) p.position = *pivot_ + Eigen::AngleAxisd(angle_.position(), axis_) * (start_position_ - *pivot_);
   p.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(angle_.position(), axis_)) * start_orientation_;
   return p;
 }
 
 Eigen::Vector3d CartesianDmp::velocity() const {
+  if (pivot_) return (angle_.velocity() * axis_).cross(pose().position - *pivot_);
   return {axes_[0].velocity(), axes_[1].velocity(), axes_[2].velocity()};
 }
 

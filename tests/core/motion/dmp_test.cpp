@@ -128,5 +128,23 @@ TEST(Dmp, ATurnOfThreeQuartersGoesTheWholeWayRound) {
   EXPECT_LT(dmp.pose().orientation.angularDistance(end), 2e-3);
 }
 
+// A turn about a pivot: the position stays on the circle about it, turned as the orientation is,
+// and moves along the circle (the velocity across the radius), ending where the turn takes it.
+TEST(Dmp, ATurnAboutAPivotKeepsThePositionOnTheCircleAboutIt) {
+  const Pose start{Eigen::Vector3d(0.5, 0.0, 0.3), Eigen::Quaterniond::Identity()};
+  const Eigen::Vector3d pivot(0.5, 0.0, 0.2);
+  const Eigen::AngleAxisd turn(M_PI / 4, Eigen::Vector3d::UnitY());
+  CartesianDmp dmp(start, turn, pivot, 2.0);
+  for (int k = 0; k < 4000; ++k) {
+    const Pose p = dmp.step(0.001);
+    EXPECT_NEAR((p.position - pivot).norm(), 0.1, 1e-9);
+    const Eigen::Quaterniond turned = p.orientation * start.orientation.conjugate();
+    EXPECT_LT((p.position - (pivot + turned * (start.position - pivot))).norm(), 1e-9);
+    EXPECT_NEAR(dmp.velocity().dot(p.position - pivot), 0.0, 1e-9);
+  }
+  EXPECT_LT((dmp.pose().position - (pivot + turn * (start.position - pivot))).norm(), 1e-3);
+  EXPECT_TRUE(dmp.reached(1e-3));
+}
+
 }  // namespace
 }  // namespace lam::motion

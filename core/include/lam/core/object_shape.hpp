@@ -16,7 +16,7 @@ struct ObjectShape {
   enum class Kind { box, sphere, cylinder, capsule, vessel };
 
   /// How far a box's handle stands over the bottom of the box (m): it does not bear on what the
-  /// box stands on.
+  /// box stands on. A vessel's handle is flush with its rim.
   static constexpr double kHandleClearance = 0.002;
   /// A box this many times longer (x) than wide (y) lies along its x axis.
   static constexpr double kElongation = 2.5;
@@ -27,7 +27,7 @@ struct ObjectShape {
   double length = 0.0;                             ///< cylinder: along z; capsule: its cylindrical part, along x
   double height = 0.0;                             ///< vessel: outer height
   double wall = 0.0;                               ///< vessel: wall and bottom thickness
-  std::optional<Eigen::Vector3d> handle;           ///< box: a handle's edge lengths, out of its −x end
+  std::optional<Eigen::Vector3d> handle;           ///< box, vessel: a handle's edge lengths, out of its −x side
 
   /// From `box(…)`, `sphere(…)`, …; throws std::invalid_argument for another name or a missing
   /// or ill-typed argument (lowering has checked the arguments of what a file writes).

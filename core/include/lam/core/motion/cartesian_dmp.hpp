@@ -3,6 +3,7 @@
 // fixed axis (axis/angle, thesis 2.1.2.3: "a single DMP for θ(t) from zero to θ_eq", weights zero).
 
 #include <array>
+#include <optional>
 
 #include <Eigen/Geometry>
 
@@ -27,6 +28,11 @@ class CartesianDmp {
   /// shortest way to the pose it ends in may be the other way round).
   CartesianDmp(const Pose& start, const Eigen::AngleAxisd& turn, double duration, DmpParams params = {});
 
+  /// The same turn about `pivot` instead of the start position: the position keeps its place on
+  /// the circle about the pivot through the whole turn (a held scoop tipped about its own middle).
+  CartesianDmp(const Pose& start, const Eigen::AngleAxisd& turn, const Eigen::Vector3d& pivot, double duration,
+               DmpParams params = {});
+
   /// Joining: continue from the current position and velocity of the movement before.
   void join(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity);
 
@@ -44,6 +50,8 @@ class CartesianDmp {
   Eigen::Vector3d axis_ = Eigen::Vector3d::UnitZ();
   Eigen::Quaterniond start_orientation_;
   Eigen::Vector3d goal_;
+  std::optional<Eigen::Vector3d> pivot_;  ///< a turn about this point: the position follows the angle
+  Eigen::Vector3d start_position_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace lam::motion
