@@ -33,6 +33,56 @@ void set_body_pose(dBodyID b, const Eigen::Isometry3d& t) {
   dBodySetAngularVel(b, 0, 0, 0);
 }
 
+namespace {
+
+struct Box {
+  Eigen::Matrix3d r;
+  Eigen::Vector3d c, h;
+};
+
+Box box_of(dGeomID g) {
+  Box out;
+  const dReal* p = dGeomGetPosition(g);
+  dVector3 size;
+  dGeomBoxGetLengths(g, size);
+  out.c = Eigen::Vector3d(p[0], p[1], p[2]);
+  out.r = rotation(dGeomGetRotation(g));
+  out.h = Eigen::Vector3d(size[0], size[1], size[2]) / 2;
+  return out;
+}
+
+/// A point's distance to a box (0 inside it).
+double to_box(const Box& x, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d local = x.r.transpose() * (p - x.c);
+  return (local.cwiseAbs() - x.h).cwiseMax(0.0).norm();
+}
+
+/// The least distance from 9 points on each of `from`'s 12 edges to `to`.
+double edge_gap(const Box& from, const Box& to) {
+  constexpr int kPerEdge = 9;
+  double best = 1e9;
+  for (int axis = 0; axis < 3; ++axis) {
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    for (int su = -1; su <= 1; su += 2)
+      for (int sv = -1; sv <= 1; sv += 2)
+        for (int k = 0; k < kPerEdge; ++k) {
+          Eigen::Vector3d local;
+          local[axis] = from.h[axis] * (2.0 * k / (kPerEdge - 1) - 1.0);
+          local[u] = su * from.h[u];
+          local[v] = sv * from.h[v];
+          best = std::min(best, to_box(to, from.c + from.r * local));
+        }
+  }
+  return best;
+}
+
+Eigen::Vector3d centre_of(dGeomID g) {
+  const dReal* p = dGeomGetPosition(g);
+  return {p[0], p[1], p[2]};
+}
+
+}  // namespace
+
 double geom_gap(dGeomID a, dGeomID b) {
   dReal ba[6], bb[6];
   dGeomGetAABB(a, ba);
@@ -40,44 +90,18 @@ double geom_gap(dGeomID a, dGeomID b) {
   const Eigen::Vector3d lo_a(ba[0], ba[2], ba[4]), hi_a(ba[1], ba[3], ba[5]);
   const Eigen::Vector3d lo_b(bb[0], bb[2], bb[4]), hi_b(bb[1], bb[3], bb[5]);
   const double boxes = (lo_a - hi_b).cwiseMax(lo_b - hi_a).cwiseMax(0.0).norm();
-  if (dGeomGetClass(a) != dBoxClass || dGeomGetClass(b) != dBoxClass) return boxes;
-  struct Box {
-    Eigen::Matrix3d r;
-    Eigen::Vector3d c, h;
-  };
-  auto box = [](dGeomID g) {
-    Box out;
-    const dReal* p = dGeomGetPosition(g);
-    dVector3 size;
-    dGeomBoxGetLengths(g, size);
-    out.c = Eigen::Vector3d(p[0], p[1], p[2]);
-    out.r = rotation(dGeomGetRotation(g));
-    out.h = Eigen::Vector3d(size[0], size[1], size[2]) / 2;
-    return out;
-  };
-  auto to_box = [](const Box& x, const Eigen::Vector3d& p) {  // a point's distance to a box
-    const Eigen::Vector3d local = x.r.transpose() * (p - x.c);
-    return (local.cwiseAbs() - x.h).cwiseMax(0.0).norm();
-  };
-  auto nearest = [&](const Box& from, const Box& to) {  // over 9 points on each of from's 12 edges
-    constexpr int kPerEdge = 9;
-    double best = 1e9;
-    for (int axis = 0; axis < 3; ++axis) {
-      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-      for (int su = -1; su <= 1; su += 2)
-        for (int sv = -1; sv <= 1; sv += 2)
-          for (int k = 0; k < kPerEdge; ++k) {
-            Eigen::Vector3d local;
-            local[axis] = from.h[axis] * (2.0 * k / (kPerEdge - 1) - 1.0);
-            local[u] = su * from.h[u];
-            local[v] = sv * from.h[v];
-            best = std::min(best, to_box(to, from.c + from.r * local));
-          }
-    }
-    return best;
-  };
-  const Box x = box(a), y = box(b);
-  return std::max(boxes, std::min(nearest(x, y), nearest(y, x)));
+  const int ca = dGeomGetClass(a), cb = dGeomGetClass(b);
+  // A ball and a box, or two balls: exactly (a tilted box's axis-aligned box reaches far past it:
+  // an apricot seen touching a scoop lying on its side 1.5 cm away).
+  if (ca == dSphereClass && cb == dSphereClass)
+    return std::max(0.0, (centre_of(a) - centre_of(b)).norm() - dGeomSphereGetRadius(a) - dGeomSphereGetRadius(b));
+  if ((ca == dSphereClass && cb == dBoxClass) || (ca == dBoxClass && cb == dSphereClass)) {
+    const dGeomID ball = ca == dSphereClass ? a : b, other = ball == a ? b : a;
+    return std::max(0.0, to_box(box_of(other), centre_of(ball)) - dGeomSphereGetRadius(ball));
+  }
+  if (ca != dBoxClass || cb != dBoxClass) return boxes;
+  const Box x = box_of(a), y = box_of(b);
+  return std::max(boxes, std::min(edge_gap(x, y), edge_gap(y, x)));
 }
 
 bool slider(dJointID j) { return dJointGetType(j) == dJointTypeSlider; }
