@@ -256,7 +256,13 @@ ResolvedGoal resolve_goal(const GoalRequest& r) {
     // The object in the hand taken back to where it was goes back as it was, turned as when taken.
     if (r.in_hand && r.initial && r.target_in_hand) goal.orientation = r.in_hand->hand_at_grip;
     goal.position = point + offset;
-    if (held && r.target != Target::free) goal.position += r.hand.position - held->position;
+    if (held && r.target != Target::free) {
+      Eigen::Vector3d hand_from_held = r.hand.position - held->position;
+      // Turned back as the hand took it, what it holds turns with it: its grip is the hand's own.
+      if (r.in_hand && r.initial && r.target_in_hand)
+        hand_from_held = goal.orientation * (r.hand.orientation.inverse() * hand_from_held);
+      goal.position += hand_from_held;
+    }
     facing_from = point;
   }
   if (r.heading) {

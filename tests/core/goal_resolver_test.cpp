@@ -352,6 +352,27 @@ TEST(GoalResolver, AHeadingTurnsWhatTheHandHoldsAlongItsOwnAxis) {
   }
 }
 
+// Taken back where it was (`pose = initial`), what the hand holds goes there as the hand took it:
+// the hand turns back to its grip, and the object's place in the hand turns with it. A scoop held
+// 10 cm off its middle, the hand since turned a quarter turn about the vertical, lands on its own
+// place, not 14 cm from it.
+TEST(GoalResolver, WhatIsTakenBackTurnsBackWithTheHand) {
+  const PerceivedObject was = box_at("scoop1", {0.55, -0.2, 0.0225}, 0.0225);
+  GoalRequest r = at_object(was);
+  r.initial = true;
+  r.target_in_hand = true;
+  const Eigen::Quaterniond grip = hand_down().orientation;
+  const Eigen::Vector3d in_hand = grip * Eigen::Vector3d(-0.10, 0.0, 0.05);  // the scoop's middle from the hand
+  r.hand.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ())) * grip;
+  r.hand.position = Eigen::Vector3d(0.5, 0.1, 0.3);
+  PerceivedObject now = was;
+  now.position = r.hand.position + r.hand.orientation * (grip.inverse() * in_hand);
+  r.in_hand = PrimitiveContext::Held{Role::main, now, grip};
+  const motion::Pose goal = resolve_goal(r).pose;
+  EXPECT_LT(goal.orientation.angularDistance(grip), 1e-9);
+  EXPECT_LT((goal.position + in_hand - was.position).norm(), 1e-9);
+}
+
 TEST(GoalResolver, AFlatObjectIsTakenAtThePreshapesHeight) {
   GoalRequest r = at_object(box_at("spoon1", {0.5, 0.0, 0.006}, 0.006));
   r.grasp_height = 0.035;  // the grasp centre 3.5 cm over its bottom, so the fingertips clear the table
