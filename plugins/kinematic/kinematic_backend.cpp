@@ -40,6 +40,13 @@ bool overlaps_xy(const Eigen::Vector3d& ca, const Eigen::Vector3d& ha, const Eig
   return std::abs(ca.x() - cb.x()) < ha.x() + hb.x() && std::abs(ca.y() - cb.y()) < ha.y() + hb.y();
 }
 
+/// Whether `inner`'s footprint lies inside `vessel`'s opening (within its walls).
+bool overlaps_inside(const Body& inner, const Body& vessel) {
+  const Eigen::Vector3d a = inner.box(), v = vessel.box() - Eigen::Vector3d::Constant(vessel.wall);
+  return std::abs(inner.position.x() - vessel.position.x()) + a.x() <= v.x() + 1e-9 &&
+         std::abs(inner.position.y() - vessel.position.y()) + a.y() <= v.y() + 1e-9;
+}
+
 double box_distance(const Eigen::Vector3d& ca, const Eigen::Vector3d& ha, const Eigen::Vector3d& cb,
                     const Eigen::Vector3d& hb) {
   const Eigen::Vector3d gap = ((ca - cb).cwiseAbs() - ha - hb).cwiseMax(0.0);
@@ -230,6 +237,21 @@ void KinematicBackend::move_arm(double dt) {
   // What the held object carries moves with it and does not stop it.
   std::vector<Body*> load = held ? carried_by(*held) : std::vector<Body*>{};
   const std::size_t carried = load.size();
+  // A held open vessel lying on its side takes in the loose content of a container that it meets
+  // and that fits through its opening; that content then goes with it and stops nothing.
+  const bool on_its_side = held && held->open_top && tilt > kOnItsSide[0] && tilt < kOnItsSide[1];
+  if (on_its_side) {
+    for (Body& b : bodies_) {
+      if (&b == held || std::find(taken_in_.begin(), taken_in_.end(), b.name) != taken_in_.end()) continue;
+      const Eigen::Vector3d inner = held->box() - Eigen::Vector3d::Constant(held->wall);
+      if (b.half.x() > inner.x() || b.half.y() > inner.y() || b.half.z() > inner.x()) continue;
+      if (!scoopable(b, *held, b.position) || box_distance(lowest_centre, held->box(), b.position, b.box()) > 0.0) continue;
+      taken_in_.push_back(b.name);
+    }
+  }
+  for (const std::string& name : taken_in_)
+    if (Body* b = find(name)) load.push_back(b);
+  const std::size_t lying_in = load.size();
   std::string on;
   double surface = surface_below(probe, lowest_box, held ? held->name : std::string(), &on, load, held);
   // A held open vessel scoops up the loose content it is lowered onto.
@@ -260,6 +282,7 @@ void KinematicBackend::move_arm(double dt) {
     for (const Body& other : bodies_) {
       if (&other == dragged || other.name == "table") continue;
       if (std::find(load.begin(), load.end(), &other) != load.end()) continue;  // it moves along
+      if (held && other.opens_up() && held->bottom() >= other.bottom() && overlaps_inside(*dragged, other)) continue;
       const bool below = std::abs(other.top() - dragged->bottom()) < 2e-3;
       const bool on_top = std::abs(dragged->top() - other.bottom()) < 2e-3;
       if (below || on_top) continue;
@@ -286,7 +309,16 @@ void KinematicBackend::move_arm(double dt) {
     held->position += moved;
     for (std::size_t k = 0; k < load.size(); ++k) {
       Body* b = load[k];
-      if (k >= carried) {  // just scooped up: it now lies on the vessel's inner bottom
+      if (k >= carried && k < lying_in) {  // taken in lying on its side: in the vessel's middle
+        b->position = held->position;
+        if (tilt >= kOnItsSide[1]) {  // mouth down: it falls out
+          falling_.push_back({b->name, 0.0});
+          taken_in_.erase(std::find(taken_in_.begin(), taken_in_.end(), b->name));
+        } else if (tilt < kSpillAngle) {  // upright again: it lies on the inner bottom, carried
+          b->position.z() = held->bottom() + held->wall + b->half.z();
+          taken_in_.erase(std::find(taken_in_.begin(), taken_in_.end(), b->name));
+        }
+      } else if (k >= carried) {  // just scooped up: it now lies on the vessel's inner bottom
         b->position.z() = held->bottom() + held->wall + b->half.z();
         b->position.x() += moved.x();
         b->position.y() += moved.y();
@@ -381,6 +413,8 @@ std::vector<Body*> KinematicBackend::carried_by(const Body& carrier) {
 
 void KinematicBackend::release() {
   if (find(held_)) falling_.push_back({held_, 0.0});
+  for (const std::string& name : taken_in_) falling_.push_back({name, 0.0});
+  taken_in_.clear();
   held_.clear();
 }
 

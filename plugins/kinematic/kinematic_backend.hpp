@@ -99,6 +99,9 @@ class KinematicBackend : public Backend, public SimulationControl {
   static constexpr double kStiffness = 1500.0;  ///< N/m, the arm's Cartesian stiffness along z
   static constexpr double kMaxSpeed = 1.5;      ///< m/s, the fastest the hand moves
   static constexpr double kSpillAngle = M_PI / 4;  ///< tilt of a held carrier that lets its load go
+  /// Tilts between which a held vessel lies on its side: it takes in, mouth first, loose content
+  /// it meets in a container (load's scoop), and holds it until it turns mouth down.
+  static constexpr double kOnItsSide[2] = {M_PI / 3, 2 * M_PI / 3};
   static constexpr double kKerf = 0.02;            ///< m: how far a cut pushes the two sides apart
 
  private:
@@ -158,6 +161,7 @@ class KinematicBackend : public Backend, public SimulationControl {
   int lead_ = -1;  ///< the joint that leads the closing (lam/core/grip.hpp)
   std::string held_;
   std::vector<std::pair<std::string, double>> falling_;  ///< released objects and their speed
+  std::vector<std::string> taken_in_;  ///< what the held vessel took in lying on its side: it moves with it
   Eigen::Quaterniond grip_orientation_ = Eigen::Quaterniond::Identity();
   double grip_yaw_ = 0.0;  ///< the held body's yaw when grasped
   Eigen::Vector3d held_offset_ = Eigen::Vector3d::Zero();

@@ -248,6 +248,31 @@ TEST(OdePipettes, AHeldPipetteDrawsTheWaterItsTipIsInAcrossTheWorkspace) {
   }
 }
 
+// Load: the scoop, taken by its handle and tipped on its side, is drawn across the bowl's floor;
+// its lip presses the apricot against the bowl's wall until it climbs in, and the scoop, tipped
+// up about its own middle, lifts it out and is put back with it. Scoops are drawn where the
+// LWR's hand takes the handle (towards the base) level: at least 52 cm out (docs/results.md).
+TEST(OdeLoading, AScoopTakesAnApricotOutOfTheBowlAcrossTheWorkspace) {
+  std::mt19937 rng(59);
+  std::uniform_real_distribution<double> x(0.52, 0.62), y(-0.25, 0.25), turn(-20, 20), bowl_x(0.42, 0.62);
+  for (int trial = 0; trial < 3; ++trial) {
+    double sx = 0, sy = 0, bx = 0, by = 0;
+    do {
+      sx = x(rng), sy = y(rng), bx = bowl_x(rng), by = y(rng);
+    } while (std::hypot(sx - bx, sy - by) < 0.25);
+    const std::string scene = fmt::format("object scoop1 : red_scoop at ({:.3f}, {:.3f}) yaw {:.0f} deg\nobject bowl1 : white_bowl at "
+                                          "({:.3f}, {:.3f})\nobject apricot1 : apricot at ({:.3f}, {:.3f})",
+                                          sx, sy, turn(rng), bx, by, bx, by);
+    auto w = world_with_task(scene, "load(main = scoop1, load = apricot1, primary = bowl1)");
+    const TaskResult r = run_task_once(*w);
+    EXPECT_TRUE(r.success) << scene << ": " << r.reason;
+    const motion::Pose scoop = *w->backend.object_pose("scoop1"), apricot = *w->backend.object_pose("apricot1");
+    const Eigen::Vector3d in_scoop = scoop.orientation.inverse() * (apricot.position - scoop.position);
+    EXPECT_LT(in_scoop.head<2>().norm(), 0.01) << scene << ": in the scoop";
+    EXPECT_GT((scoop.orientation * Eigen::Vector3d::UnitZ()).z(), 0.95) << scene << ": set down upright";
+  }
+}
+
 // Insert: the knife is turned across the line from the robot's base over the cup, tipped upright
 // about that line, lowered towards the cup's floor and let go standing there, on both robots,
 // whichever way it lay. Before, it was tipped about the world's y (upright only when

@@ -1,6 +1,6 @@
 // Mechanisms of the ODE simulation that classes declare (docs/simulation.md): parts joined to
-// their whole until the load breaks them (`break_force`), and lids on threads (`thread_pitch`,
-// `thread_turns`). Each is driven here by the hand, as an action would, and judged by where the
+// their whole until the load breaks them (`break_force`), lids on threads (`thread_pitch`,
+// `thread_turns`), and vessels on handles that carry a load (a scoop). Each is driven here by the hand, as an action would, and judged by where the
 // objects end.
 
 #include <gtest/gtest.h>
@@ -115,6 +115,28 @@ TEST(OdeThreads, ALidSetOnAJarAndTurnedClockwiseIsScrewedOn) {
   p.position.z() += 0.10;
   move_to(b, p, 1.5, 0.5);
   EXPECT_GT(height(b, "jar") - jar_at, 0.08) << "screwed on, the jar comes along";
+}
+
+// Load: a scoop taken by its handle carries the apricot lying in it; tipped head down and over,
+// it spills it onto the table (nothing holds a load in a vessel but its walls).
+TEST(OdeLoads, AScoopCarriesWhatLiesInItAndTippedOverSpillsIt) {
+  auto w = world("object scoop : red_scoop at (0.52, 0.05)\nobject apricot : apricot at (0.52, 0.05)");
+  sim::OdeBackend& b = w->backend;
+  const double apricot_at = height(b, "apricot");
+  const auto r = grasp_and_lift(*w, "scoop", "precision", 0.10, 0.5);
+  ASSERT_TRUE(r.held_at_end);
+  EXPECT_NEAR(height(b, "apricot") - apricot_at, 0.10, 0.015) << "carried in the scoop";
+  const Eigen::Vector3d across = b.object_pose("scoop")->orientation * Eigen::Vector3d::UnitY();
+  for (int k = 0; k < 3; ++k) {  // head down and on over, 150°
+    motion::Pose p = b.arm().pose();
+    p.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(50 * kDeg, across)) * p.orientation;
+    move_to(b, p, 2.0, 0.5);
+  }
+  run(b, 1.0);
+  EXPECT_EQ(b.attached(), "scoop");
+  const Eigen::Vector3d mouth = b.object_pose("scoop")->orientation * Eigen::Vector3d::UnitZ();
+  EXPECT_LT(mouth.z(), -0.3) << "tipped over: its opening faces (" << mouth.transpose() << ")";
+  EXPECT_LT(height(b, "apricot"), apricot_at + 0.01) << "spilled onto the table";
 }
 
 }  // namespace
