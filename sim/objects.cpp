@@ -193,9 +193,13 @@ double World::distance(int i, int j) const {
   const auto [lb, hb] = aabb(b);
   const double boxes = (la - hb).cwiseMax(lb - ha).cwiseMax(0.0).norm();
   if (boxes > kNearGap) return boxes;
+  // A liquid's drops keep their bounding boxes: pour tips the bottle back once its median drop is
+  // that far from it, and measured exactly that came before the bottle had emptied.
+  const auto flows = [&](const Object& o) { return o.model.flows || (o.liquid >= 0 && objects[o.liquid].model.flows); };
+  const bool exact_balls = !flows(a) && !flows(b);
   double nearest = 1e9;
   for (dGeomID ga : a.geoms)
-    for (dGeomID gb : b.geoms) nearest = std::min(nearest, geom_gap(ga, gb));
+    for (dGeomID gb : b.geoms) nearest = std::min(nearest, geom_gap(ga, gb, exact_balls));
   return std::max(boxes, nearest);
 }
 

@@ -83,7 +83,7 @@ Eigen::Vector3d centre_of(dGeomID g) {
 
 }  // namespace
 
-double geom_gap(dGeomID a, dGeomID b) {
+double geom_gap(dGeomID a, dGeomID b, bool exact_balls) {
   dReal ba[6], bb[6];
   dGeomGetAABB(a, ba);
   dGeomGetAABB(b, bb);
@@ -93,9 +93,9 @@ double geom_gap(dGeomID a, dGeomID b) {
   const int ca = dGeomGetClass(a), cb = dGeomGetClass(b);
   // A ball and a box, or two balls: exactly (a tilted box's axis-aligned box reaches far past it:
   // an apricot seen touching a scoop lying on its side 1.5 cm away).
-  if (ca == dSphereClass && cb == dSphereClass)
+  if (exact_balls && ca == dSphereClass && cb == dSphereClass)
     return std::max(0.0, (centre_of(a) - centre_of(b)).norm() - dGeomSphereGetRadius(a) - dGeomSphereGetRadius(b));
-  if ((ca == dSphereClass && cb == dBoxClass) || (ca == dBoxClass && cb == dSphereClass)) {
+  if (exact_balls && ((ca == dSphereClass && cb == dBoxClass) || (ca == dBoxClass && cb == dSphereClass))) {
     const dGeomID ball = ca == dSphereClass ? a : b, other = ball == a ? b : a;
     return std::max(0.0, to_box(box_of(other), centre_of(ball)) - dGeomSphereGetRadius(ball));
   }

@@ -29,8 +29,9 @@ Eigen::Isometry3d body_pose(dBodyID b);
 /// The distance between two shapes, from above: the gap between their bounding boxes, and for two
 /// boxes the nearest of points spread over each one's edges to the other box (exact where a
 /// corner or an edge is nearest, as for a tilted spoon's tip over a rim; never less than the truth,
-/// so near shapes are not taken for touching ones); exact for a ball and a box or two balls.
-double geom_gap(dGeomID a, dGeomID b);
+/// so near shapes are not taken for touching ones); exact for a ball and a box or two balls when
+/// `exact_balls`.
+double geom_gap(dGeomID a, dGeomID b, bool exact_balls = true);
 
 // A robot joint is an ODE hinge (revolute) or slider (prismatic); these read and set either.
 bool slider(dJointID j);

@@ -250,8 +250,9 @@ TEST(OdePipettes, AHeldPipetteDrawsTheWaterItsTipIsInAcrossTheWorkspace) {
 
 // Load: the scoop, taken by its handle and tipped on its side, is drawn across the bowl's floor;
 // its lip presses the apricot against the bowl's wall until it climbs in, and the scoop, tipped
-// up about its own middle, lifts it out and is put back with it. Scoops are drawn where the
-// LWR's hand takes the handle (towards the base) level: at least 52 cm out (docs/results.md).
+// up about its own middle, lifts it out and is put back with it. Scoops are drawn where the LWR's
+// hand takes the handle level: nearer its base it takes it tipped, and the tipped scoop keeps the
+// tilt all through the action (docs/simulation.md, "Scooping").
 TEST(OdeLoading, AScoopTakesAnApricotOutOfTheBowlAcrossTheWorkspace) {
   std::mt19937 rng(59);
   std::uniform_real_distribution<double> x(0.52, 0.62), y(-0.25, 0.25), turn(-20, 20), bowl_x(0.42, 0.62);
