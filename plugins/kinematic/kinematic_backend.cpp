@@ -241,9 +241,9 @@ void KinematicBackend::move_arm(double dt) {
   // and that fits through its opening; that content then goes with it and stops nothing.
   const bool on_its_side = held && held->open_top && tilt > kOnItsSide[0] && tilt < kOnItsSide[1];
   if (on_its_side) {
+    const Eigen::Vector3d inner = held->box() - Eigen::Vector3d::Constant(held->wall);
     for (Body& b : bodies_) {
       if (&b == held || std::find(taken_in_.begin(), taken_in_.end(), b.name) != taken_in_.end()) continue;
-      const Eigen::Vector3d inner = held->box() - Eigen::Vector3d::Constant(held->wall);
       if (b.half.x() > inner.x() || b.half.y() > inner.y() || b.half.z() > inner.x()) continue;
       if (!scoopable(b, *held, b.position) || box_distance(lowest_centre, held->box(), b.position, b.box()) > 0.0) continue;
       taken_in_.push_back(b.name);
