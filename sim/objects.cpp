@@ -106,6 +106,8 @@ int World::add_object(const SceneObject& o, ObjectModel model, const Eigen::Vect
   return index;
 }
 
+bool World::flows(const Object& o) const { return o.model.flows || (o.liquid >= 0 && objects[o.liquid].model.flows); }
+
 bool World::inside(const Object& vessel, const Eigen::Vector3d& point, double margin) const {
   if (!vessel.is_vessel() || !vessel.body) return false;
   const Eigen::Vector3d local = body_pose(vessel.body).inverse() * point;
@@ -195,7 +197,6 @@ double World::distance(int i, int j) const {
   if (boxes > kNearGap) return boxes;
   // A liquid's drops keep their bounding boxes: pour tips the bottle back once its median drop is
   // that far from it, and measured exactly that came before the bottle had emptied.
-  const auto flows = [&](const Object& o) { return o.model.flows || (o.liquid >= 0 && objects[o.liquid].model.flows); };
   const bool exact_balls = !flows(a) && !flows(b);
   double nearest = 1e9;
   for (dGeomID ga : a.geoms)

@@ -42,10 +42,9 @@ struct Box {
 
 Box box_of(dGeomID g) {
   Box out;
-  const dReal* p = dGeomGetPosition(g);
   dVector3 size;
   dGeomBoxGetLengths(g, size);
-  out.c = Eigen::Vector3d(p[0], p[1], p[2]);
+  out.c = vec(dGeomGetPosition(g));
   out.r = rotation(dGeomGetRotation(g));
   out.h = Eigen::Vector3d(size[0], size[1], size[2]) / 2;
   return out;
@@ -76,11 +75,6 @@ double edge_gap(const Box& from, const Box& to) {
   return best;
 }
 
-Eigen::Vector3d centre_of(dGeomID g) {
-  const dReal* p = dGeomGetPosition(g);
-  return {p[0], p[1], p[2]};
-}
-
 }  // namespace
 
 double geom_gap(dGeomID a, dGeomID b, bool exact_balls) {
@@ -94,10 +88,10 @@ double geom_gap(dGeomID a, dGeomID b, bool exact_balls) {
   // A ball and a box, or two balls: exactly (a tilted box's axis-aligned box reaches far past it:
   // an apricot seen touching a scoop lying on its side 1.5 cm away).
   if (exact_balls && ca == dSphereClass && cb == dSphereClass)
-    return std::max(0.0, (centre_of(a) - centre_of(b)).norm() - dGeomSphereGetRadius(a) - dGeomSphereGetRadius(b));
+    return std::max(0.0, (vec(dGeomGetPosition(a)) - vec(dGeomGetPosition(b))).norm() - dGeomSphereGetRadius(a) - dGeomSphereGetRadius(b));
   if (exact_balls && ((ca == dSphereClass && cb == dBoxClass) || (ca == dBoxClass && cb == dSphereClass))) {
     const dGeomID ball = ca == dSphereClass ? a : b, other = ball == a ? b : a;
-    return std::max(0.0, to_box(box_of(other), centre_of(ball)) - dGeomSphereGetRadius(ball));
+    return std::max(0.0, to_box(box_of(other), vec(dGeomGetPosition(ball))) - dGeomSphereGetRadius(ball));
   }
   if (ca != dBoxClass || cb != dBoxClass) return boxes;
   const Box x = box_of(a), y = box_of(b);

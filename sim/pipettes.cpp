@@ -25,8 +25,7 @@ void World::draw_liquids() {
   for (std::size_t i = 0; i < objects.size(); ++i) {
     Object& o = objects[i];
     const int index = static_cast<int>(i);
-    const bool flows = o.model.flows || (o.liquid >= 0 && objects[o.liquid].model.flows);
-    if (!flows || !o.body || o.removed || index == attached) continue;
+    if (!flows(o) || !o.body || o.removed || index == attached) continue;
     if (std::any_of(drawn.begin(), drawn.end(), [&](const Drawn& d) { return d.object == index; })) continue;
     const double r = o.half().x();
     if (r >= bore || filled + 2 * r > length) continue;

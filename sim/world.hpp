@@ -193,6 +193,8 @@ struct World {
   /// set down on what is below it when `rest`.
   int add_object(const SceneObject& o, ObjectModel model, const Eigen::Vector3d& at, bool rest);
   std::vector<std::pair<Eigen::Vector3d, Eigen::Matrix3d>> pending_offsets_;
+  /// Whether an object is a liquid or one of a liquid's drops (its class flows): a pipette draws it.
+  bool flows(const Object& o) const;
   /// Whether a point lies inside a vessel's walls, below its rim; `margin` beyond both.
   bool inside(const Object& vessel, const Eigen::Vector3d& point, double margin = 0.0) const;
   /// Whether an object is in a vessel, as vision sees it: its centre (or the lower end of a held
