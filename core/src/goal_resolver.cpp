@@ -21,6 +21,9 @@ Eigen::Quaterniond turned(const Eigen::Quaterniond& hand, double angle) {
 
 namespace {
 
+constexpr double kFromAbove = 30.0 * M_PI / 180.0;  ///< an approach within this of straight down takes from above
+constexpr double kPalmClearance = 0.005;            ///< m the palm stays over a tall object's top
+
 /// How far a box reaches from its centre along a horizontal direction: its half widths projected
 /// on it.
 double reach_along(const PerceivedObject& o, const Eigen::Vector3d& dir) {
@@ -250,6 +253,12 @@ ResolvedGoal resolve_goal(const GoalRequest& r) {
     // that far above the object's bottom, so that the fingertips clear what it lies on.
     if (hand_rules && !r.in_hand && r.target == Target::object && !r.initial && r.object_now && r.grasp_height)
       point.z() = std::max(point.z(), r.object_now->position.z() - (r.object_now->top - r.object_now->position.z()) + *r.grasp_height);
+    // Taken from above, a tall object goes in between the fingers only until it meets the palm:
+    // the grasp centre stays that far under its top, less a clearance, so that the hand closes
+    // round the top instead of coming down on it (a 22 cm bottle in a parallel gripper).
+    if (hand_rules && !r.in_hand && r.target == Target::object && !r.initial && r.object_now && r.palm_depth &&
+        r.from == "center" && (r.hand.orientation * Eigen::Vector3d::UnitZ()).z() < -std::cos(kFromAbove))
+      point.z() = std::max(point.z(), r.object_now->top - *r.palm_depth + kPalmClearance);
     // Fingers narrowed to fit into a vessel reach deeper than the preshape's: the grasp centre rises
     // by as much, so that they close where the preshape's would (at an orange's equator, not under it).
     if (hand_rules && !r.in_hand && r.target == Target::object) point.z() += r.fingers_deeper;

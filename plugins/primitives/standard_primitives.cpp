@@ -213,6 +213,8 @@ class ArmMove : public Primitive {
     if (robot) r.grasp_centre = robot->preshape_centre(ctx.preshape_in_use());
     if (robot) r.open_side = robot->preshape_opens(ctx.preshape_in_use());
     r.fingers_deeper = ctx.preshape_deeper();
+    if (const std::optional<HandDriver::FingerReach> reach = ctx.hand().finger_reach())
+      r.palm_depth = reach->palm - (r.grasp_centre ? r.grasp_centre->z() : 0.0);
     r.fingers_lead = ctx.fingers_lead();
     r.aim_tcp = call.symbol("aim") == "tcp";
     const ResolvedGoal resolved = resolve_goal(r);

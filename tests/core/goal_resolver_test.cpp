@@ -97,6 +97,25 @@ TEST(GoalResolver, AHandShapedToStrikePutsItsLeadingPointWhereTheGraspCentreWoul
   EXPECT_TRUE((goal.position + goal.orientation * *r.fingers_lead).isApprox(centre_goal, kEps)) << "the fingertip is there";
 }
 
+TEST(GoalResolver, ATallObjectTakenFromAboveGoesInBetweenTheFingersUntilItMeetsThePalm) {
+  // A 22 cm bottle, a palm 4.5 cm behind the grasp centre: the centre goes 4 cm under its top,
+  // and the pre-grasp point 10 cm over that, clear of it.
+  GoalRequest r = at_object(box_at("bottle1", {0.5, 0.0, 0.11}, 0.11));
+  r.palm_depth = 0.045;
+  EXPECT_NEAR(resolve_goal(r).pose.position.z(), 0.22 - 0.045 + 0.005, kEps);
+  r.offset = {0.0, 0.0, 0.10};
+  EXPECT_NEAR(resolve_goal(r).pose.position.z(), 0.28, kEps);
+  // A cube lower than twice that is taken at its middle as before.
+  r = at_object(box_at("cube1", {0.5, 0.0, 0.03}, 0.03));
+  r.palm_depth = 0.045;
+  EXPECT_NEAR(resolve_goal(r).pose.position.z(), 0.03, kEps);
+  // From the side the palm does not meet the top.
+  r = at_object(box_at("bottle1", {0.5, 0.0, 0.11}, 0.11));
+  r.palm_depth = 0.045;
+  r.hand.orientation = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()) * hand_down().orientation;
+  EXPECT_NEAR(resolve_goal(r).pose.position.z(), 0.11, kEps);
+}
+
 TEST(GoalResolver, AimingTheToolCentrePointPutsItExactlyAtTheOffsetWhateverTheHand) {
   GoalRequest r = at_object(box_at("box1", {0.5, 0.0, 0.02}, 0.02));
   r.offset = {0.0, 0.0, 0.016};

@@ -419,7 +419,8 @@ TEST(OdeContainment, AnAppleInABucketIsNotSeenTouchingTheTable) {
 
 // The hand knows its own footprint: the SDH-2's open power preshape reaches out about 12.7 cm
 // from the grasp axis (the fingers' outer corners), straight fingers about their roots' 3.8 cm
-// plus their box's half diagonal; spread fingers reach 2 cm less far down than straight ones.
+// plus their box's half diagonal; spread fingers reach 2 cm less far down than straight ones. An
+// object taken from above goes 7.2 cm in between the open fingers before it meets the palm.
 TEST(OdeHand, KnowsHowFarItsFingersReach) {
   auto w = world("");
   sim::OdeBackend& b = w->backend;
@@ -429,6 +430,7 @@ TEST(OdeHand, KnowsHowFarItsFingersReach) {
   const auto power = b.hand().finger_reach();
   ASSERT_TRUE(power);
   EXPECT_NEAR(power->out, 0.127, 0.01);
+  EXPECT_NEAR(power->palm, 0.072, 0.003) << "the palm's face 7.2 cm back from the grasp centre";
   b.hand().command_positions(std::vector<double>(7, 0.0), 1.0);
   run(b, 1.5);
   const auto straight = b.hand().finger_reach();

@@ -106,6 +106,11 @@ TEST(OdePanda, StartsWhereItsDeclarationSaysAndHoldsStill) {
   ASSERT_EQ(w->backend.hand().joints().size(), 1u);
   EXPECT_EQ(w->backend.hand().joints()[0].kind, HandJoint::Kind::prismatic);
   EXPECT_TRUE(w->backend.hand().tactile().empty());
+  // The palm's face is 5.84 cm out from the flange, the grasp centre between the pads 10.34 cm:
+  // an object goes 4.5 cm in between the fingers before it meets the palm.
+  const auto reach = w->backend.hand().finger_reach();
+  ASSERT_TRUE(reach);
+  EXPECT_NEAR(reach->palm, 0.1034 - 0.0584, 1e-3);
 }
 
 // The gripper closes on a 5 cm cube, stalls at 2.5 cm a finger, the drive pushes the way it

@@ -68,11 +68,14 @@ class BOOST_SYMBOL_VISIBLE HandDriver : public Component {
   /// centre along the hand's approach), the footprint that must pass through an opening; `lead`
   /// the point of the fingers that reaches farthest along the approach (a pointing fingertip, a
   /// fist's knuckle), from the grasp centre in the hand's own axes (z: the approach), and `down()`
-  /// how far that is beyond the grasp centre. Nothing when the hand does not know its own shape;
-  /// a preshape is then never narrowed.
+  /// how far that is beyond the grasp centre; `palm` how far the palm's foremost point stands
+  /// back from the grasp centre along the approach (how deep an object goes in between the
+  /// fingers before it meets the palm). Nothing when the hand does not know its own shape; a
+  /// preshape is then never narrowed.
   struct FingerReach {
     double out = 0.0;
     Eigen::Vector3d lead = Eigen::Vector3d::Zero();
+    double palm = 0.0;
     double down() const { return lead.z(); }
   };
   virtual std::optional<FingerReach> finger_reach() const { return std::nullopt; }

@@ -69,6 +69,9 @@ struct GoalRequest {
   /// The side the preshape leaves open, in the hand's axes: what `facing` turns to the object.
   Eigen::Vector3d open_side = -Eigen::Vector3d::UnitY();
   double fingers_deeper = 0.0;                   ///< how much deeper a narrowed preshape's fingers reach
+  /// How far the palm stands back from the grasp centre along the approach (HandDriver::
+  /// FingerReach::palm): taken from above, an object goes no deeper between the fingers.
+  std::optional<double> palm_depth;
   /// A striking hand's leading point from the grasp centre, in the hand's axes: it goes to the
   /// goal instead of the grasp centre (PrimitiveContext::fingers_lead).
   std::optional<Eigen::Vector3d> fingers_lead;
