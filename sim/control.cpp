@@ -8,11 +8,13 @@
 
 namespace lam::sim {
 
+double World::joint_angle(int link) const { return joint_position(hinge[link]) + hinge_reference[link]; }
+
 void World::read_arm() {
   q_arm.resize(arm_links.size());
   qd_arm.resize(arm_links.size());
   for (std::size_t k = 0; k < arm_links.size(); ++k) {
-    q_arm[k] = joint_position(hinge[arm_links[k]]);
+    q_arm[k] = joint_angle(arm_links[k]);
     qd_arm[k] = joint_rate(hinge[arm_links[k]]);
   }
   arm_state = controller->state(q_arm, qd_arm);
@@ -22,7 +24,7 @@ void World::read_arm() {
 
 std::vector<double> World::hand_positions() const {
   std::vector<double> q;
-  for (int l : hand_links) q.push_back(joint_position(hinge[l]));
+  for (int l : hand_links) q.push_back(joint_angle(l));
   return q;
 }
 
@@ -51,8 +53,8 @@ void World::drive_hand() {
   for (int l : mimic_links) {
     const ModelJoint& j = model.links[l].joint;
     const int leader = model.find_joint_link(j.mimic);
-    const double q_leader = joint_position(hinge[leader]);
-    const double q_self = joint_position(hinge[l]);
+    const double q_leader = joint_angle(leader);
+    const double q_self = joint_angle(l);
     double v_leader = 0.0, f_leader = 0.0;
     for (std::size_t k = 0; k < hand_links.size(); ++k)
       if (hand_links[k] == leader) v_leader = vel[k], f_leader = hold_force[k];

@@ -1,5 +1,6 @@
 // Building the robot in the ODE world from its URDF models (docs/simulation.md): one body per group
-// of links joined by fixed joints, hinges and sliders at q = 0, pads, the controller, the start.
+// of links joined by fixed joints, hinges and sliders at a reference posture, pads, the
+// controller, the start.
 
 #include "world.hpp"
 
@@ -40,8 +41,20 @@ void World::build_robot(const RobotDecl& robot, const Eigen::Isometry3d& base) {
   controller = std::make_unique<ArmController>(model.chain(arm_root, flange, tcp_offset), gains, limits);
   force_control = std::make_unique<motion::ForceController>(robot.number("force_kp"), robot.number("force_ki"), kForceIntegralLimit);
 
-  // Bodies: one per group of links joined by fixed joints, at its centre of mass, built at q = 0.
-  const std::vector<Eigen::Isometry3d> zero = model.forward(base, {});
+  // Bodies: one per group of links joined by fixed joints, at its centre of mass, built at a
+  // reference posture: q = 0, except that a revolute joint whose range reaches past ±π stands at
+  // its range's middle. ODE reads a hinge's angle from where it was built, within ±π, so that the
+  // whole range (the Panda's joint 6 turns to 3.75 rad) is read and stopped where it ends.
+  std::vector<double> reference;
+  for (int l : actuated) {
+    const ModelJoint& j = model.links[l].joint;
+    const bool past_pi = j.type == ModelJoint::Type::revolute && (j.lower < -M_PI || j.upper > M_PI);
+    reference.push_back(past_pi ? 0.5 * (j.lower + j.upper) : 0.0);
+  }
+  hinge_reference.assign(model.links.size(), 0.0);
+  for (std::size_t i = 0; i < model.links.size(); ++i)
+    if (model.links[i].joint.moves()) hinge_reference[i] = model.joint_value(static_cast<int>(i), reference);
+  const std::vector<Eigen::Isometry3d> zero = model.forward(base, reference);
   link_group.assign(model.links.size(), -1);
   for (std::size_t i = 0; i < model.links.size(); ++i) {
     const ModelLink& l = model.links[i];
@@ -132,8 +145,8 @@ void World::build_robot(const RobotDecl& robot, const Eigen::Isometry3d& base) {
       }
     }
   }
-  // Hinges and sliders, at q = 0: the child is body 1, so the angle (or position) and torque
-  // (or force) are the child's about (along) the axis.
+  // Hinges and sliders, at the reference posture: the child is body 1, so the angle (or position)
+  // and torque (or force) are the child's about (along) the axis, from the reference.
   hinge.assign(model.links.size(), nullptr);
   for (std::size_t i = 0; i < model.links.size(); ++i) {
     const ModelLink& l = model.links[i];
@@ -145,8 +158,8 @@ void World::build_robot(const RobotDecl& robot, const Eigen::Isometry3d& base) {
       dJointAttach(j, groups[link_group[i]].body, groups[link_group[l.parent]].body);
       dJointSetHingeAnchor(j, anchor.x(), anchor.y(), anchor.z());
       dJointSetHingeAxis(j, axis.x(), axis.y(), axis.z());
-      dJointSetHingeParam(j, dParamLoStop, std::max(l.joint.lower, -M_PI + 1e-3));
-      dJointSetHingeParam(j, dParamHiStop, std::min(l.joint.upper, M_PI - 1e-3));
+      dJointSetHingeParam(j, dParamLoStop, std::max(l.joint.lower - hinge_reference[i], -M_PI + 1e-3));
+      dJointSetHingeParam(j, dParamHiStop, std::min(l.joint.upper - hinge_reference[i], M_PI - 1e-3));
     } else {
       j = dJointCreateSlider(world, nullptr);
       dJointAttach(j, groups[link_group[i]].body, groups[link_group[l.parent]].body);
@@ -210,7 +223,7 @@ void World::build_robot(const RobotDecl& robot, const Eigen::Isometry3d& base) {
     }
     for (std::size_t i = 0; i < model.links.size(); ++i) {
       if (!hinge[i]) continue;
-      const double read = joint_position(hinge[i]), expected = model.joint_value(static_cast<int>(i), q);
+      const double read = joint_angle(static_cast<int>(i)), expected = model.joint_value(static_cast<int>(i), q);
       if (std::abs(read - expected) > 1e-6)
         throw std::logic_error(fmt::format("joint {}: the simulation reads {} rad for {} rad", model.links[i].joint.name, read, expected));
     }

@@ -130,6 +130,10 @@ struct World {
   std::vector<Group> groups;
   std::vector<int> link_group;
   std::vector<dJointID> hinge;  ///< per link: a hinge or a slider; nullptr where the joint is fixed
+  /// Per link: its joint's value where the hinge was built (ODE reads the angle from there).
+  std::vector<double> hinge_reference;
+  /// A moving link's joint value: ODE's reading plus the reference.
+  double joint_angle(int link) const;
   std::vector<int> arm_links, hand_links, mimic_links;
   std::size_t arm_link_count = 0;  ///< links before the hand's in model.links
   std::unique_ptr<ArmController> controller;
@@ -183,7 +187,7 @@ struct World {
 
   // ---- robot_builder.cpp
   /// Bodies (one per group of links joined by fixed joints, at its centre of mass), collision
-  /// shapes, hinges and sliders built at q = 0, the controller, and the start posture; throws
+  /// shapes, hinges and sliders built at a reference posture, the controller, and the start posture; throws
   /// std::invalid_argument naming the robot, the model and what is wrong.
   void build_robot(const RobotDecl& robot, const Eigen::Isometry3d& base);
   std::vector<int> finger_roots;  ///< the first link of each finger

@@ -10,6 +10,7 @@
 #include <regex>
 
 #include "lam/dsl/load.hpp"
+#include "arm_controller.hpp"
 #include "ode_backend.hpp"
 #include "robot_model.hpp"
 #include "standard_sensors.hpp"
@@ -51,6 +52,28 @@ TEST(PandaModel, JointsHaveThePublishedLimitsAndTheFlangeIsWhereTheDhParametersP
   EXPECT_NEAR(bent.x(), 0.3595, 1e-6);
   EXPECT_NEAR(bent.y(), 0.0, 1e-6);
   EXPECT_NEAR(bent.z(), 0.6435, 1e-6);
+}
+
+// Joint 6 turns to 3.75 rad, past π: a pose that needs it past π is solved there, not refused as
+// out of range once the angle is wrapped into ±π.
+TEST(PandaModel, APoseThatNeedsJoint6PastPiIsSolvedThere) {
+  const sim::RobotModel m = sim::RobotModel::load(source("robots/franka_panda/panda.urdf"));
+  sim::ArmLimits limits;
+  for (int l : m.actuated()) {
+    const sim::ModelJoint& j = m.links[l].joint;
+    limits.effort.push_back(j.effort);
+    limits.velocity.push_back(j.velocity);
+    limits.lower.push_back(j.lower);
+    limits.upper.push_back(j.upper);
+  }
+  const sim::ArmController arm(m.chain("panda_link0", "panda_link8", Eigen::Vector3d(0, 0, 0.1034)), {}, limits);
+  const std::vector<double> q = {0.1, 0.4, -0.1, -2.9, 0.2, 3.5, 0.8};
+  std::vector<double> seed = q;
+  seed[5] -= 0.1;
+  seed[1] += 0.05;
+  const std::vector<double> solved = arm.inverse(arm.tcp(q), seed);
+  ASSERT_EQ(solved.size(), 7u);
+  EXPECT_NEAR(solved[5], 3.5, 1e-3);
 }
 
 TEST(FrankaHand, TwoFingersSlideFromTheMiddleOnOneDrive) {
