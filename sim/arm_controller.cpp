@@ -68,8 +68,9 @@ std::vector<double> ArmController::inverse(const motion::Pose& goal, const std::
   if (ik.CartToJnt(to_joints(seed), to_frame(goal), out) < 0) return {};
   std::vector<double> q(out.data.data(), out.data.data() + out.rows());
   for (std::size_t i = 0; i < q.size(); ++i) {
-    // The turn within one revolution from the lower limit: a range may reach past ±π.
-    q[i] = limits_.lower[i] + std::fmod(std::fmod(q[i] - limits_.lower[i], 2 * M_PI) + 2 * M_PI, 2 * M_PI);
+    // Out of range, the same turn one revolution on may be in it: a range may reach past ±π.
+    if (q[i] < limits_.lower[i] || q[i] > limits_.upper[i])
+      q[i] = limits_.lower[i] + std::fmod(std::fmod(q[i] - limits_.lower[i], 2 * M_PI) + 2 * M_PI, 2 * M_PI);
     if (q[i] > limits_.upper[i]) return {};
   }
   const motion::Pose reached = tcp(q);
