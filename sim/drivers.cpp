@@ -78,7 +78,7 @@ class OdeHand final : public HandDriver {
     // The fingers' collision shapes as they are now, their corners measured from the grasp axis.
     const Eigen::Vector3d centre = w_.tcp.position, axis = w_.tcp.orientation * Eigen::Vector3d::UnitZ();
     const dBodyID palm = w_.palm_group >= 0 ? w_.groups[w_.palm_group].body : nullptr;
-    FingerReach reach{0.0, Eigen::Vector3d(0.0, 0.0, -1e9), 1e9};
+    FingerReach reach{0.0, Eigen::Vector3d(0.0, 0.0, -1e9), 1e9, 0.0};
     bool any = false;
     for (dGeomID g : w_.robot_geoms) {
       const auto* info = static_cast<const World::GeomInfo*>(dGeomGetData(g));
@@ -108,11 +108,13 @@ class OdeHand final : public HandDriver {
       for (int c = 0; c < 8; ++c) {
         const Eigen::Vector3d corner(c & 1 ? half.x() : -half.x(), c & 2 ? half.y() : -half.y(), c & 4 ? half.z() : -half.z());
         const Eigen::Vector3d d = at + turn * corner - centre;
+        const double out = (d - d.dot(axis) * axis).norm() + round;
         if (on_palm) {
           reach.palm = std::min(reach.palm, -(d.dot(axis) + round));
+          reach.palm_out = std::max(reach.palm_out, out);
           continue;
         }
-        reach.out = std::max(reach.out, (d - d.dot(axis) * axis).norm() + round);
+        reach.out = std::max(reach.out, out);
         if (d.dot(axis) + round > reach.down()) reach.lead = w_.tcp.orientation.inverse() * (d + round * axis);
       }
       any = any || !on_palm;

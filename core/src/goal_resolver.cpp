@@ -59,14 +59,17 @@ constexpr double kRoundClearance = 0.03;  // m
 /// before the meeting, and it is nearer the line than their half widths across it plus the room.
 std::vector<Eigen::Vector3d> way_round(const PerceivedObject& brought, const BringLine& line,
                                        const std::vector<PerceivedObject>& others, double hand_out,
+                                       const std::optional<double>& palm_low, double palm_out,
                                        const Eigen::Vector3d& base, double inner_reach) {
   const Eigen::Vector3d& x = line.dir;
   const Eigen::Vector3d y(-x.y(), x.x(), 0.0);
   const double brought_along = reach_along(brought, x);
-  const double brought_across = std::max(reach_along(brought, y), hand_out);  // the hand's fingers pass too
   std::vector<Eigen::Vector3d> via;
   double nearest = std::numeric_limits<double>::infinity();
   for (const PerceivedObject& o : others) {
+    // The hand's fingers pass too, and its palm where it passes lower than the other's top.
+    const double hand = palm_low && *palm_low < o.top ? std::max(hand_out, palm_out) : hand_out;
+    const double brought_across = std::max(reach_along(brought, y), hand);
     Eigen::Vector3d rel = o.position - brought.position;
     rel.z() = 0.0;
     const double along = rel.dot(x), across = rel.dot(y);
@@ -130,7 +133,12 @@ std::optional<BroughtTo> brought_position(const GoalRequest& r, std::string& err
   BroughtTo out;
   out.frame_now = frame->origin;
   Eigen::Vector3d moved = Eigen::Vector3d::Zero();  // how far the brought object has gone at the via point
-  for (const Eigen::Vector3d& via : way_round(*r.bring, *line, r.in_the_way, r.hand_out, r.base, r.inner_reach)) {
+  // Where the palm passes: the grasp centre's height plus the palm's depth, the hand pointing down.
+  std::optional<double> palm_low;
+  if (r.palm_depth && (r.hand.orientation * Eigen::Vector3d::UnitZ()).z() < -std::cos(kFromAbove))
+    palm_low = frame->origin.z() + up.z() + *r.palm_depth;
+  for (const Eigen::Vector3d& via :
+       way_round(*r.bring, *line, r.in_the_way, r.hand_out, palm_low, r.palm_out, r.base, r.inner_reach)) {
     moved = via - r.bring->position;
     moved.z() = 0.0;
     out.via.push_back(frame->origin + moved + up);

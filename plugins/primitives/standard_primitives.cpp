@@ -200,7 +200,8 @@ class ArmMove : public Primitive {
         if (r.in_hand && r.in_hand->role == other) continue;
         if (const PerceivedObject* o = ctx.seen(other)) r.in_the_way.push_back(*o);
       }
-      if (const std::optional<HandDriver::FingerReach> reach = ctx.hand().finger_reach()) r.hand_out = reach->out;
+      if (const std::optional<HandDriver::FingerReach> reach = ctx.hand().finger_reach())
+        r.hand_out = reach->out, r.palm_out = reach->palm_out;
       if (robot) r.inner_reach = robot->start().head<2>().norm();
     }
     r.facing = seen("facing");

@@ -269,6 +269,17 @@ TEST(GoalResolver, BringGoesRoundAnObjectInTheWay) {
   EXPECT_NEAR(resolve_goal(r).via.at(0).x(), 0.5 - 0.13, kEps);
   r.base = Eigen::Vector3d::Zero();
   r.inner_reach = 0.0;
+  // A palm 10 cm out from the grasp axis, 4.5 cm over the grasp centre: at 8.5 cm it passes
+  // lower than the 10 cm box's top, so the apple goes 10 + 6 + 3 cm from the box's centre; over a
+  // box lower than that, by the apple's width as before.
+  r.palm_depth = 0.045;
+  r.palm_out = 0.10;
+  EXPECT_NEAR(resolve_goal(r).via.at(0).x(), 0.5 + 0.19, kEps);
+  r.in_the_way.front().top = 0.08;
+  EXPECT_NEAR(resolve_goal(r).via.at(0).x(), 0.5 + 0.13, kEps);
+  r.in_the_way.front().top = 0.10;
+  r.palm_depth.reset();
+  r.palm_out = 0.0;
   // The box on the other side of the line: round the other side.
   r.in_the_way.front().position.x() = 0.54;
   EXPECT_NEAR(resolve_goal(r).via.at(0).x(), 0.54 - 0.13, kEps);

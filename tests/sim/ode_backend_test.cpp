@@ -431,6 +431,7 @@ TEST(OdeHand, KnowsHowFarItsFingersReach) {
   ASSERT_TRUE(power);
   EXPECT_NEAR(power->out, 0.127, 0.01);
   EXPECT_NEAR(power->palm, 0.072, 0.003) << "the palm's face 7.2 cm back from the grasp centre";
+  EXPECT_LT(power->palm_out, power->out) << "the open fingers reach out farther than the palm";
   b.hand().command_positions(std::vector<double>(7, 0.0), 1.0);
   run(b, 1.5);
   const auto straight = b.hand().finger_reach();

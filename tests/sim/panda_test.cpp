@@ -134,6 +134,8 @@ TEST(OdePanda, StartsWhereItsDeclarationSaysAndHoldsStill) {
   const auto reach = w->backend.hand().finger_reach();
   ASSERT_TRUE(reach);
   EXPECT_NEAR(reach->palm, 0.1034 - 0.0584, 1e-3);
+  // Its palm, 20 cm long across the fingers, reaches 10.4 cm out from the axis at its corners.
+  EXPECT_NEAR(reach->palm_out, std::hypot(0.10, 0.03), 1e-3);
 }
 
 // The gripper closes on a 5 cm cube, stalls at 2.5 cm a finger, the drive pushes the way it

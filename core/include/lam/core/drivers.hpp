@@ -70,12 +70,14 @@ class BOOST_SYMBOL_VISIBLE HandDriver : public Component {
   /// fist's knuckle), from the grasp centre in the hand's own axes (z: the approach), and `down()`
   /// how far that is beyond the grasp centre; `palm` how far the palm's foremost point stands
   /// back from the grasp centre along the approach (how deep an object goes in between the
-  /// fingers before it meets the palm). Nothing when the hand does not know its own shape; a
-  /// preshape is then never narrowed.
+  /// fingers before it meets the palm), and `palm_out` how far the palm reaches out from the
+  /// grasp axis. Nothing when the hand does not know its own shape; a preshape is then never
+  /// narrowed.
   struct FingerReach {
     double out = 0.0;
     Eigen::Vector3d lead = Eigen::Vector3d::Zero();
     double palm = 0.0;
+    double palm_out = 0.0;
     double down() const { return lead.z(); }
   };
   virtual std::optional<FingerReach> finger_reach() const { return std::nullopt; }

@@ -61,6 +61,10 @@ struct GoalRequest {
   /// How far the hand's fingers reach out from the grasp axis now (HandDriver::FingerReach): going
   /// round, the hand must pass as well as what it brings. 0 when the hand does not say.
   double hand_out = 0.0;
+  /// How far the palm reaches out from the grasp axis (HandDriver::FingerReach::palm_out): going
+  /// round an object taller than where the palm passes (the grasp centre plus `palm_depth`, the
+  /// hand pointing down), the palm must pass it too. 0 when the hand does not say.
+  double palm_out = 0.0;
   /// Going round, the hand keeps at least this far from the base horizontally where it can
   /// (an arm does not reach down to the table close to its base): the robot's `start`.
   double inner_reach = 0.0;

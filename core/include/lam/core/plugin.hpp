@@ -22,7 +22,7 @@ namespace lam {
 
 /// Raised when a plugin's components change incompatibly; a plugin built for another version is
 /// refused, never called.
-inline constexpr int plugin_api_version = 7;  // 2: HandDriver::finger_reach; 3: its lead, PrimitiveContext::fingers_lead; 4: ParamSpec::needs, ::excludes; 5: ::forms; 6: SimulationControl::divergence; 7: FingerReach::palm
+inline constexpr int plugin_api_version = 8;  // 2: HandDriver::finger_reach; 3: its lead, PrimitiveContext::fingers_lead; 4: ParamSpec::needs, ::excludes; 5: ::forms; 6: SimulationControl::divergence; 7: FingerReach::palm; 8: ::palm_out
 
 enum class ComponentKind { primitive, sensor, perception, arm_driver, hand_driver, backend };
 std::string_view component_kind_name(ComponentKind kind);
