@@ -24,6 +24,9 @@ namespace {
 constexpr double kFromAbove = 30.0 * M_PI / 180.0;  ///< an approach within this of straight down takes from above
 constexpr double kPalmClearance = 0.005;            ///< m the palm stays over a tall object's top
 
+/// Whether the hand points down (within kFromAbove): its palm is then above its grasp centre.
+bool points_down(const motion::Pose& hand) { return (hand.orientation * Eigen::Vector3d::UnitZ()).z() < -std::cos(kFromAbove); }
+
 /// How far a box reaches from its centre along a horizontal direction: its half widths projected
 /// on it.
 double reach_along(const PerceivedObject& o, const Eigen::Vector3d& dir) {
@@ -135,7 +138,7 @@ std::optional<BroughtTo> brought_position(const GoalRequest& r, std::string& err
   Eigen::Vector3d moved = Eigen::Vector3d::Zero();  // how far the brought object has gone at the via point
   // Where the palm passes: the grasp centre's height plus the palm's depth, the hand pointing down.
   std::optional<double> palm_low;
-  if (r.palm_depth && (r.hand.orientation * Eigen::Vector3d::UnitZ()).z() < -std::cos(kFromAbove))
+  if (r.palm_depth && points_down(r.hand))
     palm_low = frame->origin.z() + up.z() + *r.palm_depth;
   for (const Eigen::Vector3d& via :
        way_round(*r.bring, *line, r.in_the_way, r.hand_out, palm_low, r.palm_out, r.base, r.inner_reach)) {
@@ -259,13 +262,13 @@ ResolvedGoal resolve_goal(const GoalRequest& r) {
     if (!r.along.isZero()) offset += Eigen::AngleAxisd(yaw.value_or(0.0), Eigen::Vector3d::UnitZ()) * r.along;
     // Taking a flat object from above with a preshape that says how high: the grasp centre stays
     // that far above the object's bottom, so that the fingertips clear what it lies on.
-    if (hand_rules && !r.in_hand && r.target == Target::object && !r.initial && r.object_now && r.grasp_height)
+    const bool taking = hand_rules && !r.in_hand && r.target == Target::object && !r.initial && r.object_now;
+    if (taking && r.grasp_height)
       point.z() = std::max(point.z(), r.object_now->position.z() - (r.object_now->top - r.object_now->position.z()) + *r.grasp_height);
     // Taken from above, a tall object goes in between the fingers only until it meets the palm:
     // the grasp centre stays that far under its top, less a clearance, so that the hand closes
     // round the top instead of coming down on it (a 22 cm bottle in a parallel gripper).
-    if (hand_rules && !r.in_hand && r.target == Target::object && !r.initial && r.object_now && r.palm_depth &&
-        r.from == "center" && (r.hand.orientation * Eigen::Vector3d::UnitZ()).z() < -std::cos(kFromAbove))
+    if (taking && r.palm_depth && r.from == "center" && points_down(r.hand))
       point.z() = std::max(point.z(), r.object_now->top - *r.palm_depth + kPalmClearance);
     // Fingers narrowed to fit into a vessel reach deeper than the preshape's: the grasp centre rises
     // by as much, so that they close where the preshape's would (at an orange's equator, not under it).

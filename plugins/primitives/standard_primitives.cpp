@@ -200,8 +200,6 @@ class ArmMove : public Primitive {
         if (r.in_hand && r.in_hand->role == other) continue;
         if (const PerceivedObject* o = ctx.seen(other)) r.in_the_way.push_back(*o);
       }
-      if (const std::optional<HandDriver::FingerReach> reach = ctx.hand().finger_reach())
-        r.hand_out = reach->out, r.palm_out = reach->palm_out;
       if (robot) r.inner_reach = robot->start().head<2>().norm();
     }
     r.facing = seen("facing");
@@ -214,8 +212,11 @@ class ArmMove : public Primitive {
     if (robot) r.grasp_centre = robot->preshape_centre(ctx.preshape_in_use());
     if (robot) r.open_side = robot->preshape_opens(ctx.preshape_in_use());
     r.fingers_deeper = ctx.preshape_deeper();
-    if (const std::optional<HandDriver::FingerReach> reach = ctx.hand().finger_reach())
+    if (const std::optional<HandDriver::FingerReach> reach = ctx.hand().finger_reach()) {
+      r.hand_out = reach->out;
+      r.palm_out = reach->palm_out;
       r.palm_depth = reach->palm - (r.grasp_centre ? r.grasp_centre->z() : 0.0);
+    }
     r.fingers_lead = ctx.fingers_lead();
     r.aim_tcp = call.symbol("aim") == "tcp";
     const ResolvedGoal resolved = resolve_goal(r);
