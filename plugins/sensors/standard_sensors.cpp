@@ -13,7 +13,7 @@ namespace {
 /// over the threshold. Once on, it stays on while two fingers still press with kRelease of the
 /// threshold: a fingertip that bounces as the grip settles, or the one that lifts off as a held
 /// bottle is tipped and its weight comes onto the other two, does not let go of it; one finger
-/// alone holds nothing. A hand without pads (a parallel gripper) feels by its drives: it holds
+/// alone holds nothing. Fingers their drives push open take nothing up, whatever they press on. A hand without pads (a parallel gripper) feels by its drives: it holds
 /// something when a finger drive pushes with more than the threshold yet has stopped short of the
 /// end it pushes towards, as a gripper's width stalls on an object. (The same readings give the
 /// same answer, so reading twice in a tick is harmless.)
@@ -40,7 +40,9 @@ class Grasped : public Sensor {
     const auto over = [&](double threshold) {
       return static_cast<std::size_t>(std::count_if(means.begin(), means.end(), [&](double m) { return m > threshold; }));
     };
-    on_ = on_ ? over(kRelease * threshold_) >= 2 : !means.empty() && over(threshold_) == means.size();
+    // Fingers that their drives push open take nothing up, whatever they press on: an opened hand
+    // low over the table presses its fingertips on it as it lets go.
+    on_ = on_ ? over(kRelease * threshold_) >= 2 : !means.empty() && over(threshold_) == means.size() && !opening(hand);
     return on_;
   }
 
@@ -54,6 +56,13 @@ class Grasped : public Sensor {
     std::vector<double> means;
     for (const auto& [finger, s] : sum) means.push_back(s.first / s.second);
     return means;
+  }
+  /// The drives together push the fingers the way they open.
+  bool opening(const HandDriver& hand) const {
+    const std::vector<double> effort = hand.efforts();
+    double closing = 0.0;
+    for (std::size_t j = 0; j < effort.size(); ++j) closing += effort[j] * (j < closing_.size() ? closing_[j] : 1.0);
+    return closing < 0.0;
   }
   /// A drive pushing the way it closes, harder than `threshold`, and away from both ends of its
   /// travel by more than 2 mm (a sliding finger) or 0.05 rad (a turning one). (A drive that holds
@@ -102,7 +111,8 @@ std::unique_ptr<Sensor> make(const std::string& name) {
 }
 
 void register_all(PluginRegistrar& registrar) {
-  registrar.add(ComponentKind::sensor, "grasped", "mean tactile force of every finger over grasp_threshold, off when fewer than two fingers press; "
+  registrar.add(ComponentKind::sensor, "grasped", "mean tactile force of every finger over grasp_threshold while the drives do not push the fingers open, "
+                "off when fewer than two fingers press; "
                 "without tactile pads, a finger drive pushing over grasp_threshold and stalled short of its end",
                 [] { return make("grasped"); });
   registrar.add(ComponentKind::sensor, "contact_z", "external force along z over contact_threshold, off once under 0.3 of it",

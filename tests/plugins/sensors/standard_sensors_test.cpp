@@ -24,10 +24,11 @@ class FakeHand : public HandDriver {
   void command_positions(const std::vector<double>&, double) override {}
   void command_velocities(const std::vector<double>&, Motion) override {}
   void stop_fingers() override {}
-  std::vector<double> efforts() const override { return std::vector<double>(7, 0.0); }
+  std::vector<double> efforts() const override { return drives; }
   std::vector<double> tactile() const override { return pads; }
   std::vector<int> pad_fingers() const override { return {0, 0, 1, 1, 2, 2}; }
   std::vector<double> pads = std::vector<double>(6, 0.0);
+  std::vector<double> drives = std::vector<double>(7, 0.0);  ///< positive closes (no preshape says otherwise)
 };
 
 /// A parallel gripper without pads: one drive (a mimic moves the other finger), 0–4 cm a finger.
@@ -63,6 +64,21 @@ TEST(Sensors, GraspedNeedsEveryFingerOverTheThreshold) {
   EXPECT_TRUE(grasps({1.0, 0.2, 0.9, 0.5, 0.8, 0.4}));   // means 0.6, 0.7, 0.6
   EXPECT_FALSE(grasps({2.0, 2.0, 2.0, 2.0, 0.0, 0.0}));  // the third finger feels nothing
   EXPECT_FALSE(grasps({2.0, 2.0, 2.0, 2.0, 0.3, 0.3}));  // under the threshold: not yet a grasp
+}
+
+TEST(Sensors, FingersPushedOpenTakeNothingUp) {
+  auto grasped = make("grasped");
+  grasped->configure(robot(0.5, 3.0));
+  FakeArm arm;
+  FakeHand hand;
+  // Letting go low over the table: every fingertip presses on it as the drives open the hand.
+  hand.pads = {0.0, 2.0, 0.0, 1.5, 0.0, 3.0};
+  hand.drives = std::vector<double>(7, -0.4);
+  EXPECT_FALSE(grasped->read(arm, hand));
+  hand.drives = std::vector<double>(7, 0.4);  // closing on it: a grasp
+  EXPECT_TRUE(grasped->read(arm, hand));
+  hand.drives = std::vector<double>(7, -0.4);  // once held, only the pads let go
+  EXPECT_TRUE(grasped->read(arm, hand));
 }
 
 TEST(Sensors, GraspedLetsGoOnlyWhenFewerThanTwoFingersStillPress) {
