@@ -31,6 +31,8 @@ void Trace::write_csv(std::ostream& out, Columns columns) const {
   for (const std::string& o : objects) header += fmt::format(",obj_{0}_x,obj_{0}_y,obj_{0}_z,obj_{0}_yaw", o);
   for (const auto& [a, b] : pairs) header += fmt::format(",rel_{}__{}", a, b);
   if (engine) header += ",primitive_target,primitive_number";
+  // After the contract's columns, as more may follow there: what `from = over(…)` is learnt by.
+  for (const std::string& o : objects) header += fmt::format(",top_{}", o);
   out << header << "\n";
 
   auto num = [](double v) { return fmt::format("{:.6g}", v); };
@@ -59,6 +61,11 @@ void Trace::write_csv(std::ostream& out, Columns columns) const {
       if (it != s.relations.end()) row += to_char(it->second);
     }
     if (engine) row += fmt::format(",{},{}", s.primitive_target, s.primitive_number ? std::to_string(s.primitive_number) : "");
+    for (const std::string& name : objects) {
+      auto it = s.objects.find(name);
+      row += ",";
+      if (it != s.objects.end() && it->second.top) row += num(*it->second.top);
+    }
     out << row << "\n";
   }
 }

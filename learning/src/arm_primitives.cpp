@@ -78,41 +78,137 @@ const TargetObject* carried(const Recording& r, const std::vector<TargetObject>&
   return nullptr;
 }
 
+/// Where what the hand carries comes to touch `other`, which it did not touch at `from`, while the
+/// hand still touches it: its position then.
+std::optional<Eigen::Vector3d> where_it_meets(const Recording& r, const TargetObject& held, const TargetObject& other,
+                                              std::size_t from) {
+  const RelationTrack* hand = r.relation("hand", held.track->name);
+  const RelationTrack* rel = r.relation(held.track->name, other.track->name);
+  if (!hand || !rel || rel->values[from] == Rel::T) return std::nullopt;
+  for (std::size_t i = from; i < r.size() && hand->values[i] == Rel::T; ++i)
+    if (rel->values[i] == Rel::T) return position_at(*held.track, i);
+  return std::nullopt;
+}
+
+/// The target a grasped object is lifted off (or out of) in the stroke: it went more up than
+/// along, and touched that target at the start and no longer at the end; of several, the one whose
+/// top is nearest its centre's height (what it stood on, a knife's cucumber).
+const TargetObject* lifted_off(const Recording& r, const std::vector<TargetObject>& targets, const TargetObject& held,
+                               const Stroke& s) {
+  const std::optional<Eigen::Vector3d> a = position_at(*held.track, s.segment.begin);
+  const std::optional<Eigen::Vector3d> b = position_at(*held.track, s.segment.end);
+  if (!a || !b) return nullptr;
+  const Eigen::Vector3d moved = *b - *a;
+  if (moved.z() < 0.5 * moved.norm()) return nullptr;
+  const TargetObject* out = nullptr;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const TargetObject& target : targets) {
+    if (&target == &held || target.track->top.empty()) continue;
+    const RelationTrack* rel = r.relation(held.track->name, target.track->name);
+    const std::optional<double> top = target.track->top[s.segment.begin];
+    if (!rel || rel->values[s.segment.begin] != Rel::T || rel->values[s.segment.end] == Rel::T || !top) continue;
+    if (std::abs(*top - a->z()) < nearest) {
+      nearest = std::abs(*top - a->z());
+      out = &target;
+    }
+  }
+  return out;
+}
+
 LearnedPrimitive arm_move(const Recording& r, const std::vector<TargetObject>& targets, const Stroke& s,
                           const LearningParams& params) {
   LearnedPrimitive p;
   p.type = PrimitiveType::arm_move;
   p.t_start = r.t[s.segment.begin];
   p.t_end = r.t[s.segment.end];
-  // What the hand carries (held, or pushed along) is a target only where it was at the start.
+  // What the hand carries (held, or pushed along) is a target only where it was at the start:
+  // the hand takes it back, or moves it on from there.
   const TargetObject* held = carried(r, targets, s);
+  const std::size_t middle = (s.segment.begin + s.segment.end) / 2;
+  const bool grasped = held && r.grasped[s.segment.begin] && r.grasped[middle];
   const Eigen::Vector3d start = s.from, end = s.to;
-  std::vector<Eigen::Vector3d> places;
-  std::vector<const TargetObject*> which;
-  std::vector<bool> holding;
+  // Each place measured: a target's, the way a motion towards it goes where that is not from S to
+  // the place, the frame its offset is written from, and `from = over(…)`'s object.
+  struct Candidate {
+    const TargetObject* target;
+    Eigen::Vector3d place;
+    std::optional<Eigen::Vector3d> along;
+    Eigen::Vector3d frame;
+    const TargetObject* over = nullptr;
+  };
+  std::vector<Candidate> candidates;
   for (const TargetObject& target : targets) {
-    // What the hand carries is a target only where it was at the start: the hand takes it back
-    // (or lifts it from there).
     const std::optional<Eigen::Vector3d> at =
         &target == held ? first_seen(*target.track) : position_at(*target.track, s.segment.begin);
     if (!at) continue;
-    places.push_back(*at);
-    which.push_back(&target);
-    // Lifted from where it lay: the motion starts at it, however far its centre is from the grasp.
+    Candidate c{&target, *at, std::nullopt, *at};
     const std::optional<Eigen::Vector3d> now = position_at(*target.track, s.segment.begin);
-    holding.push_back(&target == held && now && (*now - *at).norm() < kStillThere);
+    const bool still_there = &target == held && now && (*now - *at).norm() < kStillThere;
+    // Moved on from where it lay: the hand took it the way it went, however far its centre is
+    // from the grasp.
+    if (still_there) {
+      if (const std::optional<Eigen::Vector3d> then = position_at(*target.track, s.segment.end)) c.along = *then - *now;
+    }
+    // Lifted off (or out of) another target, the lift is that one's (thesis Table 3.8:
+    // `arm_move(primary)`), measured at the height of its top under where the lifted one is;
+    // taken up from where it lay, that names the lift, not the place it leaves. Its offset is from
+    // that place (`from = over(…)`) only then: an action aims by the picture taken at its start,
+    // where a thing moved since (a knife in its cut) is not, so from the target's centre else.
+    const TargetObject* off = &target == held && grasped && now ? lifted_off(r, targets, target, s) : nullptr;
+    if (off) {
+      const Eigen::Vector3d over(now->x(), now->y(), *off->track->top[s.segment.begin]);
+      const std::optional<Eigen::Vector3d> centre = position_at(*off->track, s.segment.begin);
+      if (still_there) candidates.push_back({off, over, over - end, over, &target});
+      else if (centre) candidates.push_back({off, over, over - end, *centre});
+    }
+    if (!(off && still_there)) candidates.push_back(c);
   }
-  const TargetMeasures m = target_measures(start, end, places, kDefaultAlpha, 0.02, holding);
-  for (const TargetObject* t : which) p.candidates.push_back(t->role);
-  p.measures = m;
+  // Carrying something, the hand brings it to another target: each target it comes to touch,
+  // while the hand still has it, is measured at that place too (the goal on the table, far from
+  // the table's centre; the box an apple is pushed against).
+  // The way towards that place is the way from where the carried one is now, which the hand
+  // may hold anywhere.
+  const std::optional<Eigen::Vector3d> held_now = held ? position_at(*held->track, s.segment.begin) : std::nullopt;
+  if (held_now) {
+    for (const TargetObject& target : targets) {
+      const std::optional<Eigen::Vector3d> centre = position_at(*target.track, s.segment.begin);
+      if (&target == held || !centre) continue;
+      if (const std::optional<Eigen::Vector3d> there = where_it_meets(r, *held, target, s.segment.begin))
+        candidates.push_back({&target, *there, *there - *held_now, *centre});
+    }
+  }
+  std::vector<Eigen::Vector3d> places;
+  std::vector<std::optional<Eigen::Vector3d>> along;
+  for (const Candidate& c : candidates) {
+    places.push_back(c.place);
+    along.push_back(c.along);
+  }
+  const TargetMeasures m = target_measures(start, end, places, kDefaultAlpha, 0.02, along, params.directionless);
+  // What the plot of Figure 3.15 shows: one measure a role, that of its best place.
+  for (std::size_t j = 0; j < candidates.size(); ++j) {
+    const auto k = static_cast<std::size_t>(std::find(p.candidates.begin(), p.candidates.end(), candidates[j].target->role) -
+                                            p.candidates.begin());
+    if (k == p.candidates.size()) {
+      p.candidates.push_back(candidates[j].target->role);
+      p.measures.direction.push_back(m.direction[j]);
+      p.measures.distance.push_back(m.distance[j]);
+      p.measures.combined.push_back(m.combined[j]);
+    } else if (m.combined[j] < p.measures.combined[k]) {
+      p.measures.direction[k] = m.direction[j];
+      p.measures.distance[k] = m.distance[j];
+      p.measures.combined[k] = m.combined[j];
+    }
+    if (static_cast<int>(j) == m.best) p.measures.best = static_cast<int>(k);
+  }
   if (m.best < 0 || m.combined[static_cast<std::size_t>(m.best)] > params.free_measure) {
     p.target = "free";
     return p;
   }
-  const auto best = static_cast<std::size_t>(m.best);
-  p.target = which[best]->role;
-  p.initial = which[best] == held;
-  p.offset = end - places[best];  // the manipulator's pose to the target (thesis 3.2.3.2)
+  const Candidate& best = candidates[static_cast<std::size_t>(m.best)];
+  p.target = best.target->role;
+  p.initial = best.target == held;
+  if (best.over) p.over = best.over->role;
+  p.offset = end - best.frame;  // the manipulator's pose to the target (thesis 3.2.3.2)
   return p;
 }
 

@@ -48,6 +48,14 @@ LearnedPrimitive average(const std::vector<std::vector<const LearnedPrimitive*>>
     if (static_cast<int>(of_kind.size()) == kept) found.push_back(of_kind[static_cast<std::size_t>(occurrence)]);
   }
   if (found.empty()) return {};
+  auto most = [&](auto member) {  // what most of them say (the grasp type most of them took)
+    std::map<std::string, int> said;
+    for (const LearnedPrimitive* p : found) ++said[p->*member];
+    return std::max_element(said.begin(), said.end(), [](auto& a, auto& b) { return a.second < b.second; })->first;
+  };
+  // Offsets from one frame only: a lift measured over where main was is not one from the target's centre.
+  const std::string over = most(&LearnedPrimitive::over);
+  std::erase_if(found, [&](const LearnedPrimitive* p) { return p->over != over; });
   LearnedPrimitive out = *found.front();
   const double n = static_cast<double>(found.size());
   Eigen::Vector3d offset = Eigen::Vector3d::Zero(), axis = Eigen::Vector3d::Zero(), amplitude = Eigen::Vector3d::Zero(),
@@ -71,9 +79,7 @@ LearnedPrimitive average(const std::vector<std::vector<const LearnedPrimitive*>>
   out.cosine = cosine / n;
   out.omega = omega / n;
   out.initial = 2 * initial > static_cast<int>(found.size());
-  std::map<std::string, int> shapes;  // the grasp type most of them took
-  for (const LearnedPrimitive* p : found) ++shapes[p->shape];
-  out.shape = std::max_element(shapes.begin(), shapes.end(), [](auto& a, auto& b) { return a.second < b.second; })->first;
+  out.shape = most(&LearnedPrimitive::shape);
   out.t_start = 0.0;
   out.t_end = duration / n;
   return out;

@@ -154,12 +154,18 @@ Demonstration analyse(const Recording& r, const LearningParams& params, const st
     const auto i = static_cast<std::size_t>(std::lower_bound(arm.t.begin(), arm.t.end(), t) - arm.t.begin());
     return i < arm.speed.size() ? arm.speed[i] : 0.0;
   };
+  // A periodic motion cut short so (a saw that went on until the blade met the board) lasts as
+  // long again: the change ends it in a run as it did in the demonstration, and a cut that takes
+  // a few strokes more is not left unfinished.
   for (LearnedPrimitive& p : d.primitives) {
-    if (p.type != PrimitiveType::arm_move || p.target == "free" || p.displacement.norm() <= 0.0) continue;
+    const bool moves = p.type == PrimitiveType::arm_move && p.target != "free" && p.displacement.norm() > 0.0;
+    if (!moves && p.type != PrimitiveType::arm_move_periodic) continue;
     const bool cut = std::any_of(d.column_start.begin() + 1, d.column_start.end(), [&](double t) {
       return t > p.t_start && t <= p.t_end && p.t_end - t <= params.cut_window && speed_at(t) > params.arm_speed;
     });
-    if (cut) p.offset += p.displacement.normalized() * params.carry_on;
+    if (!cut) continue;
+    if (moves) p.offset += p.displacement.normalized() * params.carry_on;
+    else p.t_end += p.t_end - p.t_start;
   }
   const int last = std::max(1, static_cast<int>(d.column_start.size()) - 1);
   for (LearnedPrimitive& p : d.primitives) {

@@ -51,6 +51,7 @@ std::string LearnedPrimitive::call() const {
       if (target == "free") return fmt::format("arm_move(free, duration = {})", seconds(duration));
       std::string args = target;
       if (initial) args += ", pose = initial";
+      if (!over.empty()) args += ", from = over(" + over + ")";
       // What the recording measured: where the tool centre point went.
       args += ", aim = tcp";
       if (offset.norm() >= 0.0005) args += ", offset = " + vector_cm(offset);

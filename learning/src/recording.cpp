@@ -33,6 +33,7 @@ struct Columns {
   struct Object {
     std::string name;
     std::array<std::optional<std::size_t>, 4> xyz_yaw;
+    std::optional<std::size_t> top;
   };
   std::vector<Object> objects;
   struct Relation {
@@ -45,6 +46,7 @@ struct Columns {
 Columns parse_header(const std::vector<std::string_view>& header, const std::string& where) {
   Columns c;
   std::map<std::string, std::size_t> object_index;
+  std::vector<std::pair<std::string, std::size_t>> tops;
   for (std::size_t i = 0; i < header.size(); ++i) {
     const std::string_view h = header[i];
     if (h.starts_with("hand_q")) {
@@ -64,11 +66,13 @@ Columns parse_header(const std::vector<std::string_view>& header, const std::str
         if (!ends_with(h.substr(4), kSuffix[k])) continue;
         const std::string name(h.substr(4, h.size() - 4 - kSuffix[k].size()));
         auto [it, fresh] = object_index.emplace(name, c.objects.size());
-        if (fresh) c.objects.push_back({name, {}});
+        if (fresh) c.objects.push_back({name, {}, std::nullopt});
         c.objects[it->second].xyz_yaw[k] = i;
         known = true;
       }
       if (!known) throw RecordingError(fmt::format("{}: column {} ('{}') is not obj_<name>_x|y|z|yaw", where, i + 1, h));
+    } else if (h.starts_with("top_") && h.size() > 4) {
+      tops.emplace_back(std::string(h.substr(4)), i);
     } else {
       c.named.emplace(std::string(h), i);
     }
@@ -85,6 +89,13 @@ Columns parse_header(const std::vector<std::string_view>& header, const std::str
       if (!o.xyz_yaw[k])
         throw RecordingError(fmt::format("{}: object {} has no obj_{}_{} column", where, o.name, o.name, "xyz"[k]));
     }
+  }
+  for (const auto& [name, column] : tops) {
+    auto it = object_index.find(name);
+    if (it == object_index.end())
+      throw RecordingError(fmt::format("{}: column {} ('top_{}') names no object of the obj_<name>_* columns", where,
+                                       column + 1, name));
+    c.objects[it->second].top = column;
   }
   if (c.relations.empty())
     throw RecordingError(fmt::format("{}: the header has no rel_<a>__<b> column: no touching relation is recorded", where));
@@ -127,7 +138,7 @@ Recording read_recording(std::istream& in, const std::string& where) {
 
   Recording r;
   r.path = where;
-  for (const Columns::Object& o : columns.objects) r.objects.push_back({o.name, {}});
+  for (const Columns::Object& o : columns.objects) r.objects.push_back({o.name, {}, {}});
   for (const Columns::Relation& rel : columns.relations) r.relations.push_back({rel.a, rel.b, {}});
 
   std::size_t line_no = 1;
@@ -186,6 +197,7 @@ Recording read_recording(std::istream& in, const std::string& where) {
         r.objects[k].pose.push_back(Eigen::Vector4d(*x, *y, *z, yaw.value_or(0.0)));
       else
         r.objects[k].pose.push_back(std::nullopt);
+      if (columns.objects[k].top) r.objects[k].top.push_back(optional_number(*columns.objects[k].top));
     }
     for (std::size_t k = 0; k < columns.relations.size(); ++k) {
       const std::string_view s = cells[columns.relations[k].column];

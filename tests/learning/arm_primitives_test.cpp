@@ -89,6 +89,122 @@ TEST(ArmPrimitives, WhatTheHandCarriesIsATargetWhereItWasAndTheOffsetIsTheToolCe
   EXPECT_NEAR(p[1].offset.z(), 0.19, 0.005);  // the hand 19 cm over the secondary's centre
 }
 
+/// Main, 10 cm tall, taken off the table, carried over a place on a large board whose centre is
+/// 55 cm from it, put down there and let go.
+SyntheticRecording taken_to_the_board(bool tops) {
+  SyntheticRecording s({0.6, -0.1, 0.06}, 1);
+  s.object("main", {0.6, -0.1, 0.05});
+  s.object("primary", {0.5, 0.0, -0.02});
+  s.object("secondary", {0.2, 0.2, 0.01});
+  if (tops) {
+    s.top("main", 0.05);
+    s.top("primary", 0.02);
+    s.top("secondary", 0.01);
+  }
+  s.relation("hand", "main", Rel::T);
+  s.relation("main", "primary", Rel::T);
+  s.relation("main", "secondary", Rel::N);
+  Phase hold;  // the fingers close where the hand is
+  hold.to = {0.6, -0.1, 0.06};
+  hold.duration = 0.3;
+  hold.grasped = true;
+  hold.touch_at = 0.0;
+  Phase lift;
+  lift.to = {0.6, -0.1, 0.21};
+  lift.carried = {"main"};
+  lift.grasped = true;
+  lift.touch_at = 0.0;
+  lift.relations = {{"main|primary", Rel::N}};
+  Phase over = lift;
+  over.to = {0.4, -0.3, 0.21};
+  over.duration = 2;
+  over.relations = {};
+  Phase down = over;
+  down.to = {0.4, -0.3, 0.07};
+  down.relations = {{"main|secondary", Rel::T}};
+  Phase release;
+  release.to = down.to;
+  release.duration = 0.5;
+  release.relations = {{"hand|main", Rel::N}};
+  s.wait(0.3).then(hold).then(lift).then(over).then(down).then(release).wait(0.5);
+  return s;
+}
+
+TEST(ArmPrimitives, ALiftOffATargetIsThatTargetsOverWhereTheLiftedOneWas) {
+  SyntheticRecording s = taken_to_the_board(true);
+  const auto p = found(s, {"main", "primary", "secondary"});
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_EQ(p[0].kind(), "arm_move(primary)");
+  EXPECT_EQ(p[0].over, "main");
+  EXPECT_FALSE(p[0].initial);
+  EXPECT_NEAR(p[0].offset.z(), 0.21, 0.005);  // from the primary's top, at 0, under main
+  EXPECT_NEAR(p[0].offset.head<2>().norm(), 0.0, 0.005);
+  EXPECT_EQ(p[0].call().find("arm_move(primary, from = over(main), aim = tcp"), 0u) << p[0].call();
+  // Over the place it is put down at: the board's, though its centre is far.
+  EXPECT_EQ(p[1].kind(), "arm_move(secondary)");
+  EXPECT_NEAR((p[1].offset - Eigen::Vector3d(0.2, -0.5, 0.2)).norm(), 0.0, 0.005);  // still from its centre
+  EXPECT_EQ(p[2].kind(), "arm_move(secondary)");
+}
+
+TEST(ArmPrimitives, WithoutTheObjectsTopsALiftIsOfWhatItLifts) {
+  SyntheticRecording s = taken_to_the_board(false);
+  const auto p = found(s, {"main", "primary", "secondary"});
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_EQ(p[0].kind(), "arm_move(main)");
+  EXPECT_TRUE(p[0].initial);
+  EXPECT_TRUE(p[0].over.empty());
+}
+
+TEST(ArmPrimitives, AKnifeLiftedOutOfItsCutIsAMoveOfWhatItCut) {
+  // The knife, taken up from the table before, stands in the cucumber's cut, its centre under
+  // the cucumber's top, and is lifted 10 cm out of it.
+  SyntheticRecording s({0.58, 0.17, 0.07}, 1);
+  s.object("tool", {0.3, -0.3, 0.01});  // seen first where it lay, far from here
+  s.wait(0.1);
+  s.object("tool", {0.58, 0.1, 0.04});
+  s.object("main", {0.51, 0.09, 0.04});
+  s.top("tool", 0.01);
+  s.top("main", 0.02);
+  s.relation("hand", "tool", Rel::T);
+  s.relation("tool", "main", Rel::T);
+  Phase lift;
+  lift.to = {0.58, 0.17, 0.17};
+  lift.carried = {"tool"};
+  lift.grasped = true;
+  lift.touch_at = 0.0;
+  lift.relations = {{"tool|main", Rel::N}};
+  Phase holding;  // the grasp felt from the start
+  holding.to = {0.58, 0.17, 0.07};
+  holding.grasped = true;
+  holding.touch_at = 0.0;
+  holding.duration = 0.3;
+  s.then(holding).then(lift).wait(0.5);
+  const auto p = found(s, {"tool", "main"});
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].kind(), "arm_move(main)");
+  // From the cucumber's centre: an action aims by where things were at its start, and the knife
+  // was not here then.
+  EXPECT_TRUE(p[0].over.empty());
+  EXPECT_NEAR((p[0].offset - Eigen::Vector3d(0.07, 0.08, 0.13)).norm(), 0.0, 0.005);
+}
+
+TEST(ArmPrimitives, APushIsAMoveOfWhatItPushesFromWhereItWas) {
+  // The hand on top of an apple, 6 cm over its centre, pushes it 5 cm away from the box behind.
+  SyntheticRecording s({0.5, 0.1, 0.1}, 1);
+  s.object("main", {0.5, 0.09, 0.04});
+  s.object("primary", {0.5, 0.0, 0.04});
+  s.relation("hand", "main", Rel::T);
+  Phase push;
+  push.to = {0.5, 0.15, 0.1};
+  push.carried = {"main"};
+  s.wait(0.3).then(push).wait(0.5);
+  const auto p = found(s, {"main", "primary"});
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].kind(), "arm_move(main)");
+  EXPECT_TRUE(p[0].initial);
+  EXPECT_NEAR((p[0].offset - Eigen::Vector3d(0, 0.06, 0.06)).norm(), 0.0, 0.005);
+}
+
 TEST(ArmPrimitives, AMotionThatEndsNearNoObjectIsFree) {
   SyntheticRecording s({0.4, 0.2, 0.2}, 1);
   s.object("main", {0.6, -0.3, 0.05});

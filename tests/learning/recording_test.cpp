@@ -53,6 +53,19 @@ TEST(Recording, ReadsTheSensorColumnsAndIgnoresTheEnginesOwn) {
   EXPECT_EQ(r.relation("hand", "cup_1")->values[1], Rel::T);
 }
 
+TEST(Recording, ReadsTheObjectsTopsWhereTheyAreRecorded) {
+  const std::string header = std::string(kHeader) + ",top_cup_1";
+  const Recording r = read_recording(write("top.csv", header + "\n" + row(0).insert(row(0).size() - 1, ",0.09") +
+                                                       row(0.01).insert(row(0.01).size() - 1, ",")));
+  ASSERT_EQ(r.objects[0].top.size(), 2u);
+  EXPECT_NEAR(*r.objects[0].top[0], 0.09, 1e-12);
+  EXPECT_FALSE(r.objects[0].top[1]);  // not seen
+  EXPECT_TRUE(read_recording(write("good.csv", std::string(kHeader) + "\n" + row(0) + row(0.01))).objects[0].top.empty());
+  EXPECT_THAT(error_of("top_of_none.csv", std::string(kHeader) + ",top_jug" + "\n" + row(0).insert(row(0).size() - 1, ",0.1") +
+                                              row(0.01).insert(row(0.01).size() - 1, ",0.1")),
+              HasSubstr("top_of_none.csv: column 29 ('top_jug') names no object of the obj_<name>_* columns"));
+}
+
 TEST(Recording, OfTwoSamplesWithOneTimeTheFirstIsKept) {
   const Recording r = read_recording(write("twice.csv", std::string(kHeader) + "\n" + row(0) + row(0.01, "T", "T") + row(0.01) + row(0.02)));
   ASSERT_EQ(r.size(), 3u);

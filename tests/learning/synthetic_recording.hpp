@@ -31,6 +31,8 @@ class SyntheticRecording {
   SyntheticRecording(Eigen::Vector3d start, int joints) : at_(std::move(start)), q_(Eigen::VectorXd::Zero(joints)) {}
 
   void object(const std::string& name, const Eigen::Vector3d& where) { objects_[name] = where; }
+  /// The object's top as recorded (`top_NAME`): this far over its centre.
+  void top(const std::string& name, double above_centre) { tops_[name] = above_centre; }
   void relation(const std::string& a, const std::string& b, Rel value) { relations_[a + "|" + b] = value; }
 
   SyntheticRecording& then(const Phase& phase) {
@@ -97,6 +99,10 @@ class SyntheticRecording {
       track.name = name;
       track.pose.resize(recording_.t.size() - 1);
       track.pose.push_back(Eigen::Vector4d(where.x(), where.y(), where.z(), 0.0));
+      if (const auto top = tops_.find(name); top != tops_.end()) {
+        track.top.resize(recording_.t.size() - 1);
+        track.top.push_back(where.z() + top->second);
+      }
     }
     for (const auto& [pair, value] : relations_) {
       RelationTrack& track = rel_tracks_[pair];
@@ -115,6 +121,7 @@ class SyntheticRecording {
   bool grasped_ = false;
   Eigen::Vector3d force_ = Eigen::Vector3d::Zero();
   std::map<std::string, Eigen::Vector3d> objects_;
+  std::map<std::string, double> tops_;
   std::map<std::string, Rel> relations_;
   std::map<std::string, ObjectTrack> tracks_;
   std::map<std::string, RelationTrack> rel_tracks_;

@@ -37,13 +37,37 @@ TEST(TargetMeasures, AMotionStraightAwayFromWhereItStartsIsAwayFromThatObject) {
 
 TEST(TargetMeasures, ALongObjectLiftedByItsEndIsWhatTheMotionLeaves) {
   // A spoon held by its handle, 7 cm from its centre, lifted 15 cm: from the handle the centre
-  // lies to the side, but the lift goes away from the spoon held.
+  // lies to the side, but the spoon went the way the hand went.
   const Eigen::Vector3d handle(0.07, 0, 0.02), over(0.07, 0, 0.17);
   const std::vector<Eigen::Vector3d> objects = {{0, 0, 0.01}, {0.3, 0.1, 0.05}};
   EXPECT_GT(target_measures(handle, over, objects).direction[0], 0.5);
-  const TargetMeasures held = target_measures(handle, over, objects, kDefaultAlpha, 0.02, {true, false});
+  const TargetMeasures held =
+      target_measures(handle, over, objects, kDefaultAlpha, 0.02, {Eigen::Vector3d(0, 0, 0.15), std::nullopt});
   EXPECT_LT(held.direction[0], 0.1);
   EXPECT_EQ(held.best, 0);
+}
+
+TEST(TargetMeasures, AnObjectPushedAlongIsWhatTheMotionMoves) {
+  // The hand on top of an apple, 6 cm over its centre, pushes it 4 cm away from a box 10 cm
+  // behind it: from the hand the apple lies below, across the push, and the box behind, along
+  // it; the apple went the way of the push.
+  const Eigen::Vector3d start(0.5, 0.1, 0.1), end(0.5, 0.14, 0.1);
+  const std::vector<Eigen::Vector3d> objects = {{0.5, 0.09, 0.04}, {0.5, 0.0, 0.04}};
+  EXPECT_EQ(target_measures(start, end, objects).best, 1);
+  const TargetMeasures pushed =
+      target_measures(start, end, objects, kDefaultAlpha, 0.02, {Eigen::Vector3d(0, 0.025, 0), std::nullopt});
+  EXPECT_NEAR(pushed.direction[0], 0.0, 1e-12);
+  EXPECT_EQ(pushed.best, 0);
+}
+
+TEST(TargetMeasures, AMotionTooShortToGoAnyWayIsNamedByDistance) {
+  // The hand turns over a spoon, moving 2 cm across: the spoon 15 cm below, a bowl 30 cm along.
+  const std::vector<Eigen::Vector3d> objects = {{0.5, 0, 0.02}, {0.5, 0.32, 0.05}};
+  const Eigen::Vector3d start(0.5, 0, 0.17), end(0.5, 0.02, 0.17);
+  EXPECT_EQ(target_measures(start, end, objects).best, 1);  // along the motion lies the bowl
+  const TargetMeasures m = target_measures(start, end, objects, kDefaultAlpha, 0.02, {}, 0.05);
+  EXPECT_EQ(m.direction, (std::vector<double>{0.0, 0.0}));
+  EXPECT_EQ(m.best, 0);
 }
 
 TEST(TargetMeasures, NoObjectNoTarget) { EXPECT_EQ(target_measures({0, 0, 0}, {1, 0, 0}, {}).best, -1); }

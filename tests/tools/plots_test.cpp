@@ -29,8 +29,8 @@ std::pair<Trace, TaskResult> run() {
     s.grasped = k >= 200;
     s.force = {0.0, 0.0, k > 150 && k < 200 ? 5.0 : 0.0};
     s.contact_z = k > 150 && k < 200;
-    s.objects["apple"] = {{0.5, 0.0, k < 200 ? 0.04 : 0.04 + 0.001 * (k - 200)}, 0.0};
-    s.objects["table"] = {{0.5, 0.0, -0.02}, 0.0};
+    s.objects["apple"] = {{0.5, 0.0, k < 200 ? 0.04 : 0.04 + 0.001 * (k - 200)}, 0.0, std::nullopt};
+    s.objects["table"] = {{0.5, 0.0, -0.02}, 0.0, 0.0};
     s.relations[{"hand", "apple"}] = k < 200 ? Rel::N : Rel::T;
     s.relations[{"apple", "table"}] = k < 250 ? Rel::T : Rel::N;
     trace.add(std::move(s));
@@ -229,7 +229,7 @@ TEST(Plots, CutPiecesAreDrawnWhereTheyEnded) {
   for (const auto& [id, body] : trace.bodies()) with_piece.describe(id, body);
   for (std::size_t k = 0; k < trace.samples().size(); ++k) {
     TraceSample s = trace.samples()[k];
-    if (k > 300) s.objects["apple.1"] = {{0.6, 0.1, 0.02}, 0.0};
+    if (k > 300) s.objects["apple.1"] = {{0.6, 0.1, 0.02}, 0.0, std::nullopt};
     with_piece.add(std::move(s));
   }
   const std::string svg = plots::trajectory_svg(with_piece);

@@ -193,6 +193,8 @@ def write(out_path, ee, joints, tactile, wrench, objects, m):
     for n in names:
         header += ["obj_%s_x" % n, "obj_%s_y" % n, "obj_%s_z" % n, "obj_%s_yaw" % n]
     header += ["rel_%s__%s" % p for p in pairs]
+    # After the relations, as trace.csv has it: each object's top, its box turned about z only.
+    header += ["top_%s" % n for n in names]
     step = 1.0 / float(m["rate"])
     with open(out_path, "w") as out:
         out.write(",".join(header) + "\n")
@@ -230,6 +232,7 @@ def write(out_path, ee, joints, tactile, wrench, objects, m):
                 else:
                     touching = separation(boxes[a], boxes[b]) < m["touch"]
                 row.append("T" if touching else "N")
+            row += ["%.6g" % (boxes[n][0][2] + boxes[n][2][2] / 2.0) for n in names]
             out.write(",".join(row) + "\n")
 
 

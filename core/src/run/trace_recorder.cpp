@@ -6,7 +6,7 @@ namespace lam::run {
 
 void record_scene(TraceSample& s, const std::vector<PerceivedObject>& now, const Perception& perception,
                   const RelationMonitor& monitor) {
-  for (const PerceivedObject& o : now) s.objects[o.name] = {o.position, o.yaw.value_or(0.0)};
+  for (const PerceivedObject& o : now) s.objects[o.name] = {o.position, o.yaw.value_or(0.0), o.top};
   std::vector<std::string> names;
   for (const auto& [name, o] : s.objects) names.push_back(name);
   for (std::size_t i = 0; i < names.size(); ++i) {

@@ -32,6 +32,7 @@ struct TraceSample {
   struct Object {
     Eigen::Vector3d position;
     double yaw = 0.0;
+    std::optional<double> top;  ///< the height of its top face, as perceived (`top_NAME`)
   };
   std::map<std::string, Object> objects;  ///< perceived
   std::map<std::pair<std::string, std::string>, Rel> relations;  ///< by object pair, "hand" for the hand

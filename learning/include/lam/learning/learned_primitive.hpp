@@ -22,7 +22,10 @@ struct LearnedPrimitive {
   std::string target;
   /// arm_move: the target as it was at the action's start (it is in the hand now: a lift).
   bool initial = false;
-  /// arm_move: T_off's translation, from the target's centre to where the tool centre point goes
+  /// arm_move: the role whose x and y the target's frame takes, at the target's top (`from =
+  /// over(ROLE)`): the lift of what the hand took off the target, over where it was.
+  std::string over;
+  /// arm_move: T_off's translation, from the target's centre (or `over`'s place) to where the tool centre point goes
   /// (thesis 3.2.3.2: the manipulator's pose relative to the target), in the world's axes; the
   /// action writes it with `aim = tcp`.
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();

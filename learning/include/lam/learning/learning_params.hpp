@@ -17,6 +17,7 @@ struct LearningParams {
   double rotate_translation = 0.05; ///< m: arm_rotate moves less …
   double rotate_angle = 0.26;       ///< rad: … and turns more (15°)
   double free_measure = 0.3;        ///< a combined measure (eq. 3.9) above it fits no object: free
+  double directionless = 0.05;      ///< m: a motion shorter goes no way to compare with the objects'
   double hand_rate = 0.15;          ///< of a joint's range per second: the hand moves
   double hand_k = 0.3;              ///< eq. 3.2 for the hand
   double small_hand = 0.1;          ///< of the joints' range: a smaller change is noise

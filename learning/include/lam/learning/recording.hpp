@@ -2,7 +2,7 @@
 // A recorded demonstration (docs/learning.md): a CSV in trace.csv's layout, of which the learner
 // reads only what a sensor gives — time, the end effector's pose, the hand's joints, tactile
 // pads, the grasp flag, the wrist force, the objects' perceived poses and their touching
-// relations. The engine's own columns (action, column, primitive, goal_*) are ignored, so a run's
+// relations, and (where recorded) the heights of their tops. The engine's own columns (action, column, primitive, goal_*) are ignored, so a run's
 // trace.csv and a human demonstration are read alike (thesis 3.1).
 
 #include <filesystem>
@@ -29,6 +29,9 @@ struct ObjectTrack {
   std::string name;
   /// Per sample: the perceived centre and heading, or nothing while the object is not seen.
   std::vector<std::optional<Eigen::Vector4d>> pose;  ///< x, y, z, yaw
+  /// Per sample: the height of its top face (`top_NAME`); empty when the recording has no such
+  /// column (a bag's objects have one, from their sizes).
+  std::vector<std::optional<double>> top;
 };
 
 struct RelationTrack {

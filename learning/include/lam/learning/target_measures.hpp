@@ -4,6 +4,7 @@
 // from it) and the distance measure ‖P_j − E‖, combined as α·dist + (1 − α)·dir; the object with
 // the lowest combined measure is the target.
 
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -21,12 +22,16 @@ struct TargetMeasures {
 inline constexpr double kDefaultAlpha = 0.5;
 
 /// The measures of the motion S → E against each object. Where a motion starts at an object (S
-/// within `at_object` of it, so that P_j − S has no direction, or the hand holds it: `held`, one
-/// flag an object, may be empty), the direction used is the one from the object to E: a motion
-/// straight away from where it starts counts as away from it — a spoon lifted by its handle, far
-/// from its centre, as much as a cube lifted by its middle.
+/// within `at_object` of it), P_j − S has no direction: the direction used is the one from the
+/// object to E, a motion straight away from where it starts. `along`, one entry an object (may
+/// be empty), gives the direction to use instead of P_j − S where it says one: for what the hand
+/// moves itself, the way that object went (a pushed apple follows the hand whichever way its
+/// centre lies from the hand), for a place the motion leaves, from that place to E.
+/// A motion shorter than `directionless` goes no way to speak of (a turn of the hand in place,
+/// the hand settling): its direction measure is 0 for every object, and the distance decides.
 TargetMeasures target_measures(const Eigen::Vector3d& start, const Eigen::Vector3d& end,
                                const std::vector<Eigen::Vector3d>& objects, double alpha = kDefaultAlpha,
-                               double at_object = 0.02, const std::vector<bool>& held = {});
+                               double at_object = 0.02, const std::vector<std::optional<Eigen::Vector3d>>& along = {},
+                               double directionless = 0.0);
 
 }  // namespace lam::learning
