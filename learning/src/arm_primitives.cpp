@@ -115,6 +115,25 @@ const TargetObject* lifted_off(const Recording& r, const std::vector<TargetObjec
   return out;
 }
 
+/// What the plot of Figure 3.15 shows of measures taken at several places a role: one measure a
+/// role, that of its best place, into p.candidates and p.measures.
+void one_per_role(const std::vector<std::string>& roles, const TargetMeasures& m, LearnedPrimitive& p) {
+  for (std::size_t j = 0; j < roles.size(); ++j) {
+    const auto k = static_cast<std::size_t>(std::find(p.candidates.begin(), p.candidates.end(), roles[j]) - p.candidates.begin());
+    if (k == p.candidates.size()) {
+      p.candidates.push_back(roles[j]);
+      p.measures.direction.push_back(m.direction[j]);
+      p.measures.distance.push_back(m.distance[j]);
+      p.measures.combined.push_back(m.combined[j]);
+    } else if (m.combined[j] < p.measures.combined[k]) {
+      p.measures.direction[k] = m.direction[j];
+      p.measures.distance[k] = m.distance[j];
+      p.measures.combined[k] = m.combined[j];
+    }
+    if (static_cast<int>(j) == m.best) p.measures.best = static_cast<int>(k);
+  }
+}
+
 LearnedPrimitive arm_move(const Recording& r, const std::vector<TargetObject>& targets, const Stroke& s,
                           const LearningParams& params) {
   LearnedPrimitive p;
@@ -146,9 +165,8 @@ LearnedPrimitive arm_move(const Recording& r, const std::vector<TargetObject>& t
     const bool still_there = &target == held && now && (*now - *at).norm() < kStillThere;
     // Moved on from where it lay: the hand took it the way it went, however far its centre is
     // from the grasp.
-    if (still_there) {
-      if (const std::optional<Eigen::Vector3d> then = position_at(*target.track, s.segment.end)) c.along = *then - *now;
-    }
+    const std::optional<Eigen::Vector3d> then = position_at(*target.track, s.segment.end);
+    if (still_there && then) c.along = *then - *now;
     // Lifted off (or out of) another target, the lift is that one's (thesis Table 3.8:
     // `arm_move(primary)`), measured at the height of its top under where the lifted one is;
     // taken up from where it lay, that names the lift, not the place it leaves. Its offset is from
@@ -165,9 +183,8 @@ LearnedPrimitive arm_move(const Recording& r, const std::vector<TargetObject>& t
   }
   // Carrying something, the hand brings it to another target: each target it comes to touch,
   // while the hand still has it, is measured at that place too (the goal on the table, far from
-  // the table's centre; the box an apple is pushed against).
-  // The way towards that place is the way from where the carried one is now, which the hand
-  // may hold anywhere.
+  // the table's centre; the box an apple is pushed against), the way there from where the carried
+  // one is now, which the hand may hold anywhere.
   const std::optional<Eigen::Vector3d> held_now = held ? position_at(*held->track, s.segment.begin) : std::nullopt;
   if (held_now) {
     for (const TargetObject& target : targets) {
@@ -179,27 +196,14 @@ LearnedPrimitive arm_move(const Recording& r, const std::vector<TargetObject>& t
   }
   std::vector<Eigen::Vector3d> places;
   std::vector<std::optional<Eigen::Vector3d>> along;
+  std::vector<std::string> roles;
   for (const Candidate& c : candidates) {
     places.push_back(c.place);
     along.push_back(c.along);
+    roles.push_back(c.target->role);
   }
   const TargetMeasures m = target_measures(start, end, places, kDefaultAlpha, 0.02, along, params.directionless);
-  // What the plot of Figure 3.15 shows: one measure a role, that of its best place.
-  for (std::size_t j = 0; j < candidates.size(); ++j) {
-    const auto k = static_cast<std::size_t>(std::find(p.candidates.begin(), p.candidates.end(), candidates[j].target->role) -
-                                            p.candidates.begin());
-    if (k == p.candidates.size()) {
-      p.candidates.push_back(candidates[j].target->role);
-      p.measures.direction.push_back(m.direction[j]);
-      p.measures.distance.push_back(m.distance[j]);
-      p.measures.combined.push_back(m.combined[j]);
-    } else if (m.combined[j] < p.measures.combined[k]) {
-      p.measures.direction[k] = m.direction[j];
-      p.measures.distance[k] = m.distance[j];
-      p.measures.combined[k] = m.combined[j];
-    }
-    if (static_cast<int>(j) == m.best) p.measures.best = static_cast<int>(k);
-  }
+  one_per_role(roles, m, p);
   if (m.best < 0 || m.combined[static_cast<std::size_t>(m.best)] > params.free_measure) {
     p.target = "free";
     return p;
