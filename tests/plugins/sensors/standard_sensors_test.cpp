@@ -51,6 +51,13 @@ RobotDecl robot(double grasp, double contact) {
           {}};
 }
 
+/// `grasped` of a robot with a 0.5 N grasp threshold.
+std::unique_ptr<Sensor> grasp_sensor() {
+  auto grasped = make("grasped");
+  grasped->configure(robot(0.5, 3.0));
+  return grasped;
+}
+
 TEST(Sensors, GraspedNeedsEveryFingerOverTheThreshold) {
   const auto grasps = [](std::vector<double> pads) {
     auto grasped = make("grasped");
@@ -67,8 +74,7 @@ TEST(Sensors, GraspedNeedsEveryFingerOverTheThreshold) {
 }
 
 TEST(Sensors, FingersPushedOpenTakeNothingUp) {
-  auto grasped = make("grasped");
-  grasped->configure(robot(0.5, 3.0));
+  const auto grasped = grasp_sensor();
   FakeArm arm;
   FakeHand hand;
   // Letting go low over the table: every fingertip presses on it as the drives open the hand.
@@ -82,8 +88,7 @@ TEST(Sensors, FingersPushedOpenTakeNothingUp) {
 }
 
 TEST(Sensors, GraspedLetsGoOnlyWhenFewerThanTwoFingersStillPress) {
-  auto grasped = make("grasped");
-  grasped->configure(robot(0.5, 3.0));
+  const auto grasped = grasp_sensor();
   FakeArm arm;
   FakeHand hand;
   hand.pads = {1.0, 1.0, 1.0, 1.0, 1.0, 1.0};
