@@ -1,6 +1,7 @@
 #include "ode_util.hpp"
 
 #include <algorithm>
+#include <optional>
 
 namespace lam::sim {
 
@@ -75,6 +76,67 @@ double edge_gap(const Box& from, const Box& to) {
   return best;
 }
 
+/// A capsule's axis: the segment its balls' centres run along, and its radius.
+struct Capsule {
+  Eigen::Vector3d a, b;
+  double radius = 0.0;
+  Eigen::Vector3d at(double t) const { return a + t * (b - a); }
+};
+
+Capsule capsule_of(dGeomID g) {
+  dReal radius = 0.0, length = 0.0;
+  dGeomCapsuleGetParams(g, &radius, &length);
+  const Eigen::Vector3d axis = rotation(dGeomGetRotation(g)).col(2) * (length / 2);  // along its z
+  const Eigen::Vector3d c = vec(dGeomGetPosition(g));
+  return {c - axis, c + axis, radius};
+}
+
+/// A point's distance to a segment.
+double to_segment(const Capsule& s, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d d = s.b - s.a;
+  const double t = d.squaredNorm() > 0.0 ? std::clamp((p - s.a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+  return (p - s.at(t)).norm();
+}
+
+/// The least of `distance` along the segment: the distance to a convex body is convex along a
+/// line, so a golden-section search finds it (to well under a micrometre over a 30 cm capsule).
+template <class Distance>
+double along_segment(const Capsule& s, Distance distance) {
+  constexpr double kGolden = 0.6180339887498949;
+  double lo = 0.0, hi = 1.0;
+  for (int i = 0; i < 48; ++i) {
+    const double m1 = hi - kGolden * (hi - lo), m2 = lo + kGolden * (hi - lo);
+    if (distance(s.at(m1)) < distance(s.at(m2))) hi = m2;
+    else lo = m1;
+  }
+  return std::min({distance(s.a), distance(s.b), distance(s.at((lo + hi) / 2))});
+}
+
+/// A capsule's gap to a box, a ball or another capsule, exactly; nullopt for other shapes.
+std::optional<double> capsule_gap(dGeomID capsule, dGeomID other) {
+  const Capsule s = capsule_of(capsule);
+  double centres = 0.0, radii = s.radius;
+  switch (dGeomGetClass(other)) {
+    case dBoxClass: {
+      const Box x = box_of(other);
+      centres = along_segment(s, [&](const Eigen::Vector3d& p) { return to_box(x, p); });
+      break;
+    }
+    case dSphereClass:
+      centres = to_segment(s, vec(dGeomGetPosition(other)));
+      radii += dGeomSphereGetRadius(other);
+      break;
+    case dCapsuleClass: {
+      const Capsule t = capsule_of(other);
+      centres = along_segment(s, [&](const Eigen::Vector3d& p) { return to_segment(t, p); });
+      radii += t.radius;
+      break;
+    }
+    default: return std::nullopt;
+  }
+  return std::max(0.0, centres - radii);
+}
+
 }  // namespace
 
 double geom_gap(dGeomID a, dGeomID b, bool exact_balls) {
@@ -92,6 +154,12 @@ double geom_gap(dGeomID a, dGeomID b, bool exact_balls) {
   if (exact_balls && ((ca == dSphereClass && cb == dBoxClass) || (ca == dBoxClass && cb == dSphereClass))) {
     const dGeomID ball = ca == dSphereClass ? a : b, other = ball == a ? b : a;
     return std::max(0.0, to_box(box_of(other), vec(dGeomGetPosition(ball))) - dGeomSphereGetRadius(ball));
+  }
+  // A capsule (a cucumber, a banana) with a box, a ball or a capsule: exactly too (a turned
+  // cucumber's axis-aligned box reaches a board's corner that its surface is 5 cm from).
+  if (exact_balls && (ca == dCapsuleClass || cb == dCapsuleClass)) {
+    const std::optional<double> gap = ca == dCapsuleClass ? capsule_gap(a, b) : capsule_gap(b, a);
+    if (gap) return std::max(boxes, *gap);
   }
   if (ca != dBoxClass || cb != dBoxClass) return boxes;
   const Box x = box_of(a), y = box_of(b);

@@ -274,6 +274,19 @@ TEST(OdeVision, TheGapBetweenTurnedBoxesIsTheirOwnNotTheirBoundingBoxes) {
   EXPECT_NEAR(w->backend.perception().surface_distance("a", "b"), 0.06 - 0.024, 0.002);
 }
 
+// A capsule's gap is its own too: a cucumber turned 60° whose bounding box comes within 2 mm of
+// a board's is 4.75 cm from it; two cucumbers lying parallel at 45°, 6 cm apart, are 2 cm apart.
+TEST(OdeVision, TheGapOfATurnedCucumberIsItsOwnNotItsBoundingBoxs) {
+  auto w = world("object c : cucumber at (0.45, 0.10) yaw 60 deg\nobject board : gray_board at (0.62, -0.10)");
+  run(w->backend, 0.2);
+  EXPECT_NEAR(w->backend.perception().surface_distance("c", "board"), 0.0475, 0.002);
+  const double d = 0.06 / std::sqrt(2.0);
+  auto two = world(fmt::format("object a : cucumber at (0.5, 0.0) yaw 45 deg\nobject b : cucumber at ({}, {}) yaw 45 deg", 0.5 - d, d));
+  run(two->backend, 0.2);
+  EXPECT_NEAR(two->backend.perception().surface_distance("a", "b"), 0.02, 0.002);
+  EXPECT_EQ(two->backend.perception().surface_distance("a", "table"), 0.0);
+}
+
 // A flat board cannot be pinched from above; a paddle board is taken by its handle and lifted.
 TEST(OdeHand, LiftsACuttingBoardByItsHandle) {
   auto w = world("object board : cutting_board at (0.62, 0.0)");
