@@ -115,6 +115,46 @@ const TargetObject* lifted_off(const Recording& r, const std::vector<TargetObjec
   return out;
 }
 
+/// A place an arm_move is measured against: a target's, the way a motion towards it goes where
+/// that is not from S to the place, the frame its offset is written from, and `from = over(…)`'s
+/// object.
+struct Candidate {
+  const TargetObject* target;
+  Eigen::Vector3d place;
+  std::optional<Eigen::Vector3d> along;
+  Eigen::Vector3d frame;
+  const TargetObject* over = nullptr;
+};
+
+/// The places of what the hand carries: where it was at the action's start (the hand takes it
+/// back, or moves it on from there), and what it is lifted off.
+void where_it_was(const Recording& r, const std::vector<TargetObject>& targets, const TargetObject& held, bool grasped,
+                  const Stroke& s, std::vector<Candidate>& out) {
+  const std::optional<Eigen::Vector3d> at = first_seen(*held.track);
+  if (!at) return;
+  Candidate c{&held, *at, std::nullopt, *at};
+  const std::optional<Eigen::Vector3d> now = position_at(*held.track, s.segment.begin);
+  const bool still_there = now && (*now - *at).norm() < kStillThere;
+  // Moved on from where it lay: the hand took it the way it went, however far its centre is from
+  // the grasp.
+  const std::optional<Eigen::Vector3d> then = position_at(*held.track, s.segment.end);
+  if (still_there && then) c.along = *then - *now;
+  // Lifted off (or out of) another target, the lift is that one's (thesis Table 3.8:
+  // `arm_move(primary)`), measured at the height of its top under where the lifted one is; taken
+  // up from where it lay, that names the lift, not the place it leaves. Its offset is from that
+  // place (`from = over(…)`) only then: an action aims by the picture taken at its start, where a
+  // thing moved since (a knife in its cut) is not, so from the target's centre else.
+  const TargetObject* off = grasped && now ? lifted_off(r, targets, held, s) : nullptr;
+  if (off) {
+    const Eigen::Vector3d over(now->x(), now->y(), *off->track->top[s.segment.begin]);
+    const Eigen::Vector3d end = s.to;
+    const std::optional<Eigen::Vector3d> centre = position_at(*off->track, s.segment.begin);
+    if (still_there) out.push_back({off, over, over - end, over, &held});
+    else if (centre) out.push_back({off, over, over - end, *centre});
+  }
+  if (!(off && still_there)) out.push_back(c);
+}
+
 /// What the plot of Figure 3.15 shows of measures taken at several places a role: one measure a
 /// role, that of its best place, into p.candidates and p.measures.
 void one_per_role(const std::vector<std::string>& roles, const TargetMeasures& m, LearnedPrimitive& p) {
@@ -140,46 +180,18 @@ LearnedPrimitive arm_move(const Recording& r, const std::vector<TargetObject>& t
   p.type = PrimitiveType::arm_move;
   p.t_start = r.t[s.segment.begin];
   p.t_end = r.t[s.segment.end];
-  // What the hand carries (held, or pushed along) is a target only where it was at the start:
-  // the hand takes it back, or moves it on from there.
+  // What the hand carries (held, or pushed along) is a target only where it was at the start.
   const TargetObject* held = carried(r, targets, s);
   const std::size_t middle = (s.segment.begin + s.segment.end) / 2;
   const bool grasped = held && r.grasped[s.segment.begin] && r.grasped[middle];
   const Eigen::Vector3d start = s.from, end = s.to;
-  // Each place measured: a target's, the way a motion towards it goes where that is not from S to
-  // the place, the frame its offset is written from, and `from = over(…)`'s object.
-  struct Candidate {
-    const TargetObject* target;
-    Eigen::Vector3d place;
-    std::optional<Eigen::Vector3d> along;
-    Eigen::Vector3d frame;
-    const TargetObject* over = nullptr;
-  };
   std::vector<Candidate> candidates;
   for (const TargetObject& target : targets) {
-    const std::optional<Eigen::Vector3d> at =
-        &target == held ? first_seen(*target.track) : position_at(*target.track, s.segment.begin);
-    if (!at) continue;
-    Candidate c{&target, *at, std::nullopt, *at};
-    const std::optional<Eigen::Vector3d> now = position_at(*target.track, s.segment.begin);
-    const bool still_there = &target == held && now && (*now - *at).norm() < kStillThere;
-    // Moved on from where it lay: the hand took it the way it went, however far its centre is
-    // from the grasp.
-    const std::optional<Eigen::Vector3d> then = position_at(*target.track, s.segment.end);
-    if (still_there && then) c.along = *then - *now;
-    // Lifted off (or out of) another target, the lift is that one's (thesis Table 3.8:
-    // `arm_move(primary)`), measured at the height of its top under where the lifted one is;
-    // taken up from where it lay, that names the lift, not the place it leaves. Its offset is from
-    // that place (`from = over(…)`) only then: an action aims by the picture taken at its start,
-    // where a thing moved since (a knife in its cut) is not, so from the target's centre else.
-    const TargetObject* off = &target == held && grasped && now ? lifted_off(r, targets, target, s) : nullptr;
-    if (off) {
-      const Eigen::Vector3d over(now->x(), now->y(), *off->track->top[s.segment.begin]);
-      const std::optional<Eigen::Vector3d> centre = position_at(*off->track, s.segment.begin);
-      if (still_there) candidates.push_back({off, over, over - end, over, &target});
-      else if (centre) candidates.push_back({off, over, over - end, *centre});
+    if (&target == held) {
+      where_it_was(r, targets, target, grasped, s, candidates);
+    } else if (const std::optional<Eigen::Vector3d> now = position_at(*target.track, s.segment.begin)) {
+      candidates.push_back({&target, *now, std::nullopt, *now});
     }
-    if (!(off && still_there)) candidates.push_back(c);
   }
   // Carrying something, the hand brings it to another target: each target it comes to touch,
   // while the hand still has it, is measured at that place too (the goal on the table, far from

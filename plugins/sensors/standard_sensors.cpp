@@ -13,9 +13,11 @@ namespace {
 /// over the threshold. Once on, it stays on while two fingers still press with kRelease of the
 /// threshold: a fingertip that bounces as the grip settles, or the one that lifts off as a held
 /// bottle is tipped and its weight comes onto the other two, does not let go of it; one finger
-/// alone holds nothing. Fingers their drives push open take nothing up, whatever they press on. A hand without pads (a parallel gripper) feels by its drives: it holds
-/// something when a finger drive pushes with more than the threshold yet has stopped short of the
-/// end it pushes towards, as a gripper's width stalls on an object. (The same readings give the
+/// alone holds nothing. Fingers their drives push open take nothing up, whatever they press on
+/// (an opening hand low over the table presses its fingertips on it as it lets go). A hand without
+/// pads (a parallel gripper) feels by its drives: it holds something when a finger drive pushes
+/// with more than the threshold yet has stopped short of the end it pushes towards, as a
+/// gripper's width stalls on an object. (The same readings give the
 /// same answer, so reading twice in a tick is harmless.)
 class Grasped : public Sensor {
  public:
@@ -40,8 +42,6 @@ class Grasped : public Sensor {
     const auto over = [&](double threshold) {
       return static_cast<std::size_t>(std::count_if(means.begin(), means.end(), [&](double m) { return m > threshold; }));
     };
-    // Fingers that their drives push open take nothing up, whatever they press on: an opened hand
-    // low over the table presses its fingertips on it as it lets go.
     on_ = on_ ? over(kRelease * threshold_) >= 2 : !means.empty() && over(threshold_) == means.size() && !opening(hand);
     return on_;
   }
