@@ -37,13 +37,14 @@ expect learned_rules 0 "manipulator, main +: 1, 3" -- cat learned_put.act
 cd - > /dev/null || exit 1
 
 # The learned action on scenes drawn at random (a fixed seed, so that a failure can be rerun):
-# the cucumber and the board anywhere in the reachable region, at least 22 cm apart.
-for draw in 1 2 3; do
+# the cucumber and the board anywhere in the reachable region, at least 22 cm apart; every third
+# on the Panda. LEARN_DRAWS=N draws N (docs/learning.md measures 18).
+for draw in $(seq 1 "${LEARN_DRAWS:-3}"); do
   IFS=: read -r at board yaw < <(awk -v seed=$draw 'BEGIN { srand(seed); do { ax = 0.35 + rand() * 0.25; ay = -0.3 + rand() * 0.6;
     bx = 0.35 + rand() * 0.25; by = -0.3 + rand() * 0.6 } while ((ax - bx)^2 + (ay - by)^2 < 0.22^2);
     printf "%.3f, %.3f:%.3f, %.3f:%d\n", ax, ay, bx, by, int(rand() * 180) - 90 }')
   robot=lwr_sdh
-  [[ $draw == 3 ]] && robot=panda
+  (( draw % 3 == 0 )) && robot=panda
   cat > "$tmp/fresh$draw.act" <<ACT
 import "learned_put.act"
 scene desk { robot $robot; noise = 1 mm; seed = $draw
